@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled on purpose: PCL's CMake config (used by detector/) pulls in VTK, which fails without it.
+project(storm_sil VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(STORM_BUILD_TESTS "Build the Catch2 tests" ON)
+
+# Only Debian 12 packages; nothing is downloaded during the build (scripts/setup.sh installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(cxxopts REQUIRED)
+
+# Warnings live in one INTERFACE target that every project target links privately.
+add_library(storm_warnings INTERFACE)
+target_compile_options(storm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                -Wno-sign-conversion)
+add_library(storm::warnings ALIAS storm_warnings)
+
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
+
+add_subdirectory(sim)
+add_subdirectory(harness)
+
+if(STORM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,72 @@
+#include "harness/cli.hpp"
+
+#include <cxxopts.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "storm_version.hpp"
+
+namespace storm::harness {
+
+const std::vector<Verb>& verbs() {
+  static const std::vector<Verb> v = {
+      {"demo", "simulate the built-in demo room and print a per-scan summary", cmd_demo},
+      {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth", cmd_simulate},
+      {"bench", "measure per-scan times (storm bench sim)", cmd_bench},
+  };
+  return v;
+}
+
+namespace {
+void print_help() {
+  fmt::print(
+      "storm {}: simulation-in-the-loop harness for the STORM LiDAR dynamic-object detector\n\n"
+      "usage: storm <verb> [options]      storm <verb> --help for each verb's options\n\nverbs:\n",
+      STORM_VERSION);
+  for (const auto& v : verbs()) fmt::print("  {:<10} {}\n", v.name, v.summary);
+  fmt::print(
+      "\nexamples:\n"
+      "  storm demo                                   # the demo room, 5 s, per-scan summary\n"
+      "  storm simulate --demo --seconds 5 --out out/demo\n"
+      "  storm bench sim\n");
+}
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  if (argc < 2) {
+    print_help();
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    print_help();
+    return 0;
+  }
+  if (first == "--version" || first == "-V") {
+    fmt::print("storm {}\n", STORM_VERSION);
+    return 0;
+  }
+  for (const auto& v : verbs()) {
+    if (v.name != first) continue;
+    try {
+      return v.run(argc - 1, argv + 1);
+    } catch (const UsageError& e) {
+      fmt::print(stderr, "storm {}: {}\n(see storm {} --help)\n", v.name, e.what(), v.name);
+      return 2;
+    } catch (const cxxopts::exceptions::exception& e) {
+      fmt::print(stderr, "storm {}: {}\n(see storm {} --help)\n", v.name, e.what(), v.name);
+      return 2;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "storm {}: error: {}\n", v.name, e.what());
+      return 1;
+    }
+  }
+  fmt::print(stderr, "storm: unknown verb '{}'; verbs are:", first);
+  for (const auto& v : verbs()) fmt::print(stderr, " {}", v.name);
+  fmt::print(stderr, "\n(see storm --help)\n");
+  return 2;
+}
+
+}  // namespace storm::harness

@@ -1,0 +1,30 @@
+#pragma once
+// The `storm` command line: one binary, one verb per job. Each verb parses its own options with
+// cxxopts and has --help with an example.
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace storm::harness {
+
+/// A usage error (bad flag or value): printed with a hint to --help, exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Verb {
+  std::string name;
+  std::string summary;
+  std::function<int(int argc, char** argv)> run;  // argv[0] is the verb
+};
+
+const std::vector<Verb>& verbs();
+/// Runs the CLI: returns the process exit code; errors are printed to stderr.
+int run_cli(int argc, char** argv);
+
+int cmd_demo(int argc, char** argv);
+int cmd_simulate(int argc, char** argv);
+int cmd_bench(int argc, char** argv);
+
+}  // namespace storm::harness

@@ -1,0 +1,142 @@
+// storm simulate / storm demo: run the simulator over a scene and write or summarise its scans.
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <cxxopts.hpp>
+#include <fmt/format.h>
+
+#include "harness/cli.hpp"
+#include "sim/builtin_scenes.hpp"
+#include "sim/writers.hpp"
+
+namespace storm::harness {
+
+namespace {
+
+struct SimulateOptions {
+  double seconds = 5.0;
+  uint64_t seed = 1;
+  bool noise = true;
+  bool per_scan = true;
+  std::optional<std::string> out;
+  sim::ScanFormat format = sim::ScanFormat::kitti;
+};
+
+uint64_t frames_for(double seconds, double frame_rate) {
+  if (!(seconds > 0 && seconds <= 3600))
+    throw UsageError(fmt::format("--seconds {}: allowed 0 < seconds <= 3600", seconds));
+  return static_cast<uint64_t>(std::floor(seconds * frame_rate + 1e-9));
+}
+
+int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
+  sim::SimulatorConfig cfg;
+  cfg.seed = o.seed;
+  if (!o.noise) {
+    cfg.sensor.range_sigma = 0;
+    cfg.sensor.angle_sigma_deg = 0;
+  }
+  sim::Simulator simulator(scene.world, scene.rig, cfg);
+  const uint64_t frames = frames_for(o.seconds, cfg.sensor.frame_rate);
+  simulator.check_covers(static_cast<double>(frames) / cfg.sensor.frame_rate);
+  std::optional<sim::SequenceWriter> writer;
+  if (o.out) writer.emplace(*o.out, o.format);
+
+  const auto& bodies = scene.world.bodies();
+  if (o.per_scan) {
+    fmt::print("{:>5} {:>9} {:>7} {:>7} {:>7}", "frame", "stamp[s]", "points", "static", "moving");
+    for (const auto& b : bodies) fmt::print(" {:>10}", b.name.substr(0, 10));
+    fmt::print(" {:>7}\n", "ms");
+  }
+  double total_ms = 0, total_points = 0;
+  for (uint64_t k = 0; k < frames; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::Scan scan = simulator.scan(k);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms += ms;
+    total_points += static_cast<double>(scan.points.size());
+    if (writer) writer->write(scan);
+    if (o.per_scan) {
+      size_t moving = 0;
+      for (const auto& t : scan.truth) moving += t.returns;
+      fmt::print("{:>5} {:>9.4f} {:>7} {:>7} {:>7}", k, scan.stamp, scan.points.size(),
+                 scan.points.size() - moving, moving);
+      for (const auto& t : scan.truth) fmt::print(" {:>10}", t.returns);
+      fmt::print(" {:>7.2f}\n", ms);
+    }
+  }
+  if (writer) writer->finish();
+  const double sim_seconds = static_cast<double>(frames) / cfg.sensor.frame_rate;
+  fmt::print("{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
+             "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
+             scene.name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
+             total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
+             o.out ? fmt::format("; written to {}", *o.out) : std::string());
+  return 0;
+}
+
+}  // namespace
+
+int cmd_simulate(int argc, char** argv) {
+  cxxopts::Options opts("storm simulate",
+                        "Simulate Mid-360 scans of a scene and write them with ground truth.\n\n"
+                        "example:\n  storm simulate --demo --seconds 5 --out out/demo\n"
+                        "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
+                        "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
+                        "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
+  opts.add_options()("demo", "simulate the built-in demo room")(
+      "seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
+      "out", "output folder (required)", cxxopts::value<std::string>())(
+      "format", "kitti or pcd", cxxopts::value<std::string>()->default_value("kitti"))(
+      "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
+      "no-noise", "turn range and angle noise off")("quiet", "no per-scan lines")("h,help", "show this help")(
+      "scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"scenario"});
+  opts.positional_help("--demo");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (r.count("scenario"))
+    throw UsageError("scenario files are not supported by this build yet; use --demo");
+  if (!r.count("demo")) throw UsageError("nothing to simulate: pass --demo");
+  if (!r.count("out")) throw UsageError("--out DIR is required");
+  SimulateOptions o;
+  o.seconds = r["seconds"].as<double>();
+  o.seed = r["seed"].as<uint64_t>();
+  o.noise = !r.count("no-noise");
+  o.per_scan = !r.count("quiet");
+  o.out = r["out"].as<std::string>();
+  try {
+    o.format = sim::parse_scan_format(r["format"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  frames_for(o.seconds, 10.0);  // reject a bad --seconds before building anything
+  auto scene = sim::make_demo_scene(o.seconds + 0.2);
+  return simulate_scene(scene, o);
+}
+
+int cmd_demo(int argc, char** argv) {
+  cxxopts::Options opts("storm demo",
+                        "Simulate the built-in demo room (a closed room, a table, a pillar, boxes and one\n"
+                        "moving box) and print a per-scan summary.\n\nexample:\n  storm demo --seconds 5\n");
+  opts.add_options()("seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
+      "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
+      "out", "also write the scans to this folder", cxxopts::value<std::string>())("h,help", "show this help");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  SimulateOptions o;
+  o.seconds = r["seconds"].as<double>();
+  o.seed = r["seed"].as<uint64_t>();
+  if (r.count("out")) o.out = r["out"].as<std::string>();
+  frames_for(o.seconds, 10.0);
+  auto scene = sim::make_demo_scene(o.seconds + 0.2);
+  return simulate_scene(scene, o);
+}
+
+}  // namespace storm::harness

@@ -1,0 +1,12 @@
+add_library(storm_sim STATIC
+  builtin_scenes.cpp
+  io.cpp
+  mesh.cpp
+  mid360.cpp
+  simulator.cpp
+  trajectory.cpp
+  world.cpp
+  writers.cpp)
+add_library(storm::sim ALIAS storm_sim)
+target_include_directories(storm_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(storm_sim PUBLIC Eigen3::Eigen fmt::fmt PRIVATE embree storm::warnings)

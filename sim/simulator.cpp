@@ -1,0 +1,184 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "sim/rng.hpp"
+
+namespace storm::sim {
+
+namespace {
+constexpr double kDiffStep = 1e-4;                  // s, for velocities by differences
+constexpr uint64_t kOdometryStream = 1ULL << 40;    // RNG stream offset of the odometry noise
+
+// [a, b] around t within [lo, hi], for a central (or, at the ends, one-sided) difference.
+std::pair<double, double> diff_window(double t, double lo, double hi) {
+  return {std::max(lo, t - kDiffStep), std::min(hi, t + kDiffStep)};
+}
+}  // namespace
+
+Pose PoseSamples::at(double t) const {
+  if (poses.empty()) return Pose::Identity();
+  if (poses.size() == 1 || dt <= 0) return poses.front();
+  const double u = std::clamp((t - t0) / dt, 0.0, static_cast<double>(poses.size() - 1));
+  const size_t j = std::min(static_cast<size_t>(u), poses.size() - 2);
+  const double w = u - static_cast<double>(j);
+  const Eigen::Quaterniond qa(poses[j].linear()), qb(poses[j + 1].linear());
+  Pose p = Pose::Identity();
+  p.linear() = qa.slerp(w, qb).toRotationMatrix();
+  p.translation() = (1 - w) * poses[j].translation() + w * poses[j + 1].translation();
+  return p;
+}
+
+Simulator::Simulator(World& world, SensorRig rig, const SimulatorConfig& config)
+    : world_(world), rig_(std::move(rig)), config_(config), pattern_(config.sensor) {
+  if (!rig_.platform) throw std::invalid_argument("simulator: the sensor rig has no platform trajectory");
+  if (config_.pose_samples < 2 || config_.pose_samples > 100000)
+    throw std::invalid_argument(
+        fmt::format("simulator.pose_samples = {}: allowed 2 .. 100000", config_.pose_samples));
+  if (!(config_.velocity_sigma >= 0 && config_.velocity_sigma <= 10))
+    throw std::invalid_argument(
+        fmt::format("sensor.odometry_noise.velocity_sigma = {}: allowed 0 .. 10 m/s", config_.velocity_sigma));
+}
+
+void Simulator::check_covers(double t_end) const {
+  auto covers = [&](const Trajectory& tr, const std::string& who) {
+    if (!(tr.t_begin() <= 0.0 && tr.t_end() >= t_end))
+      throw std::out_of_range(fmt::format("{} (trajectory '{}') is defined over [{}, {}] s, but the "
+                                          "simulation needs [0, {}] s",
+                                          who, tr.name(), tr.t_begin(), tr.t_end(), t_end));
+  };
+  covers(*rig_.platform, "the sensor");
+  for (const auto& b : world_.bodies())
+    for (const auto& p : b.parts) covers(*p.trajectory, fmt::format("body '{}' part '{}'", b.name, p.name));
+}
+
+Scan Simulator::scan(uint64_t frame) {
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point a) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - a).count();
+  };
+  const auto t_prepare = Clock::now();
+  const Mid360Config& sc = config_.sensor;
+  const uint32_t n = sc.points_per_frame();
+  const uint64_t first = frame * n;
+  const double dt = sc.point_period();
+  Scan out;
+  out.index = frame;
+  out.t_start = static_cast<double>(first) * dt;
+  out.stamp = static_cast<double>(first + n - 1) * dt;
+  world_.set_interval(out.t_start, out.stamp);
+
+  // Sensor poses across the frame; each ray starts from the pose at its own firing time.
+  const auto ns = static_cast<size_t>(config_.pose_samples);
+  out.sensor_poses.t0 = out.t_start;
+  out.sensor_poses.dt = (out.stamp - out.t_start) / static_cast<double>(ns - 1);
+  out.sensor_poses.poses.reserve(ns);
+  std::vector<Eigen::Quaternionf> q(ns);
+  std::vector<Eigen::Vector3f> p(ns);
+  for (size_t j = 0; j < ns; ++j) {
+    out.sensor_poses.poses.push_back(rig_.pose(out.t_start + out.sensor_poses.dt * static_cast<double>(j)));
+    q[j] = Eigen::Quaternionf(out.sensor_poses.poses[j].linear().cast<float>());
+    if (j > 0 && q[j].dot(q[j - 1]) < 0) q[j].coeffs() = -q[j].coeffs();
+    p[j] = out.sensor_poses.poses[j].translation().cast<float>();
+  }
+  out.T_world_sensor = out.sensor_poses.poses.back();
+
+  Rng rng(config_.seed, frame);
+  const double angle_sigma = sc.angle_sigma_deg * kDegToRad;
+  rays_.resize(n);
+  std::vector<float> range_noise(n, 0.f);
+  std::vector<uint8_t> dropped(n, 0);
+  const float inv_last = n > 1 ? 1.f / static_cast<float>(n - 1) : 0.f;
+  for (uint32_t i = 0; i < n; ++i) {
+    const Mid360Pattern::Beam& b = pattern_.beam(first + i);
+    Eigen::Vector3f d = b.dir;
+    // The beam's true direction scatters about the one reported (the encoder's angle).
+    if (angle_sigma > 0) {
+      const auto a1 = static_cast<float>(rng.normal() * angle_sigma);
+      const auto a2 = static_cast<float>(rng.normal() * angle_sigma);
+      d = (d + a1 * b.e_az + a2 * b.e_el).normalized();
+    }
+    if (sc.dropout > 0) dropped[i] = rng.uniform() < sc.dropout;
+    if (sc.range_sigma > 0) range_noise[i] = static_cast<float>(rng.normal() * sc.range_sigma);
+    const float u = static_cast<float>(i) * inv_last * static_cast<float>(ns - 1);
+    const size_t j = std::min(static_cast<size_t>(u), ns - 2);
+    const float w = u - static_cast<float>(j);
+    const Eigen::Quaternionf qi = Eigen::Quaternionf(((1 - w) * q[j].coeffs() + w * q[j + 1].coeffs()).normalized());
+    Ray& r = rays_[i];
+    r.origin = (1 - w) * p[j] + w * p[j + 1];
+    r.dir = qi * d;
+    r.time = static_cast<float>(i) * inv_last;
+    r.t_far = static_cast<float>(sc.max_range);
+  }
+  timing_.prepare_ms = ms_since(t_prepare);
+  const auto t_cast = Clock::now();
+  world_.cast(rays_, hits_);
+  timing_.cast_ms = ms_since(t_cast);
+  const auto t_points = Clock::now();
+
+  out.points.reserve(n);
+  const auto min_range = static_cast<float>(sc.min_range);
+  const auto& statics = world_.statics();
+  for (uint32_t i = 0; i < n; ++i) {
+    const RayHit& h = hits_[i];
+    if (!h.hit() || h.t < min_range || dropped[i]) continue;
+    const float r = h.t + range_noise[i];
+    if (!(r > 0.f)) continue;
+    const Eigen::Vector3f ps = r * pattern_.beam(first + i).dir;
+    const float refl = h.actor == 0 ? statics[h.index].reflectivity : world_.body(h.actor).reflectivity;
+    const float cos_inc = std::abs(h.normal_world.dot(rays_[i].dir));
+    out.points.push_back({ps.x(), ps.y(), ps.z(), std::min(255.f, 255.f * refl * cos_inc),
+                          static_cast<float>(static_cast<double>(i) * dt), Mid360Pattern::line(first + i),
+                          h.actor, h.index});
+  }
+
+  // Odometry at the stamp.
+  {
+    const auto [a, b] = diff_window(out.stamp, rig_.platform->t_begin(), rig_.platform->t_end());
+    const Pose Ta = rig_.pose(a), Tb = rig_.pose(b);
+    const Eigen::Matrix3d Rt = out.T_world_sensor.linear().transpose();
+    Vec3 v = Vec3::Zero(), w = Vec3::Zero();
+    if (b > a) {
+      v = (Tb.translation() - Ta.translation()) / (b - a);
+      const Eigen::AngleAxisd aa(Tb.linear() * Ta.linear().transpose());
+      w = aa.axis() * aa.angle() / (b - a);
+    }
+    out.odometry.T_world_sensor = out.T_world_sensor;
+    out.odometry.v_body = Rt * v;
+    out.odometry.w_body = Rt * w;
+    if (config_.velocity_sigma > 0) {
+      Rng orng(config_.seed, kOdometryStream + frame);
+      for (int k = 0; k < 3; ++k) out.odometry.v_body[k] += orng.normal() * config_.velocity_sigma;
+    }
+  }
+
+  // Ground truth at the stamp.
+  for (uint32_t id = 1; id <= world_.bodies().size(); ++id) {
+    const Body& body = world_.body(id);
+    double lo = -kForever, hi = kForever;
+    for (const auto& part : body.parts) {
+      lo = std::max(lo, part.trajectory->t_begin());
+      hi = std::min(hi, part.trajectory->t_end());
+    }
+    ActorTruth t;
+    t.id = id;
+    t.name = body.name;
+    t.kind = body.kind;
+    t.box = world_.body_bounds(id, out.stamp);
+    t.center = t.box.center();
+    const auto [a, b] = diff_window(out.stamp, lo, hi);
+    if (b > a) t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
+    t.returns = static_cast<uint32_t>(
+        std::count_if(out.points.begin(), out.points.end(), [id](const Point& pt) { return pt.label == id; }));
+    out.truth.push_back(std::move(t));
+  }
+  timing_.points_ms = ms_since(t_points);
+  return out;
+}
+
+}  // namespace storm::sim

@@ -1,0 +1,58 @@
+#pragma once
+// The Mid-360 simulator: casts every firing of a frame from the sensor pose at its own time into
+// the world as it is at that time, and applies the sensor's noise.
+#include <cstdint>
+
+#include "sim/mid360.hpp"
+#include "sim/scan.hpp"
+#include "sim/world.hpp"
+
+namespace storm::sim {
+
+/// Where the sensor is: a platform trajectory and the sensor's mount on it.
+struct SensorRig {
+  TrajectoryPtr platform;                         // T_world_platform(t)
+  Pose T_platform_sensor = Pose::Identity();
+  [[nodiscard]] Pose pose(double t) const { return platform->pose(t) * T_platform_sensor; }
+};
+
+struct SimulatorConfig {
+  Mid360Config sensor;
+  uint64_t seed = 0;
+  double velocity_sigma = 0.0;  // m/s, 1 sigma, added to the odometry's v_body
+  int pose_samples = 101;       // sensor poses per frame (1 ms apart at 10 Hz), >= 2
+};
+
+/// Where the last scan's time went, ms of wall time on the calling thread.
+struct SimTiming {
+  double prepare_ms = 0;  // moving parts placed, sensor poses, rays and noise drawn
+  double cast_ms = 0;     // Embree
+  double points_ms = 0;   // returns, odometry, ground truth
+};
+
+class Simulator {
+ public:
+  /// Throws std::invalid_argument on bad configuration.
+  Simulator(World& world, SensorRig rig, const SimulatorConfig& config);
+
+  /// Frame k covers firings k*N .. k*N + N - 1 (N = points per frame), the first at k / frame_rate.
+  Scan scan(uint64_t frame);
+  /// Throws std::out_of_range naming the trajectory when any trajectory (sensor or body part)
+  /// does not cover [0, t_end]: call before writing anything.
+  void check_covers(double t_end) const;
+
+  [[nodiscard]] const SimulatorConfig& config() const { return config_; }
+  [[nodiscard]] const World& world() const { return world_; }
+  [[nodiscard]] const SimTiming& last_timing() const { return timing_; }
+
+ private:
+  World& world_;
+  SensorRig rig_;
+  SimulatorConfig config_;
+  Mid360Pattern pattern_;
+  std::vector<Ray> rays_;  // reused across frames
+  std::vector<RayHit> hits_;
+  SimTiming timing_;
+};
+
+}  // namespace storm::sim

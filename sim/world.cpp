@@ -1,0 +1,252 @@
+#include "sim/world.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace storm::sim {
+
+namespace {
+
+void on_embree_error(void* user, RTCError code, const char* message) {
+  auto* sink = static_cast<std::string*>(user);
+  if (sink->empty()) *sink = fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
+}
+
+RTCGeometry make_triangle_geometry(RTCDevice device, const Mesh& mesh) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh.vertices.size()));
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
+  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  for (size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  rtcCommitGeometry(g);
+  return g;
+}
+
+RTCScene make_mesh_scene(RTCDevice device, const Mesh& mesh) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry g = make_triangle_geometry(device, mesh);
+  rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene);
+  return scene;
+}
+
+using Affine3x4 = Eigen::Matrix<float, 3, 4>;  // column-major, as RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR
+
+}  // namespace
+
+struct World::Impl {
+  WorldConfig config;
+  std::string error;  // first Embree error, reported by check()
+  RTCDevice device = nullptr;
+  RTCScene statics = nullptr;  // one triangle geometry per static surface; geomID = surface index
+  RTCScene top = nullptr;      // one instance of `statics` plus one instance per moving part
+  unsigned statics_instance = RTC_INVALID_GEOMETRY_ID;
+  bool statics_dirty = false;
+  bool interval_ready = false;
+
+  struct Part {
+    uint32_t actor, part;
+    RTCScene proto;
+    RTCGeometry instance;
+    std::vector<Eigen::Quaternionf> rotation;  // per motion step of the current interval
+    std::vector<Eigen::Vector3f> translation;
+  };
+  std::vector<Part> parts;
+  std::vector<int> part_of_geom;  // top-level geomID -> index into parts, -1 for the statics
+
+  void check(const char* what) {
+    if (!error.empty()) {
+      std::string e = std::move(error);
+      error.clear();
+      throw std::runtime_error(fmt::format("{}: {}", what, e));
+    }
+  }
+  ~Impl() {
+    for (auto& p : parts) {
+      rtcReleaseGeometry(p.instance);
+      rtcReleaseScene(p.proto);
+    }
+    if (top) rtcReleaseScene(top);
+    if (statics) rtcReleaseScene(statics);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
+  if (config.motion_steps < 2 || config.motion_steps > 129)
+    throw std::invalid_argument(fmt::format("world.motion_steps = {}: allowed 2 .. 129", config.motion_steps));
+  if (config.threads < 0)
+    throw std::invalid_argument(fmt::format("world.threads = {}: allowed >= 0 (0: all cores)", config.threads));
+  impl_->config = config;
+  const std::string cfg = config.threads > 0 ? fmt::format("threads={}", config.threads) : std::string();
+  impl_->device = rtcNewDevice(cfg.c_str());
+  if (!impl_->device) throw std::runtime_error("cannot create the Embree device");
+  rtcSetDeviceErrorFunction(impl_->device, on_embree_error, &impl_->error);
+  impl_->statics = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(impl_->statics, RTC_BUILD_QUALITY_HIGH);
+  impl_->top = rtcNewScene(impl_->device);
+  rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_LOW);
+  RTCGeometry inst = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(inst, impl_->statics);
+  const Affine3x4 identity = Affine3x4::Identity();
+  rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity.data());
+  rtcCommitGeometry(inst);
+  impl_->statics_instance = rtcAttachGeometry(impl_->top, inst);
+  rtcReleaseGeometry(inst);
+  impl_->part_of_geom.assign(impl_->statics_instance + 1, -1);
+  impl_->check("creating the world");
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+uint32_t World::add_static(std::string name, const Mesh& mesh, float reflectivity) {
+  mesh.validate(fmt::format("static surface '{}'", name));
+  if (!(reflectivity >= 0.f && reflectivity <= 1.f))
+    throw std::invalid_argument(fmt::format("static surface '{}': reflectivity {} allowed 0..1", name, reflectivity));
+  RTCGeometry g = make_triangle_geometry(impl_->device, mesh);
+  const unsigned id = rtcAttachGeometry(impl_->statics, g);
+  rtcReleaseGeometry(g);
+  impl_->check("adding a static surface");
+  if (id != statics_.size()) throw std::logic_error("static geometry ids out of order");
+  statics_.push_back({std::move(name), reflectivity, mesh.bounds()});
+  impl_->statics_dirty = true;
+  impl_->interval_ready = false;
+  return id;
+}
+
+uint32_t World::add_body(Body body) {
+  if (body.parts.empty()) throw std::invalid_argument(fmt::format("body '{}' has no parts", body.name));
+  if (!(body.reflectivity >= 0.f && body.reflectivity <= 1.f))
+    throw std::invalid_argument(fmt::format("body '{}': reflectivity {} allowed 0..1", body.name, body.reflectivity));
+  const auto actor = static_cast<uint32_t>(bodies_.size() + 1);
+  for (size_t k = 0; k < body.parts.size(); ++k) {
+    const BodyPart& part = body.parts[k];
+    part.mesh.validate(fmt::format("body '{}' part '{}'", body.name, part.name));
+    if (!part.trajectory)
+      throw std::invalid_argument(fmt::format("body '{}' part '{}' has no trajectory", body.name, part.name));
+    Impl::Part p{actor, static_cast<uint32_t>(k), make_mesh_scene(impl_->device, part.mesh),
+                 rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE), {}, {}};
+    rtcSetGeometryInstancedScene(p.instance, p.proto);
+    rtcSetGeometryTimeStepCount(p.instance, static_cast<unsigned>(impl_->config.motion_steps));
+    const unsigned gid = rtcAttachGeometry(impl_->top, p.instance);
+    if (impl_->part_of_geom.size() <= gid) impl_->part_of_geom.resize(gid + 1, -1);
+    impl_->part_of_geom[gid] = static_cast<int>(impl_->parts.size());
+    impl_->parts.push_back(std::move(p));
+  }
+  impl_->check("adding a body");
+  bodies_.push_back(std::move(body));
+  impl_->interval_ready = false;
+  return actor;
+}
+
+Aabb World::body_bounds(uint32_t actor, double t) const {
+  Aabb b;
+  for (const auto& part : body(actor).parts) b.extend(part.mesh.bounds(part.trajectory->pose(t)));
+  return b;
+}
+
+void World::set_interval(double t0, double t1) {
+  if (!(t1 >= t0)) throw std::invalid_argument(fmt::format("world interval [{}, {}] s is empty", t0, t1));
+  if (impl_->statics_dirty) {
+    rtcCommitScene(impl_->statics);
+    impl_->statics_dirty = false;
+  }
+  const int steps = impl_->config.motion_steps;
+  for (auto& p : impl_->parts) {
+    const Trajectory& tr = *bodies_[p.actor - 1].parts[p.part].trajectory;
+    p.rotation.resize(static_cast<size_t>(steps));
+    p.translation.resize(static_cast<size_t>(steps));
+    for (int s = 0; s < steps; ++s) {
+      const auto k = static_cast<size_t>(s);
+      const Pose T = tr.pose(t0 + (t1 - t0) * s / (steps - 1));
+      Eigen::Quaternionf q(T.linear().cast<float>());
+      if (s > 0 && q.dot(p.rotation[k - 1]) < 0) q.coeffs() = -q.coeffs();  // shortest slerp
+      p.rotation[k] = q;
+      p.translation[k] = T.translation().cast<float>();
+      // Rigid motion: Embree slerps the rotation and lerps the translation between steps.
+      RTCQuaternionDecomposition qd;
+      rtcInitQuaternionDecomposition(&qd);
+      qd.quaternion_r = q.w();
+      qd.quaternion_i = q.x();
+      qd.quaternion_j = q.y();
+      qd.quaternion_k = q.z();
+      qd.translation_x = p.translation[k].x();
+      qd.translation_y = p.translation[k].y();
+      qd.translation_z = p.translation[k].z();
+      rtcSetGeometryTransformQuaternion(p.instance, static_cast<unsigned>(s), &qd);
+    }
+    rtcCommitGeometry(p.instance);
+  }
+  rtcCommitScene(impl_->top);
+  impl_->check("committing the world");
+  impl_->interval_ready = true;
+}
+
+void World::cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
+  if (!impl_->interval_ready) throw std::logic_error("World::cast before set_interval");
+  hits.assign(rays.size(), RayHit{});
+  constexpr size_t kChunk = 256;
+  RTCRayHit buf[kChunk];
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  const int steps = impl_->config.motion_steps;
+  for (size_t begin = 0; begin < rays.size(); begin += kChunk) {
+    const size_t n = std::min(kChunk, rays.size() - begin);
+    for (size_t i = 0; i < n; ++i) {
+      const Ray& r = rays[begin + i];
+      RTCRayHit& rh = buf[i];
+      rh.ray.org_x = r.origin.x();
+      rh.ray.org_y = r.origin.y();
+      rh.ray.org_z = r.origin.z();
+      rh.ray.tnear = 0.f;
+      rh.ray.dir_x = r.dir.x();
+      rh.ray.dir_y = r.dir.y();
+      rh.ray.dir_z = r.dir.z();
+      rh.ray.time = r.time;
+      rh.ray.tfar = r.t_far;
+      rh.ray.mask = 0xFFFFFFFFu;
+      rh.ray.id = static_cast<unsigned>(i);
+      rh.ray.flags = 0;
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect1M(impl_->top, &ctx, buf, static_cast<unsigned>(n), sizeof(RTCRayHit));
+    for (size_t i = 0; i < n; ++i) {
+      const RTCRayHit& rh = buf[i];
+      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      RayHit& h = hits[begin + i];
+      h.t = rh.ray.tfar;
+      const Eigen::Vector3f ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);  // object space of the instance
+      const int pi = impl_->part_of_geom[rh.hit.instID[0]];
+      if (pi < 0) {
+        h.index = rh.hit.geomID;
+        h.normal_world = ng.normalized();
+      } else {
+        const Impl::Part& p = impl_->parts[static_cast<size_t>(pi)];
+        h.actor = p.actor;
+        h.index = p.part;
+        // The same interpolation Embree applied, to bring the normal into the world frame.
+        const float u = std::clamp(rh.ray.time, 0.f, 1.f) * static_cast<float>(steps - 1);
+        const auto k = static_cast<size_t>(std::min(static_cast<int>(u), steps - 2));
+        const Eigen::Quaternionf q = p.rotation[k].slerp(u - static_cast<float>(k), p.rotation[k + 1]);
+        h.normal_world = (q * ng).normalized();
+      }
+    }
+  }
+}
+
+}  // namespace storm::sim

@@ -1,0 +1,92 @@
+#pragma once
+// The Embree world: static surfaces (one triangle mesh each) and moving bodies made of rigid parts,
+// each part on its own trajectory. A ray is cast at its own time within the current interval:
+// moving parts are Embree instances with one rigid transform per motion step across the interval,
+// interpolated at the ray's time (slerp + lerp: exact for constant velocity and constant spin
+// about the part's origin, and within a*h^2/8 of the true path
+// for acceleration a and step h otherwise; 0.1 mm for 10 m/s^2 and 10 ms steps).
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/mesh.hpp"
+#include "sim/trajectory.hpp"
+
+namespace storm::sim {
+
+struct StaticSurface {
+  std::string name;
+  float reflectivity = 0.5f;  // 0..1
+  Aabb bounds;
+};
+
+struct BodyPart {
+  std::string name;
+  Mesh mesh;                // in the part's own frame
+  TrajectoryPtr trajectory; // T_world_part(t)
+};
+
+/// A moving actor: all of its parts carry its actor id in the labels.
+struct Body {
+  std::string name;
+  std::string kind;  // "box", "human", "quadcopter", ...
+  std::vector<BodyPart> parts;
+  float reflectivity = 0.3f;
+};
+
+struct WorldConfig {
+  int motion_steps = 11;  // transforms per interval for moving parts (>= 2)
+  int threads = 1;        // Embree build threads; 1 keeps builds deterministic and on one core
+};
+
+struct Ray {
+  Eigen::Vector3f origin;  // world frame
+  Eigen::Vector3f dir;     // world frame, unit
+  float time = 0.f;        // 0..1 across the current interval
+  float t_far = std::numeric_limits<float>::infinity();
+};
+
+struct RayHit {
+  float t = std::numeric_limits<float>::infinity();  // distance along the ray; inf: no hit
+  uint32_t actor = 0;    // 0: static surface, else the body's actor id
+  uint32_t index = 0;    // static surface index, or part index within the body
+  Eigen::Vector3f normal_world = Eigen::Vector3f::Zero();  // unit geometric normal
+  [[nodiscard]] bool hit() const { return t < std::numeric_limits<float>::infinity(); }
+};
+
+class World {
+ public:
+  explicit World(const WorldConfig& config = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Adds a static surface; returns its index. Throws on degenerate geometry.
+  uint32_t add_static(std::string name, const Mesh& mesh, float reflectivity = 0.5f);
+  /// Adds a moving body; returns its actor id (1, 2, ...). Throws on degenerate geometry.
+  uint32_t add_body(Body body);
+
+  [[nodiscard]] const std::vector<StaticSurface>& statics() const { return statics_; }
+  [[nodiscard]] const std::vector<Body>& bodies() const { return bodies_; }
+  [[nodiscard]] const Body& body(uint32_t actor) const { return bodies_.at(actor - 1); }
+  /// World-frame bounding box of a body's geometry at time t (exact, from its vertices).
+  [[nodiscard]] Aabb body_bounds(uint32_t actor, double t) const;
+
+  /// Places every moving part for rays cast within [t0, t1] (ray time 0 at t0, 1 at t1) and
+  /// commits the scene. Throws std::out_of_range if a trajectory does not cover the interval.
+  void set_interval(double t0, double t1);
+  /// Closest hits for the rays (t_near 0). set_interval must have been called.
+  void cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<StaticSurface> statics_;
+  std::vector<Body> bodies_;
+};
+
+}  // namespace storm::sim
