@@ -4,6 +4,7 @@
 // result does not depend on which thread or in which order scans are simulated. The generators
 // are written here (not <random>'s distributions) because the standard leaves their algorithms
 // to the library, and the output files must be identical everywhere.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -40,29 +41,47 @@ class Rng {
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal (Marsaglia polar method; deterministic across platforms with IEEE doubles).
+  /// Standard normal: Marsaglia & Tsang's ziggurat (128 layers), exact in distribution and about
+  /// five times faster than Box-Muller; the hot loop of the simulator draws three per firing.
   double normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    const Ziggurat& z = ziggurat();
+    for (;;) {
+      const uint64_t bits = next();
+      const auto i = static_cast<size_t>(bits & 127u);
+      const double sign = (bits & 128u) ? -1.0 : 1.0;
+      const double x = static_cast<double>(bits >> 11) * 0x1.0p-53 * z.x[i];
+      if (x < z.x[i + 1]) return sign * x;
+      if (i == 0) {  // the tail beyond r
+        double a, b;
+        do {
+          a = -std::log(1.0 - uniform()) / Ziggurat::kR;
+          b = -std::log(1.0 - uniform());
+        } while (2.0 * b < a * a);
+        return sign * (Ziggurat::kR + a);
+      }
+      if (z.f[i + 1] + uniform() * (z.f[i] - z.f[i + 1]) < std::exp(-0.5 * x * x)) return sign * x;
     }
-    double u, v, s;
-    do {
-      u = 2.0 * uniform() - 1.0;
-      v = 2.0 * uniform() - 1.0;
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double m = std::sqrt(-2.0 * std::log(s) / s);
-    spare_ = v * m;
-    has_spare_ = true;
-    return u * m;
   }
 
  private:
+  struct Ziggurat {
+    static constexpr double kR = 3.442619855899;       // start of the tail
+    static constexpr double kV = 9.91256303526217e-3;  // area of each layer
+    std::array<double, 129> x{}, f{};                  // layer edges, decreasing; f = exp(-x^2/2)
+    Ziggurat() {
+      x[0] = kV / std::exp(-0.5 * kR * kR);
+      x[1] = kR;
+      for (size_t i = 1; i < 128; ++i)
+        x[i + 1] = i + 1 < 128 ? std::sqrt(-2.0 * std::log(kV / x[i] + std::exp(-0.5 * x[i] * x[i]))) : 0.0;
+      for (size_t i = 0; i < 129; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
+    }
+  };
+  static const Ziggurat& ziggurat() {
+    static const Ziggurat z;
+    return z;
+  }
   static constexpr uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   uint64_t s_[4]{};
-  double spare_ = 0.0;
-  bool has_spare_ = false;
 };
 
 }  // namespace storm::sim

@@ -78,12 +78,13 @@ Scan Simulator::scan(uint64_t frame) {
   out.sensor_poses.t0 = out.t_start;
   out.sensor_poses.dt = (out.stamp - out.t_start) / static_cast<double>(ns - 1);
   out.sensor_poses.poses.reserve(ns);
-  std::vector<Eigen::Quaternionf> q(ns);
+  // Per-ray rotation: lerp of the neighbouring samples' matrices (1 ms apart, so the lerp is off
+  // a rotation by (w dt)^2 / 8: 1e-7 at 1 rad/s), cheaper than a quaternion per ray.
+  std::vector<Eigen::Matrix3f> R(ns);
   std::vector<Eigen::Vector3f> p(ns);
   for (size_t j = 0; j < ns; ++j) {
     out.sensor_poses.poses.push_back(rig_.pose(out.t_start + out.sensor_poses.dt * static_cast<double>(j)));
-    q[j] = Eigen::Quaternionf(out.sensor_poses.poses[j].linear().cast<float>());
-    if (j > 0 && q[j].dot(q[j - 1]) < 0) q[j].coeffs() = -q[j].coeffs();
+    R[j] = out.sensor_poses.poses[j].linear().cast<float>();
     p[j] = out.sensor_poses.poses[j].translation().cast<float>();
   }
   out.T_world_sensor = out.sensor_poses.poses.back();
@@ -108,10 +109,9 @@ Scan Simulator::scan(uint64_t frame) {
     const float u = static_cast<float>(i) * inv_last * static_cast<float>(ns - 1);
     const size_t j = std::min(static_cast<size_t>(u), ns - 2);
     const float w = u - static_cast<float>(j);
-    const Eigen::Quaternionf qi = Eigen::Quaternionf(((1 - w) * q[j].coeffs() + w * q[j + 1].coeffs()).normalized());
     Ray& r = rays_[i];
     r.origin = (1 - w) * p[j] + w * p[j + 1];
-    r.dir = qi * d;
+    r.dir = ((1 - w) * R[j] + w * R[j + 1]) * d;
     r.time = static_cast<float>(i) * inv_last;
     r.t_far = static_cast<float>(sc.max_range);
   }

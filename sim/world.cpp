@@ -40,17 +40,16 @@ RTCScene make_mesh_scene(RTCDevice device, const Mesh& mesh) {
   return scene;
 }
 
-using Affine3x4 = Eigen::Matrix<float, 3, 4>;  // column-major, as RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR
-
 }  // namespace
 
 struct World::Impl {
   WorldConfig config;
   std::string error;  // first Embree error, reported by check()
   RTCDevice device = nullptr;
+  // Two scenes, traversed one after the other: the static surfaces without instancing or motion
+  // (the bulk of the rays stop there), then the moving parts only up to the static hit.
   RTCScene statics = nullptr;  // one triangle geometry per static surface; geomID = surface index
-  RTCScene top = nullptr;      // one instance of `statics` plus one instance per moving part
-  unsigned statics_instance = RTC_INVALID_GEOMETRY_ID;
+  RTCScene top = nullptr;      // one motion-blurred instance per moving part
   bool statics_dirty = false;
   bool interval_ready = false;
 
@@ -62,7 +61,7 @@ struct World::Impl {
     std::vector<Eigen::Vector3f> translation;
   };
   std::vector<Part> parts;
-  std::vector<int> part_of_geom;  // top-level geomID -> index into parts, -1 for the statics
+  std::vector<int> part_of_geom;  // geomID in `top` -> index into parts
 
   void check(const char* what) {
     if (!error.empty()) {
@@ -97,14 +96,6 @@ World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
   impl_->top = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_DYNAMIC);
   rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_LOW);
-  RTCGeometry inst = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(inst, impl_->statics);
-  const Affine3x4 identity = Affine3x4::Identity();
-  rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity.data());
-  rtcCommitGeometry(inst);
-  impl_->statics_instance = rtcAttachGeometry(impl_->top, inst);
-  rtcReleaseGeometry(inst);
-  impl_->part_of_geom.assign(impl_->statics_instance + 1, -1);
   impl_->check("creating the world");
 }
 
@@ -198,53 +189,60 @@ void World::set_interval(double t0, double t1) {
 void World::cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const {
   if (!impl_->interval_ready) throw std::logic_error("World::cast before set_interval");
   hits.assign(rays.size(), RayHit{});
-  constexpr size_t kChunk = 256;
-  RTCRayHit buf[kChunk];
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const int steps = impl_->config.motion_steps;
-  for (size_t begin = 0; begin < rays.size(); begin += kChunk) {
-    const size_t n = std::min(kChunk, rays.size() - begin);
-    for (size_t i = 0; i < n; ++i) {
-      const Ray& r = rays[begin + i];
-      RTCRayHit& rh = buf[i];
-      rh.ray.org_x = r.origin.x();
-      rh.ray.org_y = r.origin.y();
-      rh.ray.org_z = r.origin.z();
-      rh.ray.tnear = 0.f;
-      rh.ray.dir_x = r.dir.x();
-      rh.ray.dir_y = r.dir.y();
-      rh.ray.dir_z = r.dir.z();
-      rh.ray.time = r.time;
-      rh.ray.tfar = r.t_far;
-      rh.ray.mask = 0xFFFFFFFFu;
-      rh.ray.id = static_cast<unsigned>(i);
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  const bool movers = !impl_->parts.empty();
+  constexpr size_t kPacket = 16;  // consecutive firings: 4 cycles of the 4 lines, nearly parallel
+  alignas(64) RTCRayHit16 pk;
+  alignas(64) int valid[kPacket];
+  for (size_t begin = 0; begin < rays.size(); begin += kPacket) {
+    const size_t n = std::min(kPacket, rays.size() - begin);
+    for (size_t j = 0; j < kPacket; ++j) {
+      valid[j] = j < n ? -1 : 0;
+      const Ray& r = rays[begin + std::min(j, n - 1)];
+      pk.ray.org_x[j] = r.origin.x();
+      pk.ray.org_y[j] = r.origin.y();
+      pk.ray.org_z[j] = r.origin.z();
+      pk.ray.dir_x[j] = r.dir.x();
+      pk.ray.dir_y[j] = r.dir.y();
+      pk.ray.dir_z[j] = r.dir.z();
+      pk.ray.tnear[j] = 0.f;
+      pk.ray.tfar[j] = r.t_far;
+      pk.ray.time[j] = r.time;
+      pk.ray.mask[j] = 0xFFFFFFFFu;
+      pk.ray.id[j] = static_cast<unsigned>(j);
+      pk.ray.flags[j] = 0;
+      pk.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect1M(impl_->top, &ctx, buf, static_cast<unsigned>(n), sizeof(RTCRayHit));
-    for (size_t i = 0; i < n; ++i) {
-      const RTCRayHit& rh = buf[i];
-      if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-      RayHit& h = hits[begin + i];
-      h.t = rh.ray.tfar;
-      const Eigen::Vector3f ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);  // object space of the instance
-      const int pi = impl_->part_of_geom[rh.hit.instID[0]];
-      if (pi < 0) {
-        h.index = rh.hit.geomID;
-        h.normal_world = ng.normalized();
-      } else {
-        const Impl::Part& p = impl_->parts[static_cast<size_t>(pi)];
-        h.actor = p.actor;
-        h.index = p.part;
-        // The same interpolation Embree applied, to bring the normal into the world frame.
-        const float u = std::clamp(rh.ray.time, 0.f, 1.f) * static_cast<float>(steps - 1);
-        const auto k = static_cast<size_t>(std::min(static_cast<int>(u), steps - 2));
-        const Eigen::Quaternionf q = p.rotation[k].slerp(u - static_cast<float>(k), p.rotation[k + 1]);
-        h.normal_world = (q * ng).normalized();
-      }
+    rtcIntersect16(valid, impl_->statics, &ctx, &pk);
+    for (size_t j = 0; j < n; ++j) {
+      if (pk.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+      RayHit& h = hits[begin + j];
+      h.t = pk.ray.tfar[j];
+      h.index = pk.hit.geomID[j];
+      h.normal_world = Eigen::Vector3f(pk.hit.Ng_x[j], pk.hit.Ng_y[j], pk.hit.Ng_z[j]).normalized();
+    }
+    if (!movers) continue;
+    // Moving parts, only closer than the static hit (tfar already holds it).
+    for (size_t j = 0; j < kPacket; ++j) {
+      pk.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+      pk.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, impl_->top, &ctx, &pk);
+    for (size_t j = 0; j < n; ++j) {
+      if (pk.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+      RayHit& h = hits[begin + j];
+      h.t = pk.ray.tfar[j];
+      const Impl::Part& p = impl_->parts[static_cast<size_t>(impl_->part_of_geom[pk.hit.instID[0][j]])];
+      h.actor = p.actor;
+      h.index = p.part;
+      // The same interpolation Embree applied, to bring the object-space normal into the world.
+      const float u = std::clamp(pk.ray.time[j], 0.f, 1.f) * static_cast<float>(steps - 1);
+      const auto k = static_cast<size_t>(std::min(static_cast<int>(u), steps - 2));
+      const Eigen::Quaternionf q = p.rotation[k].slerp(u - static_cast<float>(k), p.rotation[k + 1]);
+      h.normal_world = (q * Eigen::Vector3f(pk.hit.Ng_x[j], pk.hit.Ng_y[j], pk.hit.Ng_z[j])).normalized();
     }
   }
 }

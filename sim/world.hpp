@@ -4,7 +4,7 @@
 // moving parts are Embree instances with one rigid transform per motion step across the interval,
 // interpolated at the ray's time (slerp + lerp: exact for constant velocity and constant spin
 // about the part's origin, and within a*h^2/8 of the true path
-// for acceleration a and step h otherwise; 0.1 mm for 10 m/s^2 and 10 ms steps).
+// for acceleration a and step h otherwise: 0.8 mm for 10 m/s^2 and the default 25 ms steps).
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -37,7 +37,7 @@ struct Body {
 };
 
 struct WorldConfig {
-  int motion_steps = 11;  // transforms per interval for moving parts (>= 2)
+  int motion_steps = 5;  // transforms per interval for moving parts (>= 2): 25 ms apart at 10 Hz
   int threads = 1;        // Embree build threads; 1 keeps builds deterministic and on one core
 };
 
