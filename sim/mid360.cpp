@@ -25,9 +25,10 @@ constexpr double kWobbleDeg = 2.0;         // fast elevation wobble that fills t
 constexpr double kWobbleHz = 183.0 * 40 + 70;  // 0.38 (golden) of a cycle per revolution
 constexpr double kAzWobbleDeg = 0.6;
 constexpr double kAzWobbleHz = 1009.0;
-// Per-line offsets: the four points of one cycle lie about 3 deg apart in elevation and within
+// Per-line offsets: the four points of one cycle lie 2.4 deg apart in elevation (at most 3.8 with
+// the wobble; MID360.md: "up to about 3") and within
 // 2 deg in azimuth (on top of the 1 deg the spin adds across a cycle), as in MID360.md.
-constexpr std::array<double, 4> kLineElDeg = {1.5, -0.5, 0.5, -1.5};
+constexpr std::array<double, 4> kLineElDeg = {1.2, -0.4, 0.4, -1.2};
 constexpr std::array<double, 4> kLineAzDeg = {0.0, 0.4, -0.4, 0.2};
 
 // Inverse CDF of the target elevation density: piecewise uniform per band with the real sensor's

@@ -1,0 +1,29 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(storm_tests
+  main.cpp
+  sim_helpers.cpp
+  test_cli.cpp
+  test_mesh_trajectory.cpp
+  test_mid360.cpp
+  test_simulator.cpp
+  test_writers.cpp)
+target_link_libraries(storm_tests PRIVATE storm::sim storm::harness Catch2::Catch2 storm::warnings)
+target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>")
+add_dependencies(storm_tests storm)
+catch_discover_tests(storm_tests)
+
+# CLI smoke tests on the installed binary itself.
+add_test(NAME cli.help COMMAND storm --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: storm <verb>")
+add_test(NAME cli.version COMMAND storm --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^storm ${PROJECT_VERSION}")
+foreach(verb demo simulate bench)
+  add_test(NAME cli.${verb}.help COMMAND storm ${verb} --help)
+  set_tests_properties(cli.${verb}.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
+endforeach()
+add_test(NAME cli.bench.sim.help COMMAND storm bench sim --help)
+set_tests_properties(cli.bench.sim.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
+add_test(NAME cli.unknown_verb COMMAND storm frobnicate)
+set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,58 @@
+#include "sim_helpers.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace storm::test {
+
+double ray_to_room(const sim::Vec3& o, const sim::Vec3& d, const sim::Vec3& room) {
+  const sim::Vec3 lo(-room.x() / 2, -room.y() / 2, 0), hi(room.x() / 2, room.y() / 2, room.z());
+  double t = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] > 0) t = std::min(t, (hi[i] - o[i]) / d[i]);
+    if (d[i] < 0) t = std::min(t, (lo[i] - o[i]) / d[i]);
+  }
+  return t;
+}
+
+double box_signed_distance(const sim::Vec3& p, const sim::Vec3& center, const sim::Vec3& size) {
+  const sim::Vec3 q = (p - center).cwiseAbs() - size / 2;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+sim::Vec3 world_point(const sim::Scan& scan, const sim::Point& p) {
+  return scan.sensor_poses.at(scan.t_start + p.t) * sim::Vec3(p.x, p.y, p.z);
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("storm-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor, const sim::Vec3& rpy) {
+  RoomScene s{room, sim::World(), {}};
+  s.world.add_static("room", sim::make_room(room));
+  s.rig.platform = std::make_shared<sim::StaticTrajectory>(sim::make_pose(sensor, rpy.x(), rpy.y(), rpy.z()));
+  return s;
+}
+
+sim::SimulatorConfig noiseless() {
+  sim::SimulatorConfig c;
+  c.sensor.range_sigma = 0;
+  c.sensor.angle_sigma_deg = 0;
+  return c;
+}
+
+}  // namespace storm::test
