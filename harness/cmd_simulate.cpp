@@ -59,7 +59,7 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
     if (o.per_scan) {
       size_t moving = 0;
       for (const auto& t : scan.truth) moving += t.returns;
-      fmt::print("{:>5} {:>9.4f} {:>7} {:>7} {:>7}", k, scan.stamp, scan.points.size(),
+      fmt::print("{:>5} {:>9.6f} {:>7} {:>7} {:>7}", k, scan.stamp, scan.points.size(),
                  scan.points.size() - moving, moving);
       for (const auto& t : scan.truth) fmt::print(" {:>10}", t.returns);
       fmt::print(" {:>7.2f}\n", ms);

@@ -92,8 +92,10 @@ Scan Simulator::scan(uint64_t frame) {
   Rng rng(config_.seed, frame);
   const double angle_sigma = sc.angle_sigma_deg * kDegToRad;
   rays_.resize(n);
-  std::vector<float> range_noise(n, 0.f);
-  std::vector<uint8_t> dropped(n, 0);
+  range_noise_.assign(n, 0.f);
+  dropped_.assign(n, 0);
+  std::vector<float>& range_noise = range_noise_;
+  std::vector<uint8_t>& dropped = dropped_;
   const float inv_last = n > 1 ? 1.f / static_cast<float>(n - 1) : 0.f;
   for (uint32_t i = 0; i < n; ++i) {
     const Mid360Pattern::Beam& b = pattern_.beam(first + i);
@@ -102,7 +104,8 @@ Scan Simulator::scan(uint64_t frame) {
     if (angle_sigma > 0) {
       const auto a1 = static_cast<float>(rng.normal() * angle_sigma);
       const auto a2 = static_cast<float>(rng.normal() * angle_sigma);
-      d = (d + a1 * b.e_az + a2 * b.e_el).normalized();
+      // dir, e_az and e_el are orthonormal, so the norm is known without summing squares.
+      d = (d + a1 * b.e_az + a2 * b.e_el) * (1.f / std::sqrt(1.f + a1 * a1 + a2 * a2));
     }
     if (sc.dropout > 0) dropped[i] = rng.uniform() < sc.dropout;
     if (sc.range_sigma > 0) range_noise[i] = static_cast<float>(rng.normal() * sc.range_sigma);

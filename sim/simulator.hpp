@@ -52,6 +52,8 @@ class Simulator {
   Mid360Pattern pattern_;
   std::vector<Ray> rays_;  // reused across frames
   std::vector<RayHit> hits_;
+  std::vector<float> range_noise_;
+  std::vector<uint8_t> dropped_;
   SimTiming timing_;
 };
 
