@@ -1,7 +1,7 @@
 #include "harness/cli.hpp"
 
-#include <cxxopts.hpp>
 #include <fmt/format.h>
+#include <cxxopts.hpp>
 
 #include <cstdio>
 #include <cstring>
@@ -13,7 +13,8 @@ namespace storm::harness {
 const std::vector<Verb>& verbs() {
   static const std::vector<Verb> v = {
       {"demo", "simulate the built-in demo room and print a per-scan summary", cmd_demo},
-      {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth", cmd_simulate},
+      {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
+       cmd_simulate},
       {"bench", "measure per-scan times (storm bench sim)", cmd_bench},
   };
   return v;

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <numeric>
 
-#include <cxxopts.hpp>
 #include <fmt/format.h>
+#include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -23,10 +23,12 @@ int bench_sim(int argc, char** argv) {
                         "Time the Mid-360 simulator: ms per 20k-point scan and the real-time factor in a\n"
                         "10 x 10 m room with obstacles and moving bodies, on one core.\n\n"
                         "example:\n  storm bench sim --scans 300 --obstacles 31 --movers 3\n");
-  opts.add_options()("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("200"))(
-      "obstacles", "static obstacles", cxxopts::value<int>()->default_value("31"))(
+  opts.add_options()("scans", "scans to time (after 10 warm-up scans)",
+                     cxxopts::value<int>()->default_value("200"))("obstacles", "static obstacles",
+                                                                  cxxopts::value<int>()->default_value("31"))(
       "movers", "moving bodies", cxxopts::value<int>()->default_value("3"))(
-      "seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help", "show this help");
+      "seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help",
+                                                                                       "show this help");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());
@@ -36,7 +38,8 @@ int bench_sim(int argc, char** argv) {
   if (scans < 1 || scans > 100000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 100000", scans));
   constexpr int kWarmup = 10;
   const double duration = (scans + kWarmup + 1) / 10.0;
-  auto scene = sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(), r["seed"].as<uint64_t>(), duration);
+  auto scene = sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(),
+                                     r["seed"].as<uint64_t>(), duration);
   sim::SimulatorConfig cfg;
   cfg.seed = r["seed"].as<uint64_t>();
   sim::Simulator simulator(scene.world, scene.rig, cfg);
@@ -45,7 +48,8 @@ int bench_sim(int argc, char** argv) {
   for (int k = 0; k < scans + kWarmup; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const sim::Scan s = simulator.scan(static_cast<uint64_t>(k));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (k < kWarmup) continue;
     total.push_back(ms);
     prepare.push_back(simulator.last_timing().prepare_ms);
@@ -53,22 +57,27 @@ int bench_sim(int argc, char** argv) {
     points.push_back(simulator.last_timing().points_ms);
     n_points += s.points.size();
   }
-  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); };
-  fmt::print("storm bench sim: {} scans of {} firings, {} obstacles, {} moving bodies, noise on, one thread\n",
-             scans, cfg.sensor.points_per_frame(), r["obstacles"].as<int>(), r["movers"].as<int>());
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  };
+  fmt::print(
+      "storm bench sim: {} scans of {} firings, {} obstacles, {} moving bodies, noise on, one thread\n",
+      scans, cfg.sensor.points_per_frame(), r["obstacles"].as<int>(), r["movers"].as<int>());
   fmt::print("  points per scan      {:.0f}\n", double(n_points) / scans);
-  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total), percentile(total, 0.5),
-             percentile(total, 0.95));
-  fmt::print("    prepare (poses, rays, noise)  {:.3f}\n    cast (Embree)                 {:.3f}\n"
-             "    returns + ground truth        {:.3f}\n",
-             mean(prepare), mean(cast), mean(points));
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
+             percentile(total, 0.5), percentile(total, 0.95));
+  fmt::print(
+      "    prepare (poses, rays, noise)  {:.3f}\n    cast (Embree)                 {:.3f}\n"
+      "    returns + ground truth        {:.3f}\n",
+      mean(prepare), mean(cast), mean(points));
   fmt::print("  real-time factor     {:.0f}x (100 ms of sensor time per scan)\n", 100.0 / mean(total));
   const auto st = sim::pattern_stats(sim::Mid360Pattern(cfg.sensor), cfg.sensor);
   fmt::print("  pattern: band shares");
   for (double b : st.band_share) fmt::print(" {:.3f}", b);
-  fmt::print(" (Mid-360: 0.21 0.17 0.18 0.16 0.15 0.13)\n  pattern: 2x2 deg coverage one frame {:.1f} %, two "
-             "frames {:.1f} %, one second {:.1f} % (Mid-360: 92.7 %, 96.2 %)\n",
-             100 * st.coverage_frame, 100 * st.coverage_two_frames, 100 * st.coverage_second);
+  fmt::print(
+      " (Mid-360: 0.21 0.17 0.18 0.16 0.15 0.13)\n  pattern: 2x2 deg coverage one frame {:.1f} %, two "
+      "frames {:.1f} %, one second {:.1f} % (Mid-360: 92.7 %, 96.2 %)\n",
+      100 * st.coverage_frame, 100 * st.coverage_two_frames, 100 * st.coverage_second);
   return 0;
 }
 
@@ -78,8 +87,9 @@ int cmd_bench(int argc, char** argv) {
   const std::string what = argc >= 2 ? argv[1] : "";
   if (what == "sim") return bench_sim(argc - 1, argv + 1);
   if (what == "--help" || what == "-h" || what.empty()) {
-    fmt::print("usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n\n"
-               "example:\n  storm bench sim --scans 300\n");
+    fmt::print(
+        "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n\n"
+        "example:\n  storm bench sim --scans 300\n");
     return what.empty() ? 2 : 0;
   }
   throw UsageError(fmt::format("unknown bench target '{}': allowed sim", what));

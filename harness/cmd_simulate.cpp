@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
-#include <cxxopts.hpp>
 #include <fmt/format.h>
+#include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -52,7 +52,8 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
   for (uint64_t k = 0; k < frames; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const sim::Scan scan = simulator.scan(k);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     total_ms += ms;
     total_points += static_cast<double>(scan.points.size());
     if (writer) writer->write(scan);
@@ -67,11 +68,12 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
   }
   if (writer) writer->finish();
   const double sim_seconds = static_cast<double>(frames) / cfg.sensor.frame_rate;
-  fmt::print("{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
-             "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
-             scene.name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
-             total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
-             o.out ? fmt::format("; written to {}", *o.out) : std::string());
+  fmt::print(
+      "{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
+      "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
+      scene.name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
+      total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
+      o.out ? fmt::format("; written to {}", *o.out) : std::string());
   return 0;
 }
 
@@ -84,8 +86,8 @@ int cmd_simulate(int argc, char** argv) {
                         "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
                         "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
                         "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
-  opts.add_options()("demo", "simulate the built-in demo room")(
-      "seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
+  opts.add_options()("demo", "simulate the built-in demo room")("seconds", "simulated time, s",
+                                                                cxxopts::value<double>()->default_value("5"))(
       "out", "output folder (required)", cxxopts::value<std::string>())(
       "format", "kitti or pcd", cxxopts::value<std::string>()->default_value("kitti"))(
       "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
@@ -98,8 +100,7 @@ int cmd_simulate(int argc, char** argv) {
     fmt::print("{}\n", opts.help());
     return 0;
   }
-  if (r.count("scenario"))
-    throw UsageError("scenario files are not supported by this build yet; use --demo");
+  if (r.count("scenario")) throw UsageError("scenario files are not supported by this build yet; use --demo");
   if (!r.count("demo")) throw UsageError("nothing to simulate: pass --demo");
   if (!r.count("out")) throw UsageError("--out DIR is required");
   SimulateOptions o;
@@ -124,7 +125,8 @@ int cmd_demo(int argc, char** argv) {
                         "moving box) and print a per-scan summary.\n\nexample:\n  storm demo --seconds 5\n");
   opts.add_options()("seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
       "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
-      "out", "also write the scans to this folder", cxxopts::value<std::string>())("h,help", "show this help");
+      "out", "also write the scans to this folder", cxxopts::value<std::string>())("h,help",
+                                                                                   "show this help");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());

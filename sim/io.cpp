@@ -15,7 +15,8 @@ namespace storm::sim {
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
   const std::string tmp = fmt::format("{}.tmp.{}", path.string(), ::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+  if (fd < 0)
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
   size_t done = 0;
   while (done < data.size()) {
     const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
@@ -42,7 +43,8 @@ void ensure_writable_dir(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir))
     throw std::runtime_error(fmt::format("'{}' exists and is not a folder", dir.string()));
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw std::runtime_error(fmt::format("folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("folder '{}' is not writable: {}", dir.string(), std::strerror(errno)));
 }
 
 }  // namespace storm::sim

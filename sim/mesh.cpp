@@ -30,26 +30,26 @@ void Mesh::validate(const std::string& what) const {
   for (size_t i = 0; i < triangles.size(); ++i) {
     const auto& t = triangles[i];
     if ((t.array() < 0).any() || (t.array() >= n).any())
-      throw std::invalid_argument(fmt::format(
-          "{}: triangle {} indexes vertex ({}, {}, {}), allowed 0..{}", what, i, t[0], t[1], t[2], n - 1));
+      throw std::invalid_argument(fmt::format("{}: triangle {} indexes vertex ({}, {}, {}), allowed 0..{}",
+                                              what, i, t[0], t[1], t[2], n - 1));
     const Eigen::Vector3f e1 = vertices[t[1]] - vertices[t[0]];
     const Eigen::Vector3f e2 = vertices[t[2]] - vertices[t[0]];
     if (e1.cross(e2).norm() < 1e-10f)
-      throw std::invalid_argument(
-          fmt::format("{}: triangle {} is degenerate (zero area)", what, i));
+      throw std::invalid_argument(fmt::format("{}: triangle {} is degenerate (zero area)", what, i));
   }
 }
 
 Mesh make_box(const Vec3& size) {
   if (!(size.array() > 0).all() || !size.allFinite())
-    throw std::invalid_argument(fmt::format(
-        "box size [{}, {}, {}] m: every side must be finite and > 0", size.x(), size.y(), size.z()));
+    throw std::invalid_argument(fmt::format("box size [{}, {}, {}] m: every side must be finite and > 0",
+                                            size.x(), size.y(), size.z()));
   Mesh m;
   const Eigen::Vector3f h = (0.5 * size).cast<float>();
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
   // Two triangles per face; vertex index bits are (x, y, z).
-  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& f : faces) {
     m.triangles.emplace_back(f[0], f[1], f[2]);
     m.triangles.emplace_back(f[0], f[2], f[3]);
@@ -86,10 +86,10 @@ Mesh make_cylinder(double radius, double height, int segments) {
 Mesh make_table(const Vec3& top_size, double height, double leg_radius, double leg_inset) {
   if (!(height > top_size.z()) || !(leg_inset > leg_radius) ||
       !(2 * leg_inset < std::min(top_size.x(), top_size.y())))
-    throw std::invalid_argument(fmt::format(
-        "table {}x{}x{} m at height {} m with legs inset {} m: height must exceed the top's "
-        "thickness and the legs must fit under the top",
-        top_size.x(), top_size.y(), top_size.z(), height, leg_inset));
+    throw std::invalid_argument(
+        fmt::format("table {}x{}x{} m at height {} m with legs inset {} m: height must exceed the top's "
+                    "thickness and the legs must fit under the top",
+                    top_size.x(), top_size.y(), top_size.z(), height, leg_inset));
   Mesh m;
   m.append(make_box(top_size), make_pose(Vec3(0, 0, height - 0.5 * top_size.z())));
   const double leg_h = height - top_size.z();

@@ -26,8 +26,7 @@ Mesh make_cylinder(double radius, double height, int segments = 12);
 /// Collapsible table: a top of `top_size` (x length, y width, z thickness) whose upper surface is at
 /// `height`, on four thin legs of `leg_radius`, inset `leg_inset` from the corners. The origin is
 /// the centre of the footprint on the floor.
-Mesh make_table(const Vec3& top_size, double height, double leg_radius = 0.015,
-                double leg_inset = 0.08);
+Mesh make_table(const Vec3& top_size, double height, double leg_radius = 0.015, double leg_inset = 0.08);
 /// The inside of a closed room: floor at z = 0, ceiling at z = size.z, walls at x = +-size.x/2 and
 /// y = +-size.y/2 (a box seen from within).
 Mesh make_room(const Vec3& size);

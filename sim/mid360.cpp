@@ -11,17 +11,16 @@ namespace storm::sim {
 namespace {
 
 void require(bool ok, const char* field, double value, const char* allowed) {
-  if (!ok)
-    throw std::invalid_argument(fmt::format("sensor.{} = {}: allowed {}", field, value, allowed));
+  if (!ok) throw std::invalid_argument(fmt::format("sensor.{} = {}: allowed {}", field, value, allowed));
 }
 
 // The pattern (see sim/README.md, "Scan pattern"). All frequencies are whole hertz, so the pattern
 // repeats exactly after one second and can be tabulated; within that second no two frames repeat.
-constexpr double kDesignMinDeg = -7.0;     // the pattern is designed on the stock field of view
-constexpr double kDesignMaxDeg = 52.0;     // and mapped linearly onto a configured one
-constexpr double kRevPerSecond = 183.0;    // azimuth spin: 1.32 deg per 4 firings
-constexpr double kSweepHz = 10.0;          // elevation: top -> bottom -> top once per 100 ms
-constexpr double kWobbleDeg = 2.0;         // fast elevation wobble that fills the helix's gaps
+constexpr double kDesignMinDeg = -7.0;         // the pattern is designed on the stock field of view
+constexpr double kDesignMaxDeg = 52.0;         // and mapped linearly onto a configured one
+constexpr double kRevPerSecond = 183.0;        // azimuth spin: 1.32 deg per 4 firings
+constexpr double kSweepHz = 10.0;              // elevation: top -> bottom -> top once per 100 ms
+constexpr double kWobbleDeg = 2.0;             // fast elevation wobble that fills the helix's gaps
 constexpr double kWobbleHz = 183.0 * 40 + 70;  // 0.38 (golden) of a cycle per revolution
 constexpr double kAzWobbleDeg = 0.6;
 constexpr double kAzWobbleHz = 1009.0;
@@ -60,8 +59,8 @@ void Mid360Config::validate() const {
           "1000 .. 2e6 points/s");
   require(std::isfinite(frame_rate) && frame_rate >= 1 && frame_rate <= 100, "frame_rate", frame_rate,
           "1 .. 100 Hz");
-  require(std::isfinite(fov_min_deg) && fov_min_deg >= -90 && fov_min_deg < 90, "fov_min_deg",
-          fov_min_deg, "-90 .. 90 degrees, below fov_max_deg");
+  require(std::isfinite(fov_min_deg) && fov_min_deg >= -90 && fov_min_deg < 90, "fov_min_deg", fov_min_deg,
+          "-90 .. 90 degrees, below fov_max_deg");
   require(std::isfinite(fov_max_deg) && fov_max_deg <= 90 && fov_max_deg > fov_min_deg, "fov_max_deg",
           fov_max_deg, "-90 .. 90 degrees, above fov_min_deg");
   require(std::isfinite(min_range) && min_range >= 0, "min_range", min_range, ">= 0 m, below max_range");
@@ -69,10 +68,11 @@ void Mid360Config::validate() const {
           "above min_range and at most 500 m");
   require(std::isfinite(range_sigma) && range_sigma >= 0 && range_sigma <= 1, "range_sigma", range_sigma,
           "0 .. 1 m");
-  require(std::isfinite(angle_sigma_deg) && angle_sigma_deg >= 0 && angle_sigma_deg <= 5,
-          "angle_sigma_deg", angle_sigma_deg, "0 .. 5 degrees");
+  require(std::isfinite(angle_sigma_deg) && angle_sigma_deg >= 0 && angle_sigma_deg <= 5, "angle_sigma_deg",
+          angle_sigma_deg, "0 .. 5 degrees");
   require(std::isfinite(dropout) && dropout >= 0 && dropout < 1, "dropout", dropout, "0 <= dropout < 1");
-  require(points_per_frame() >= 1, "point_rate / frame_rate", point_rate / frame_rate, ">= 1 firing per frame");
+  require(points_per_frame() >= 1, "point_rate / frame_rate", point_rate / frame_rate,
+          ">= 1 firing per frame");
 }
 
 uint32_t Mid360Config::points_per_frame() const {
@@ -90,8 +90,8 @@ double Mid360Pattern::elevation_deg(uint64_t n) const {
   const double phase = std::fmod(kSweepHz * t, 1.0);
   const double q = std::abs(1.0 - 2.0 * phase);  // 1 at the top, 0 at the bottom
   const double wobble = kWobbleDeg * std::sin(2 * M_PI * std::fmod(kWobbleHz * t, 1.0));
-  const double design = reflect(elevation_from_quantile(q) + kLineElDeg[n % 4] + wobble,
-                                kDesignMinDeg, kDesignMaxDeg);
+  const double design =
+      reflect(elevation_from_quantile(q) + kLineElDeg[n % 4] + wobble, kDesignMinDeg, kDesignMaxDeg);
   const double scale = (config_.fov_max_deg - config_.fov_min_deg) / (kDesignMaxDeg - kDesignMinDeg);
   return config_.fov_min_deg + (design - kDesignMinDeg) * scale;
 }

@@ -15,11 +15,11 @@ struct Mid360Config {
   double frame_rate = 10.0;      // Hz; a frame holds point_rate / frame_rate firings
   double fov_min_deg = -7.0;     // vertical field of view, degrees above the sensor's xy plane
   double fov_max_deg = 52.0;
-  double min_range = 0.1;        // m; returns closer than this are dropped (blind zone)
-  double max_range = 40.0;       // m; nothing returns from farther
-  double range_sigma = 0.02;     // m, 1 sigma, along the ray
-  double angle_sigma_deg = 0.15; // 1 sigma, on each of the two axes across the ray
-  double dropout = 0.0;          // probability that a return is lost
+  double min_range = 0.1;         // m; returns closer than this are dropped (blind zone)
+  double max_range = 40.0;        // m; nothing returns from farther
+  double range_sigma = 0.02;      // m, 1 sigma, along the ray
+  double angle_sigma_deg = 0.15;  // 1 sigma, on each of the two axes across the ray
+  double dropout = 0.0;           // probability that a return is lost
 
   /// Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

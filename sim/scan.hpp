@@ -12,12 +12,12 @@ namespace storm::sim {
 /// One return, in the sensor frame at the point's own firing time (not de-skewed, as a real
 /// Livox reports it).
 struct Point {
-  float x, y, z;       // m, sensor frame
-  float intensity;     // 0..255, reflectivity times the cosine of incidence
-  float t;             // s since the frame's first firing, in [0, frame period)
-  uint16_t line;       // laser line 0..3
-  uint32_t label;      // ground truth: 0 static surface, else the actor id of the body hit
-  uint32_t surface;    // ground truth: static surface index, or part index within the actor
+  float x, y, z;     // m, sensor frame
+  float intensity;   // 0..255, reflectivity times the cosine of incidence
+  float t;           // s since the frame's first firing, in [0, frame period)
+  uint16_t line;     // laser line 0..3
+  uint32_t label;    // ground truth: 0 static surface, else the actor id of the body hit
+  uint32_t surface;  // ground truth: static surface index, or part index within the actor
 };
 
 /// T_world_sensor sampled uniformly over the frame, for de-skewing: the pose at a point's time.
@@ -39,16 +39,16 @@ struct Odometry {
 struct ActorTruth {
   uint32_t id = 0;
   std::string name, kind;
-  Aabb box;                       // world frame, of its geometry at the stamp
-  Vec3 center = Vec3::Zero();     // reference position: the centre of box
-  Vec3 velocity = Vec3::Zero();   // m/s of the box centre, world frame
-  uint32_t returns = 0;           // points of this scan on the actor (visibility)
+  Aabb box;                      // world frame, of its geometry at the stamp
+  Vec3 center = Vec3::Zero();    // reference position: the centre of box
+  Vec3 velocity = Vec3::Zero();  // m/s of the box centre, world frame
+  uint32_t returns = 0;          // points of this scan on the actor (visibility)
 };
 
 struct Scan {
-  uint64_t index = 0;    // frame number since t = 0
-  double t_start = 0;    // s, time of the frame's first firing
-  double stamp = 0;      // s, time of the frame's last firing (the scan end)
+  uint64_t index = 0;  // frame number since t = 0
+  double t_start = 0;  // s, time of the frame's first firing
+  double stamp = 0;    // s, time of the frame's last firing (the scan end)
   std::vector<Point> points;
   Pose T_world_sensor = Pose::Identity();  // at the stamp
   PoseSamples sensor_poses;                // over [t_start, stamp]

@@ -12,8 +12,8 @@
 namespace storm::sim {
 
 namespace {
-constexpr double kDiffStep = 1e-4;                  // s, for velocities by differences
-constexpr uint64_t kOdometryStream = 1ULL << 40;    // RNG stream offset of the odometry noise
+constexpr double kDiffStep = 1e-4;                // s, for velocities by differences
+constexpr uint64_t kOdometryStream = 1ULL << 40;  // RNG stream offset of the odometry noise
 
 // [a, b] around t within [lo, hi], for a central (or, at the ends, one-sided) difference.
 std::pair<double, double> diff_window(double t, double lo, double hi) {
@@ -41,16 +41,17 @@ Simulator::Simulator(World& world, SensorRig rig, const SimulatorConfig& config)
     throw std::invalid_argument(
         fmt::format("simulator.pose_samples = {}: allowed 2 .. 100000", config_.pose_samples));
   if (!(config_.velocity_sigma >= 0 && config_.velocity_sigma <= 10))
-    throw std::invalid_argument(
-        fmt::format("sensor.odometry_noise.velocity_sigma = {}: allowed 0 .. 10 m/s", config_.velocity_sigma));
+    throw std::invalid_argument(fmt::format("sensor.odometry_noise.velocity_sigma = {}: allowed 0 .. 10 m/s",
+                                            config_.velocity_sigma));
 }
 
 void Simulator::check_covers(double t_end) const {
   auto covers = [&](const Trajectory& tr, const std::string& who) {
     if (!(tr.t_begin() <= 0.0 && tr.t_end() >= t_end))
-      throw std::out_of_range(fmt::format("{} (trajectory '{}') is defined over [{}, {}] s, but the "
-                                          "simulation needs [0, {}] s",
-                                          who, tr.name(), tr.t_begin(), tr.t_end(), t_end));
+      throw std::out_of_range(
+          fmt::format("{} (trajectory '{}') is defined over [{}, {}] s, but the "
+                      "simulation needs [0, {}] s",
+                      who, tr.name(), tr.t_begin(), tr.t_end(), t_end));
   };
   covers(*rig_.platform, "the sensor");
   for (const auto& b : world_.bodies())
@@ -175,9 +176,10 @@ Scan Simulator::scan(uint64_t frame) {
     t.box = world_.body_bounds(id, out.stamp);
     t.center = t.box.center();
     const auto [a, b] = diff_window(out.stamp, lo, hi);
-    if (b > a) t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
-    t.returns = static_cast<uint32_t>(
-        std::count_if(out.points.begin(), out.points.end(), [id](const Point& pt) { return pt.label == id; }));
+    if (b > a)
+      t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
+    t.returns = static_cast<uint32_t>(std::count_if(out.points.begin(), out.points.end(),
+                                                    [id](const Point& pt) { return pt.label == id; }));
     out.truth.push_back(std::move(t));
   }
   timing_.points_ms = ms_since(t_points);

@@ -11,7 +11,7 @@ namespace storm::sim {
 
 /// Where the sensor is: a platform trajectory and the sensor's mount on it.
 struct SensorRig {
-  TrajectoryPtr platform;                         // T_world_platform(t)
+  TrajectoryPtr platform;  // T_world_platform(t)
   Pose T_platform_sensor = Pose::Identity();
   [[nodiscard]] Pose pose(double t) const { return platform->pose(t) * T_platform_sensor; }
 };

@@ -11,8 +11,8 @@ namespace storm::sim {
 Trajectory::Trajectory(std::string name, double t_begin, double t_end)
     : name_(std::move(name)), t_begin_(t_begin), t_end_(t_end) {
   if (std::isnan(t_begin) || std::isnan(t_end) || !(t_begin <= t_end))
-    throw std::invalid_argument(fmt::format("trajectory '{}': interval [{}, {}] s is empty or NaN",
-                                            name_, t_begin, t_end));
+    throw std::invalid_argument(
+        fmt::format("trajectory '{}': interval [{}, {}] s is empty or NaN", name_, t_begin, t_end));
 }
 
 void Trajectory::check_time(double t) const {
@@ -52,8 +52,8 @@ ConstantVelocityTrajectory::ConstantVelocityTrajectory(const Pose& start, const 
                                                        double t_begin, double t_end, std::string name)
     : Trajectory(std::move(name), t_begin, t_end), start_(start), velocity_(velocity) {
   if (!std::isfinite(t_begin) || !velocity.allFinite())
-    throw std::invalid_argument(fmt::format("trajectory '{}': start time and velocity must be finite",
-                                            this->name()));
+    throw std::invalid_argument(
+        fmt::format("trajectory '{}': start time and velocity must be finite", this->name()));
 }
 
 Pose ConstantVelocityTrajectory::pose_unchecked(double t) const {
@@ -75,21 +75,20 @@ Pose HoverTrajectory::pose_unchecked(double t) const {
   const Vec3 d(std::sin(w * 0.31 * t), std::sin(w * 0.23 * t + 1.0), 0.5 * std::sin(w * 0.17 * t + 2.0));
   Pose p = centre_;
   p.translation() += amplitude_ * d;
-  p.linear() = Eigen::AngleAxisd(amplitude_ * 0.5 * std::sin(w * 0.11 * t), Vec3::UnitZ()) *
-               centre_.linear();
+  p.linear() = Eigen::AngleAxisd(amplitude_ * 0.5 * std::sin(w * 0.11 * t), Vec3::UnitZ()) * centre_.linear();
   return p;
 }
 
-WaypointTrajectory::WaypointTrajectory(std::vector<Vec3> points, double speed, bool loop,
-                                       double t_begin, double t_end, std::string name, bool face_travel)
+WaypointTrajectory::WaypointTrajectory(std::vector<Vec3> points, double speed, bool loop, double t_begin,
+                                       double t_end, std::string name, bool face_travel)
     : Trajectory(std::move(name), t_begin, t_end),
       points_(std::move(points)),
       speed_(speed),
       loop_(loop),
       face_travel_(face_travel) {
   if (points_.size() < 2)
-    throw std::invalid_argument(fmt::format("trajectory '{}': needs at least 2 waypoints, got {}",
-                                            this->name(), points_.size()));
+    throw std::invalid_argument(
+        fmt::format("trajectory '{}': needs at least 2 waypoints, got {}", this->name(), points_.size()));
   if (!(speed > 0 && speed < 50))
     throw std::invalid_argument(
         fmt::format("trajectory '{}': speed {} m/s, allowed (0, 50)", this->name(), speed));
@@ -100,8 +99,8 @@ WaypointTrajectory::WaypointTrajectory(std::vector<Vec3> points, double speed, b
   for (size_t i = 1; i < points_.size(); ++i) {
     const double len = (points_[i] - points_[i - 1]).norm();
     if (!(len > 1e-9))
-      throw std::invalid_argument(fmt::format("trajectory '{}': waypoints {} and {} coincide",
-                                              this->name(), i - 1, i % (points_.size() - loop_)));
+      throw std::invalid_argument(fmt::format("trajectory '{}': waypoints {} and {} coincide", this->name(),
+                                              i - 1, i % (points_.size() - loop_)));
     arc_.push_back(arc_.back() + len);
   }
 }
@@ -111,8 +110,7 @@ Pose WaypointTrajectory::pose_unchecked(double t) const {
   const double total = arc_.back();
   s = loop_ ? std::fmod(s, total) : std::min(s, total);
   const size_t i = std::min<size_t>(
-      static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin()),
-      arc_.size() - 1);
+      static_cast<size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin()), arc_.size() - 1);
   const Vec3 a = points_[i - 1], b = points_[i];
   const double u = (s - arc_[i - 1]) / (arc_[i] - arc_[i - 1]);
   const Vec3 d = b - a;

@@ -46,8 +46,8 @@ constexpr double kForever = std::numeric_limits<double>::infinity();
 /// Never moves.
 class StaticTrajectory final : public Trajectory {
  public:
-  explicit StaticTrajectory(const Pose& pose, std::string name = "static",
-                            double t_begin = -kForever, double t_end = kForever);
+  explicit StaticTrajectory(const Pose& pose, std::string name = "static", double t_begin = -kForever,
+                            double t_end = kForever);
 
  private:
   Pose pose_unchecked(double) const override { return pose_; }
@@ -84,8 +84,8 @@ class HoverTrajectory final : public Trajectory {
 /// to the current segment's direction (a step change at each waypoint).
 class WaypointTrajectory final : public Trajectory {
  public:
-  WaypointTrajectory(std::vector<Vec3> points, double speed, bool loop, double t_begin,
-                     double t_end, std::string name = "waypoints", bool face_travel = false);
+  WaypointTrajectory(std::vector<Vec3> points, double speed, bool loop, double t_begin, double t_end,
+                     std::string name = "waypoints", bool face_travel = false);
 
  private:
   Pose pose_unchecked(double t) const override;

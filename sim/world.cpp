@@ -14,14 +14,16 @@ namespace {
 
 void on_embree_error(void* user, RTCError code, const char* message) {
   auto* sink = static_cast<std::string*>(user);
-  if (sink->empty()) *sink = fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
+  if (sink->empty())
+    *sink = fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
 }
 
 RTCGeometry make_triangle_geometry(RTCDevice device, const Mesh& mesh) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                         3 * sizeof(float), mesh.vertices.size()));
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    std::memcpy(v + 3 * i, mesh.vertices[i].data(), 3 * sizeof(float));
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                              3 * sizeof(unsigned), mesh.triangles.size()));
   for (size_t i = 0; i < mesh.triangles.size(); ++i)
@@ -83,9 +85,11 @@ struct World::Impl {
 
 World::World(const WorldConfig& config) : impl_(std::make_unique<Impl>()) {
   if (config.motion_steps < 2 || config.motion_steps > 129)
-    throw std::invalid_argument(fmt::format("world.motion_steps = {}: allowed 2 .. 129", config.motion_steps));
+    throw std::invalid_argument(
+        fmt::format("world.motion_steps = {}: allowed 2 .. 129", config.motion_steps));
   if (config.threads < 0)
-    throw std::invalid_argument(fmt::format("world.threads = {}: allowed >= 0 (0: all cores)", config.threads));
+    throw std::invalid_argument(
+        fmt::format("world.threads = {}: allowed >= 0 (0: all cores)", config.threads));
   impl_->config = config;
   const std::string cfg = config.threads > 0 ? fmt::format("threads={}", config.threads) : std::string();
   impl_->device = rtcNewDevice(cfg.c_str());
@@ -106,7 +110,8 @@ World& World::operator=(World&&) noexcept = default;
 uint32_t World::add_static(std::string name, const Mesh& mesh, float reflectivity) {
   mesh.validate(fmt::format("static surface '{}'", name));
   if (!(reflectivity >= 0.f && reflectivity <= 1.f))
-    throw std::invalid_argument(fmt::format("static surface '{}': reflectivity {} allowed 0..1", name, reflectivity));
+    throw std::invalid_argument(
+        fmt::format("static surface '{}': reflectivity {} allowed 0..1", name, reflectivity));
   RTCGeometry g = make_triangle_geometry(impl_->device, mesh);
   const unsigned id = rtcAttachGeometry(impl_->statics, g);
   rtcReleaseGeometry(g);
@@ -121,15 +126,20 @@ uint32_t World::add_static(std::string name, const Mesh& mesh, float reflectivit
 uint32_t World::add_body(Body body) {
   if (body.parts.empty()) throw std::invalid_argument(fmt::format("body '{}' has no parts", body.name));
   if (!(body.reflectivity >= 0.f && body.reflectivity <= 1.f))
-    throw std::invalid_argument(fmt::format("body '{}': reflectivity {} allowed 0..1", body.name, body.reflectivity));
+    throw std::invalid_argument(
+        fmt::format("body '{}': reflectivity {} allowed 0..1", body.name, body.reflectivity));
   const auto actor = static_cast<uint32_t>(bodies_.size() + 1);
   for (size_t k = 0; k < body.parts.size(); ++k) {
     const BodyPart& part = body.parts[k];
     part.mesh.validate(fmt::format("body '{}' part '{}'", body.name, part.name));
     if (!part.trajectory)
       throw std::invalid_argument(fmt::format("body '{}' part '{}' has no trajectory", body.name, part.name));
-    Impl::Part p{actor, static_cast<uint32_t>(k), make_mesh_scene(impl_->device, part.mesh),
-                 rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE), {}, {}};
+    Impl::Part p{actor,
+                 static_cast<uint32_t>(k),
+                 make_mesh_scene(impl_->device, part.mesh),
+                 rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE),
+                 {},
+                 {}};
     rtcSetGeometryInstancedScene(p.instance, p.proto);
     rtcSetGeometryTimeStepCount(p.instance, static_cast<unsigned>(impl_->config.motion_steps));
     const unsigned gid = rtcAttachGeometry(impl_->top, p.instance);

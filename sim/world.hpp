@@ -24,8 +24,8 @@ struct StaticSurface {
 
 struct BodyPart {
   std::string name;
-  Mesh mesh;                // in the part's own frame
-  TrajectoryPtr trajectory; // T_world_part(t)
+  Mesh mesh;                 // in the part's own frame
+  TrajectoryPtr trajectory;  // T_world_part(t)
 };
 
 /// A moving actor: all of its parts carry its actor id in the labels.
@@ -38,7 +38,7 @@ struct Body {
 
 struct WorldConfig {
   int motion_steps = 5;  // transforms per interval for moving parts (>= 2): 25 ms apart at 10 Hz
-  int threads = 1;        // Embree build threads; 1 keeps builds deterministic and on one core
+  int threads = 1;       // Embree build threads; 1 keeps builds deterministic and on one core
 };
 
 struct Ray {
@@ -50,8 +50,8 @@ struct Ray {
 
 struct RayHit {
   float t = std::numeric_limits<float>::infinity();  // distance along the ray; inf: no hit
-  uint32_t actor = 0;    // 0: static surface, else the body's actor id
-  uint32_t index = 0;    // static surface index, or part index within the body
+  uint32_t actor = 0;                                // 0: static surface, else the body's actor id
+  uint32_t index = 0;                                // static surface index, or part index within the body
   Eigen::Vector3f normal_world = Eigen::Vector3f::Zero();  // unit geometric normal
   [[nodiscard]] bool hit() const { return t < std::numeric_limits<float>::infinity(); }
 };

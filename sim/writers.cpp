@@ -63,8 +63,8 @@ std::string encode_kitti_label(const Scan& scan) {
 std::string kitti_pose_line(const Pose& T) {
   const auto& m = T.matrix();
   return fmt::format("{:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e} {:.9e}\n",
-                     m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 0), m(1, 1), m(1, 2), m(1, 3), m(2, 0),
-                     m(2, 1), m(2, 2), m(2, 3));
+                     m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 0), m(1, 1), m(1, 2), m(1, 3), m(2, 0), m(2, 1),
+                     m(2, 2), m(2, 3));
 }
 
 ScanFormat parse_scan_format(const std::string& name) {
@@ -100,14 +100,18 @@ void SequenceWriter::write(const Scan& scan) {
   const Vec3 t = scan.odometry.T_world_sensor.translation();
   const Vec3& v = scan.odometry.v_body;
   const Vec3& w = scan.odometry.w_body;
-  odometry_ += fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n",
-                           count_, scan.stamp, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(),
-                           v.z(), w.x(), w.y(), w.z());
+  odometry_ += fmt::format(
+      "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}"
+      "\n",
+      count_, scan.stamp, t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(), v.x(), v.y(), v.z(), w.x(), w.y(),
+      w.z());
   for (const ActorTruth& a : scan.truth)
-    truth_ += fmt::format("{},{:.6f},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n",
-                          count_, scan.stamp, a.id, a.name, a.kind, a.center.x(), a.center.y(), a.center.z(),
-                          a.box.min.x(), a.box.min.y(), a.box.min.z(), a.box.max.x(), a.box.max.y(),
-                          a.box.max.z(), a.velocity.x(), a.velocity.y(), a.velocity.z(), a.returns);
+    truth_ += fmt::format(
+        "{},{:.6f},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:."
+        "6f},{}\n",
+        count_, scan.stamp, a.id, a.name, a.kind, a.center.x(), a.center.y(), a.center.z(), a.box.min.x(),
+        a.box.min.y(), a.box.min.z(), a.box.max.x(), a.box.max.y(), a.box.max.z(), a.velocity.x(),
+        a.velocity.y(), a.velocity.z(), a.returns);
   ++count_;
 }
 

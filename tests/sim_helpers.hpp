@@ -24,7 +24,8 @@ struct RoomScene {
   sim::World world;
   sim::SensorRig rig;
 };
-RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor, const sim::Vec3& rpy = sim::Vec3::Zero());
+RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor,
+                          const sim::Vec3& rpy = sim::Vec3::Zero());
 sim::SimulatorConfig noiseless();
 
 }  // namespace storm::test

@@ -89,7 +89,12 @@ TEST_CASE("sensor config: invalid values name the field and what is allowed", "[
   };
   fails([](auto& c) { c.point_rate = -5; }, "sensor.point_rate = -5");
   fails([](auto& c) { c.frame_rate = 0; }, "sensor.frame_rate");
-  fails([](auto& c) { c.min_range = 5; c.max_range = 5; }, "sensor.max_range = 5: allowed above min_range");
+  fails(
+      [](auto& c) {
+        c.min_range = 5;
+        c.max_range = 5;
+      },
+      "sensor.max_range = 5: allowed above min_range");
   fails([](auto& c) { c.fov_max_deg = 95; }, "sensor.fov_max_deg = 95: allowed -90 .. 90");
   fails([](auto& c) { c.fov_min_deg = -91; }, "sensor.fov_min_deg");
   fails([](auto& c) { c.range_sigma = std::nan(""); }, "sensor.range_sigma");

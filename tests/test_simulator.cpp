@@ -68,8 +68,7 @@ TEST_CASE("box room, range noise on: residuals have sigma 2 cm +- 10 % and no bi
   }
 }
 
-TEST_CASE("closed room: 20000 +- 1 % points per frame, all in the field of view, times increasing",
-          "[sim]") {
+TEST_CASE("closed room: 20000 +- 1 % points per frame, all in the field of view, times increasing", "[sim]") {
   auto scene = test::make_room_scene(Vec3(10, 10, 3), Vec3(0, 0, 0.5));
   sim::SimulatorConfig cfg;  // default noise on
   sim::Simulator simulator(scene.world, scene.rig, cfg);
@@ -237,7 +236,7 @@ TEST_CASE("trajectories must cover the simulated time; errors name the trajector
   auto scene = sim::make_demo_scene(1.0);
   sim::Simulator simulator(scene.world, scene.rig, sim::SimulatorConfig{});
   CHECK_NOTHROW(simulator.check_covers(1.0));
-  CHECK_THROWS_WITH(simulator.check_covers(2.0), Catch::Contains("trajectory 'sensor'") &&
-                                                     Catch::Contains("[0, 2] s"));
+  CHECK_THROWS_WITH(simulator.check_covers(2.0),
+                    Catch::Contains("trajectory 'sensor'") && Catch::Contains("[0, 2] s"));
   CHECK_THROWS_WITH(simulator.scan(25), Catch::Contains("outside its interval"));
 }

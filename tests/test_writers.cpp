@@ -70,7 +70,9 @@ TEST_CASE("SemanticKITTI: bin is float32 x y z intensity, labels semantic | inst
   }
   CHECK(moving == scan.truth.at(0).returns);
   CHECK(moving > 20);
-  CHECK(sim::kitti_pose_line(sim::make_pose(sim::Vec3(1, 2, 3))).rfind("1.000000000e+00 0.000000000e+00", 0) == 0);
+  CHECK(
+      sim::kitti_pose_line(sim::make_pose(sim::Vec3(1, 2, 3))).rfind("1.000000000e+00 0.000000000e+00", 0) ==
+      0);
 }
 
 TEST_CASE("atomic writes: a failed write leaves the old file, and no temporary behind", "[writers][errors]") {
@@ -109,8 +111,10 @@ TEST_CASE("storm simulate --demo --seconds 5 writes 50 scans and a complete sequ
 
   // PCD format, and byte-identical files for the same seed.
   const fs::path p1 = test::temp_dir("pcd1"), p2 = test::temp_dir("pcd2");
-  REQUIRE(run({"simulate", "--demo", "--seconds", "0.3", "--format", "pcd", "--out", p1.string(), "--quiet"}) == 0);
-  REQUIRE(run({"simulate", "--demo", "--seconds", "0.3", "--format", "pcd", "--out", p2.string(), "--quiet"}) == 0);
+  REQUIRE(run({"simulate", "--demo", "--seconds", "0.3", "--format", "pcd", "--out", p1.string(),
+               "--quiet"}) == 0);
+  REQUIRE(run({"simulate", "--demo", "--seconds", "0.3", "--format", "pcd", "--out", p2.string(),
+               "--quiet"}) == 0);
   for (const char* f : {"000000.pcd", "000002.pcd", "truth.csv", "poses.txt"})
     CHECK(test::read_file(p1 / f) == test::read_file(p2 / f));
   CHECK_FALSE(fs::exists(p1 / "000003.pcd"));
