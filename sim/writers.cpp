@@ -115,7 +115,28 @@ void SequenceWriter::write(const Scan& scan) {
   ++count_;
 }
 
+namespace {
+// Removes scan files NNNNNN.<ext> numbered `count` or above: left by an earlier, longer run into
+// the same folder, they would not match poses.txt.
+void remove_stale_scans(const std::filesystem::path& dir, const std::string& ext, size_t count) {
+  if (!std::filesystem::is_directory(dir)) return;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() != ext || stem.size() != 6 ||
+        stem.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    if (std::stoul(stem) >= count) std::filesystem::remove(e.path());
+  }
+}
+}  // namespace
+
 void SequenceWriter::finish() {
+  if (format_ == ScanFormat::kitti) {
+    remove_stale_scans(dir_ / "velodyne", ".bin", count_);
+    remove_stale_scans(dir_ / "labels", ".label", count_);
+  } else {
+    remove_stale_scans(dir_, ".pcd", count_);
+  }
   write_file_atomic(dir_ / "times.txt", times_);
   write_file_atomic(dir_ / "calib.txt",
                     "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 1 0\n"

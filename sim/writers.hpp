@@ -22,7 +22,8 @@ ScanFormat parse_scan_format(const std::string& name);  // "kitti" | "pcd", else
 
 /// Writes a sequence of scans into a folder. Every file is written through a temporary name; the
 /// per-sequence files (poses.txt, times.txt, calib.txt, odometry.csv, truth.csv) are written by
-/// finish(), so a folder without poses.txt is an interrupted run, never a complete-looking one.
+/// finish(), so a folder without poses.txt is an interrupted run, never a complete-looking one;
+/// finish() also removes scan files of an earlier, longer run into the same folder.
 class SequenceWriter {
  public:
   SequenceWriter(std::filesystem::path dir, ScanFormat format);
