@@ -102,8 +102,35 @@ Mesh make_table(const Vec3& top_size, double height, double leg_radius, double l
 }
 
 Mesh make_room(const Vec3& size) {
-  Mesh m = make_box(size);
-  for (auto& v : m.vertices) v.z() += static_cast<float>(0.5 * size.z());
+  if (!(size.array() > 0).all() || !size.allFinite())
+    throw std::invalid_argument(fmt::format("room size [{}, {}, {}] m: every side must be finite and > 0",
+                                            size.x(), size.y(), size.z()));
+  // Each face tiled in squares of about 1 m: big triangles spanning the whole room overlap every
+  // node of the BVH, and tiles keep its leaves tight (measured: faster casts, see sim/README.md).
+  Mesh m;
+  const Vec3 lo(-size.x() / 2, -size.y() / 2, 0), hi(size.x() / 2, size.y() / 2, size.z());
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const int nu = std::max(1, static_cast<int>(std::ceil(size[u]))),
+              nv = std::max(1, static_cast<int>(std::ceil(size[v])));
+    for (double plane : {lo[axis], hi[axis]}) {
+      const int base = static_cast<int>(m.vertices.size());
+      for (int i = 0; i <= nu; ++i)
+        for (int j = 0; j <= nv; ++j) {
+          Vec3 p;
+          p[axis] = plane;
+          p[u] = lo[u] + size[u] * i / nu;
+          p[v] = lo[v] + size[v] * j / nv;
+          m.vertices.push_back(p.cast<float>());
+        }
+      for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+          const int a = base + i * (nv + 1) + j, b = a + nv + 1;
+          m.triangles.emplace_back(a, b, b + 1);
+          m.triangles.emplace_back(a, b + 1, a + 1);
+        }
+    }
+  }
   return m;
 }
 
