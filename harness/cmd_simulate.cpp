@@ -24,8 +24,10 @@ struct SimulateOptions {
 };
 
 uint64_t frames_for(double seconds, double frame_rate) {
-  if (!(seconds > 0 && seconds <= 3600))
-    throw UsageError(fmt::format("--seconds {}: allowed 0 < seconds <= 3600", seconds));
+  const double min_seconds = 1.0 / frame_rate;
+  if (!(seconds >= min_seconds - 1e-9 && seconds <= 3600))
+    throw UsageError(fmt::format("--seconds {}: allowed {} <= seconds <= 3600 (at least one frame)", seconds,
+                                 min_seconds));
   return static_cast<uint64_t>(std::floor(seconds * frame_rate + 1e-9));
 }
 
@@ -38,7 +40,7 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
   }
   sim::Simulator simulator(scene.world, scene.rig, cfg);
   const uint64_t frames = frames_for(o.seconds, cfg.sensor.frame_rate);
-  simulator.check_covers(static_cast<double>(frames) / cfg.sensor.frame_rate);
+  simulator.check_covers(frames);
   std::optional<sim::SequenceWriter> writer;
   if (o.out) writer.emplace(*o.out, o.format);
 

@@ -45,7 +45,18 @@ Simulator::Simulator(World& world, SensorRig rig, const SimulatorConfig& config)
                                             config_.velocity_sigma));
 }
 
-void Simulator::check_covers(double t_end) const {
+double Simulator::frame_start(uint64_t frame) const {
+  return static_cast<double>(frame * config_.sensor.points_per_frame()) * config_.sensor.point_period();
+}
+
+double Simulator::frame_stamp(uint64_t frame) const {
+  return static_cast<double>((frame + 1) * config_.sensor.points_per_frame() - 1) *
+         config_.sensor.point_period();
+}
+
+void Simulator::check_covers(uint64_t frames) const {
+  if (frames == 0) return;
+  const double t_end = frame_stamp(frames - 1);
   auto covers = [&](const Trajectory& tr, const std::string& who) {
     if (!(tr.t_begin() <= 0.0 && tr.t_end() >= t_end))
       throw std::out_of_range(
@@ -70,8 +81,8 @@ Scan Simulator::scan(uint64_t frame) {
   const double dt = sc.point_period();
   Scan out;
   out.index = frame;
-  out.t_start = static_cast<double>(first) * dt;
-  out.stamp = static_cast<double>(first + n - 1) * dt;
+  out.t_start = frame_start(frame);
+  out.stamp = frame_stamp(frame);
   world_.set_interval(out.t_start, out.stamp);
 
   // Sensor poses across the frame; each ray starts from the pose at its own firing time.

@@ -37,9 +37,13 @@ class Simulator {
 
   /// Frame k covers firings k*N .. k*N + N - 1 (N = points per frame), the first at k / frame_rate.
   Scan scan(uint64_t frame);
+  /// Time of frame k's first and last firing (its stamp).
+  [[nodiscard]] double frame_start(uint64_t frame) const;
+  [[nodiscard]] double frame_stamp(uint64_t frame) const;
   /// Throws std::out_of_range naming the trajectory when any trajectory (sensor or body part)
-  /// does not cover [0, t_end]: call before writing anything.
-  void check_covers(double t_end) const;
+  /// does not cover frames 0 .. frames - 1, i.e. [0, frame_stamp(frames - 1)]: call before
+  /// writing anything.
+  void check_covers(uint64_t frames) const;
 
   [[nodiscard]] const SimulatorConfig& config() const { return config_; }
   [[nodiscard]] const World& world() const { return world_; }

@@ -52,7 +52,7 @@ struct World::Impl {
   // (the bulk of the rays stop there), then the moving parts only up to the static hit.
   RTCScene statics = nullptr;  // one triangle geometry per static surface; geomID = surface index
   RTCScene top = nullptr;      // one motion-blurred instance per moving part
-  bool statics_dirty = false;
+  bool statics_dirty = true;   // an empty static scene must be committed too
   bool interval_ready = false;
 
   struct Part {
@@ -128,12 +128,14 @@ uint32_t World::add_body(Body body) {
   if (!(body.reflectivity >= 0.f && body.reflectivity <= 1.f))
     throw std::invalid_argument(
         fmt::format("body '{}': reflectivity {} allowed 0..1", body.name, body.reflectivity));
-  const auto actor = static_cast<uint32_t>(bodies_.size() + 1);
-  for (size_t k = 0; k < body.parts.size(); ++k) {
-    const BodyPart& part = body.parts[k];
+  for (const BodyPart& part : body.parts) {  // all checks before anything is attached
     part.mesh.validate(fmt::format("body '{}' part '{}'", body.name, part.name));
     if (!part.trajectory)
       throw std::invalid_argument(fmt::format("body '{}' part '{}' has no trajectory", body.name, part.name));
+  }
+  const auto actor = static_cast<uint32_t>(bodies_.size() + 1);
+  for (size_t k = 0; k < body.parts.size(); ++k) {
+    const BodyPart& part = body.parts[k];
     Impl::Part p{actor,
                  static_cast<uint32_t>(k),
                  make_mesh_scene(impl_->device, part.mesh),
@@ -160,6 +162,7 @@ Aabb World::body_bounds(uint32_t actor, double t) const {
 }
 
 void World::set_interval(double t0, double t1) {
+  impl_->interval_ready = false;  // stays false if a trajectory below throws half-way
   if (!(t1 >= t0)) throw std::invalid_argument(fmt::format("world interval [{}, {}] s is empty", t0, t1));
   if (impl_->statics_dirty) {
     rtcCommitScene(impl_->statics);
@@ -225,6 +228,7 @@ void World::cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const 
       pk.ray.id[j] = static_cast<unsigned>(j);
       pk.ray.flags[j] = 0;
       pk.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+      pk.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
     }
     rtcIntersect16(valid, impl_->statics, &ctx, &pk);
     for (size_t j = 0; j < n; ++j) {
@@ -255,6 +259,7 @@ void World::cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const 
       h.normal_world = (q * Eigen::Vector3f(pk.hit.Ng_x[j], pk.hit.Ng_y[j], pk.hit.Ng_z[j])).normalized();
     }
   }
+  impl_->check("casting rays");
 }
 
 }  // namespace storm::sim

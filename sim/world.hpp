@@ -42,9 +42,9 @@ struct WorldConfig {
 };
 
 struct Ray {
-  Eigen::Vector3f origin;  // world frame
-  Eigen::Vector3f dir;     // world frame, unit
-  float time = 0.f;        // 0..1 across the current interval
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();  // world frame
+  Eigen::Vector3f dir = Eigen::Vector3f::UnitX();    // world frame, unit
+  float time = 0.f;                                  // 0..1 across the current interval
   float t_far = std::numeric_limits<float>::infinity();
 };
 

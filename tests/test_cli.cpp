@@ -27,7 +27,7 @@ TEST_CASE("storm demo prints one summary line per scan", "[cli]") {
 TEST_CASE("errors name the bad value and point to --help", "[cli][errors]") {
   auto [rc, out] = shell("simulate --demo --seconds 0 --out /tmp/never");
   CHECK(rc == 2);
-  CHECK(out.find("--seconds 0: allowed 0 < seconds <= 3600") != std::string::npos);
+  CHECK(out.find("--seconds 0: allowed 0.1 <= seconds <= 3600") != std::string::npos);
   CHECK(out.find("storm simulate --help") != std::string::npos);
   std::tie(rc, out) = shell("simulate --demo --out /proc/forbidden/dir");
   CHECK(rc == 1);

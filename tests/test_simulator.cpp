@@ -235,8 +235,39 @@ TEST_CASE("no returns: rays that leave the max range or start in the blind zone 
 TEST_CASE("trajectories must cover the simulated time; errors name the trajectory", "[sim][errors]") {
   auto scene = sim::make_demo_scene(1.0);
   sim::Simulator simulator(scene.world, scene.rig, sim::SimulatorConfig{});
-  CHECK_NOTHROW(simulator.check_covers(1.0));
-  CHECK_THROWS_WITH(simulator.check_covers(2.0),
-                    Catch::Contains("trajectory 'sensor'") && Catch::Contains("[0, 2] s"));
+  CHECK_NOTHROW(simulator.check_covers(10));
+  CHECK_THROWS_WITH(simulator.check_covers(20),
+                    Catch::Contains("trajectory 'sensor'") && Catch::Contains("[0, 1.999995] s"));
   CHECK_THROWS_WITH(simulator.scan(25), Catch::Contains("outside its interval"));
+}
+
+TEST_CASE("the world stays consistent after bad input", "[sim][errors]") {
+  // No static surface at all: rays just find nothing, frame after frame.
+  sim::World empty;
+  sim::SensorRig rig{std::make_shared<sim::StaticTrajectory>(sim::Pose::Identity()), sim::Pose::Identity()};
+  sim::Simulator s0(empty, rig, sim::SimulatorConfig{});
+  CHECK(s0.scan(0).points.empty());
+  CHECK(s0.scan(1).points.empty());
+
+  // A body whose second part is degenerate is rejected whole; the world goes on without it.
+  auto scene = test::make_room_scene(Vec3(6, 6, 3), Vec3(0, 0, 0.5));
+  sim::Body bad{"bad", "box", {}, 0.3f};
+  auto still = std::make_shared<sim::StaticTrajectory>(sim::make_pose(Vec3(1.5, 0, 0.5)));
+  bad.parts.push_back({"ok", sim::make_box(Vec3(0.3, 0.3, 0.3)), still});
+  bad.parts.push_back({"broken", sim::make_box(Vec3(0.3, 0.3, 0.3)), nullptr});
+  CHECK_THROWS_WITH(scene.world.add_body(bad), Catch::Contains("part 'broken' has no trajectory"));
+  CHECK(scene.world.bodies().empty());
+  sim::Simulator s1(scene.world, scene.rig, test::noiseless());
+  for (const auto& p : s1.scan(0).points) REQUIRE(p.label == 0);
+
+  // A trajectory that ends mid-run: the failing interval is not left half-placed for a cast.
+  sim::Body brief{"brief", "box", {}, 0.3f};
+  brief.parts.push_back(
+      {"p", sim::make_box(Vec3(0.3, 0.3, 0.3)),
+       std::make_shared<sim::StaticTrajectory>(sim::make_pose(Vec3(1.5, 0, 0.5)), "brief", 0.0, 0.15)});
+  scene.world.add_body(brief);
+  CHECK_NOTHROW(scene.world.set_interval(0.0, 0.1));
+  CHECK_THROWS_AS(scene.world.set_interval(0.1, 0.2), std::out_of_range);
+  std::vector<sim::RayHit> hits;
+  CHECK_THROWS_AS(scene.world.cast({sim::Ray{}}, hits), std::logic_error);
 }

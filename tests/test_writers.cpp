@@ -119,7 +119,8 @@ TEST_CASE("storm simulate --demo --seconds 5 writes 50 scans and a complete sequ
     CHECK(test::read_file(p1 / f) == test::read_file(p2 / f));
   CHECK_FALSE(fs::exists(p1 / "000003.pcd"));
   // A shorter run into the same folder leaves no scans of the longer one behind.
-  REQUIRE(run({"simulate", "--demo", "--seconds", "0.1", "--format", "pcd", "--out", p1.string(), "--quiet"}) == 0);
+  REQUIRE(run({"simulate", "--demo", "--seconds", "0.1", "--format", "pcd", "--out", p1.string(),
+               "--quiet"}) == 0);
   CHECK(fs::exists(p1 / "000000.pcd"));
   CHECK_FALSE(fs::exists(p1 / "000001.pcd"));
   for (const auto& d : {dir, p1, p2}) fs::remove_all(d);
