@@ -1,4 +1,6 @@
 // storm bench: per-scan timings of the product's stages, printed with what was measured.
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -23,12 +25,14 @@ int bench_sim(int argc, char** argv) {
                         "Time the Mid-360 simulator: ms per 20k-point scan and the real-time factor in a\n"
                         "10 x 10 m room with obstacles and moving bodies, on one core.\n\n"
                         "example:\n  storm bench sim --scans 300 --obstacles 31 --movers 3\n");
-  opts.add_options()("scans", "scans to time (after 10 warm-up scans)",
-                     cxxopts::value<int>()->default_value("200"))("obstacles", "static obstacles",
-                                                                  cxxopts::value<int>()->default_value("31"))(
-      "movers", "moving bodies", cxxopts::value<int>()->default_value("3"))(
-      "seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"))("h,help",
-                                                                                       "show this help");
+  auto add = opts.add_options();
+  add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("200"));
+  add("obstacles", "static obstacles", cxxopts::value<int>()->default_value("31"));
+  add("movers", "moving bodies", cxxopts::value<int>()->default_value("3"));
+  add("seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler); a VM's cores can differ in speed",
+      cxxopts::value<int>()->default_value("-1"));
+  add("h,help", "show this help");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());
@@ -36,6 +40,14 @@ int bench_sim(int argc, char** argv) {
   }
   const int scans = r["scans"].as<int>();
   if (scans < 1 || scans > 100000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 100000", scans));
+  const int cpu = r["cpu"].as<int>();
+  if (cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (sched_setaffinity(0, sizeof(set), &set) != 0)
+      throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
+  }
   constexpr int kWarmup = 10;
   const double duration = (scans + kWarmup + 1) / 10.0;
   auto scene = sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(),
@@ -61,8 +73,9 @@ int bench_sim(int argc, char** argv) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
   };
   fmt::print(
-      "storm bench sim: {} scans of {} firings, {} obstacles, {} moving bodies, noise on, one thread\n",
-      scans, cfg.sensor.points_per_frame(), r["obstacles"].as<int>(), r["movers"].as<int>());
+      "storm bench sim: {} scans of {} firings, {} obstacles, {} moving bodies, noise on, one thread on core "
+      "{}\n",
+      scans, cfg.sensor.points_per_frame(), r["obstacles"].as<int>(), r["movers"].as<int>(), sched_getcpu());
   fmt::print("  points per scan      {:.0f}\n", double(n_points) / scans);
   fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
              percentile(total, 0.5), percentile(total, 0.95));

@@ -30,7 +30,7 @@ Body moving_box(std::string name, const Vec3& size, std::vector<Vec3> points, do
 
 BuiltinScene make_demo_scene(double duration) {
   BuiltinScene s{"demo", World(), static_rig(duration), duration};
-  s.world.add_static("room", make_room(Vec3(kRoomX, kRoomY, kRoomZ)), 0.6f);
+  s.world.set_room(Vec3(kRoomX, kRoomY, kRoomZ), 0.6f);
   s.world.add_static(
       "table",
       [] {
@@ -75,7 +75,7 @@ BuiltinScene make_bench_scene(int obstacles, int movers, uint64_t seed, double d
   if (movers < 0 || movers > 16)
     throw std::invalid_argument(fmt::format("--movers {}: allowed 0 .. 16", movers));
   BuiltinScene s{"bench", World(), static_rig(duration), duration};
-  s.world.add_static("room", make_room(Vec3(kRoomX, kRoomY, kRoomZ)), 0.6f);
+  s.world.set_room(Vec3(kRoomX, kRoomY, kRoomZ), 0.6f);
   Rng rng(seed, 0);
   // An 8 x 8 grid of 1.1 m cells, the 4 centre cells left free for the sensor; one obstacle per
   // cell, jittered within it.

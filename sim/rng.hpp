@@ -41,16 +41,18 @@ class Rng {
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  /// Standard normal: Marsaglia & Tsang's ziggurat (128 layers), exact in distribution and about
-  /// five times faster than Box-Muller; the hot loop of the simulator draws three per firing.
+  /// Standard normal: Marsaglia & Tsang's ziggurat (128 layers), exact in distribution. The fast
+  /// path (98.8 % of draws) is one integer compare and one multiply; the simulator draws three
+  /// per firing.
   double normal() {
-    const Ziggurat& z = ziggurat();
+    const Ziggurat& z = kZiggurat;
     for (;;) {
       const uint64_t bits = next();
       const auto i = static_cast<size_t>(bits & 127u);
-      const double sign = (bits & 128u) ? -1.0 : 1.0;
-      const double x = static_cast<double>(bits >> 11) * 0x1.0p-53 * z.x[i];
-      if (x < z.x[i + 1]) return sign * x;
+      const double sign = 1.0 - 2.0 * static_cast<double>((bits >> 7) & 1u);
+      const uint64_t m = bits >> 11;  // 53-bit magnitude
+      const double x = static_cast<double>(m) * z.w[i];
+      if (m < z.k[i]) return sign * x;
       if (i == 0) {  // the tail beyond r
         double a, b;
         do {
@@ -68,18 +70,21 @@ class Rng {
     static constexpr double kR = 3.442619855899;       // start of the tail
     static constexpr double kV = 9.91256303526217e-3;  // area of each layer
     std::array<double, 129> x{}, f{};                  // layer edges, decreasing; f = exp(-x^2/2)
+    std::array<double, 128> w{};                       // x[i] / 2^53: magnitude to value
+    std::array<uint64_t, 128> k{};  // 2^53 x[i+1] / x[i]: below it, inside the layer's core
     Ziggurat() {
       x[0] = kV / std::exp(-0.5 * kR * kR);
       x[1] = kR;
       for (size_t i = 1; i < 128; ++i)
         x[i + 1] = i + 1 < 128 ? std::sqrt(-2.0 * std::log(kV / x[i] + std::exp(-0.5 * x[i] * x[i]))) : 0.0;
       for (size_t i = 0; i < 129; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
+      for (size_t i = 0; i < 128; ++i) {
+        w[i] = x[i] * 0x1.0p-53;
+        k[i] = static_cast<uint64_t>(x[i + 1] / x[i] * 0x1.0p53);
+      }
     }
   };
-  static const Ziggurat& ziggurat() {
-    static const Ziggurat z;
-    return z;
-  }
+  static inline const Ziggurat kZiggurat{};
   static constexpr uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   uint64_t s_[4]{};
 };

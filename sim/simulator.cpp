@@ -109,6 +109,8 @@ Scan Simulator::scan(uint64_t frame) {
   std::vector<float>& range_noise = range_noise_;
   std::vector<uint8_t>& dropped = dropped_;
   const float inv_last = n > 1 ? 1.f / static_cast<float>(n - 1) : 0.f;
+  bool sensor_moves = false;
+  for (size_t j = 1; j < ns; ++j) sensor_moves |= R[j] != R[0] || p[j] != p[0];
   for (uint32_t i = 0; i < n; ++i) {
     const Mid360Pattern::Beam& b = pattern_.beam(first + i);
     Eigen::Vector3f d = b.dir;
@@ -121,12 +123,17 @@ Scan Simulator::scan(uint64_t frame) {
     }
     if (sc.dropout > 0) dropped[i] = rng.uniform() < sc.dropout;
     if (sc.range_sigma > 0) range_noise[i] = static_cast<float>(rng.normal() * sc.range_sigma);
-    const float u = static_cast<float>(i) * inv_last * static_cast<float>(ns - 1);
-    const size_t j = std::min(static_cast<size_t>(u), ns - 2);
-    const float w = u - static_cast<float>(j);
     Ray& r = rays_[i];
-    r.origin = (1 - w) * p[j] + w * p[j + 1];
-    r.dir = ((1 - w) * R[j] + w * R[j + 1]) * d;
+    if (sensor_moves) {
+      const float u = static_cast<float>(i) * inv_last * static_cast<float>(ns - 1);
+      const size_t j = std::min(static_cast<size_t>(u), ns - 2);
+      const float w = u - static_cast<float>(j);
+      r.origin = (1 - w) * p[j] + w * p[j + 1];
+      r.dir = ((1 - w) * R[j] + w * R[j + 1]) * d;
+    } else {
+      r.origin = p[0];
+      r.dir = R[0] * d;
+    }
     r.time = static_cast<float>(i) * inv_last;
     r.t_far = static_cast<float>(sc.max_range);
   }
@@ -139,6 +146,7 @@ Scan Simulator::scan(uint64_t frame) {
   out.points.reserve(n);
   const auto min_range = static_cast<float>(sc.min_range);
   const auto& statics = world_.statics();
+  std::vector<uint32_t> returns(world_.bodies().size() + 1, 0);  // per actor id; [0]: static
   for (uint32_t i = 0; i < n; ++i) {
     const RayHit& h = hits_[i];
     if (!h.hit() || h.t < min_range || dropped[i]) continue;
@@ -150,6 +158,7 @@ Scan Simulator::scan(uint64_t frame) {
     out.points.push_back({ps.x(), ps.y(), ps.z(), std::min(255.f, 255.f * refl * cos_inc),
                           static_cast<float>(static_cast<double>(i) * dt), Mid360Pattern::line(first + i),
                           h.actor, h.index});
+    ++returns[h.actor];
   }
 
   // Odometry at the stamp.
@@ -189,8 +198,7 @@ Scan Simulator::scan(uint64_t frame) {
     const auto [a, b] = diff_window(out.stamp, lo, hi);
     if (b > a)
       t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
-    t.returns = static_cast<uint32_t>(std::count_if(out.points.begin(), out.points.end(),
-                                                    [id](const Point& pt) { return pt.label == id; }));
+    t.returns = returns[id];
     out.truth.push_back(std::move(t));
   }
   timing_.points_ms = ms_since(t_points);

@@ -42,6 +42,28 @@ RTCScene make_mesh_scene(RTCDevice device, const Mesh& mesh) {
   return scene;
 }
 
+// Distance along the ray to the surface of the box [lo, hi] (its inside when the origin is within,
+// else its outside); inf when the ray misses it. `axis` is the axis of the face hit.
+float room_hit(const Ray& r, const Eigen::Array3f& lo, const Eigen::Array3f& hi, int& axis) {
+  float t_in = 0.f, t_out = std::numeric_limits<float>::infinity();
+  int axis_in = 0, axis_out = 0;
+  for (int k = 0; k < 3; ++k) {
+    const float d = r.dir[k], o = r.origin[k];
+    if (d == 0.f) {
+      if (o < lo[k] || o > hi[k]) return std::numeric_limits<float>::infinity();
+      continue;
+    }
+    float a = (lo[k] - o) / d, b = (hi[k] - o) / d;
+    if (a > b) std::swap(a, b);
+    if (a > t_in) t_in = a, axis_in = k;
+    if (b < t_out) t_out = b, axis_out = k;
+  }
+  if (t_in > t_out) return std::numeric_limits<float>::infinity();
+  const bool inside = (r.origin.array() >= lo).all() && (r.origin.array() <= hi).all();
+  axis = inside ? axis_out : axis_in;
+  return inside ? t_out : t_in;
+}
+
 }  // namespace
 
 struct World::Impl {
@@ -50,9 +72,14 @@ struct World::Impl {
   RTCDevice device = nullptr;
   // Two scenes, traversed one after the other: the static surfaces without instancing or motion
   // (the bulk of the rays stop there), then the moving parts only up to the static hit.
-  RTCScene statics = nullptr;  // one triangle geometry per static surface; geomID = surface index
-  RTCScene top = nullptr;      // one motion-blurred instance per moving part
-  bool statics_dirty = true;   // an empty static scene must be committed too
+  RTCScene statics = nullptr;             // one triangle geometry per static mesh surface
+  std::vector<uint32_t> surface_of_geom;  // geomID in `statics` -> static surface index
+  // The room, if any: a closed axis-aligned box intersected analytically (see set_room).
+  bool has_room = false;
+  Eigen::Array3f room_lo, room_hi;
+  uint32_t room_surface = 0;
+  RTCScene top = nullptr;     // one motion-blurred instance per moving part
+  bool statics_dirty = true;  // an empty static scene must be committed too
   bool interval_ready = false;
 
   struct Part {
@@ -116,11 +143,32 @@ uint32_t World::add_static(std::string name, const Mesh& mesh, float reflectivit
   const unsigned id = rtcAttachGeometry(impl_->statics, g);
   rtcReleaseGeometry(g);
   impl_->check("adding a static surface");
-  if (id != statics_.size()) throw std::logic_error("static geometry ids out of order");
+  if (impl_->surface_of_geom.size() <= id) impl_->surface_of_geom.resize(id + 1);
+  impl_->surface_of_geom[id] = static_cast<uint32_t>(statics_.size());
   statics_.push_back({std::move(name), reflectivity, mesh.bounds()});
   impl_->statics_dirty = true;
   impl_->interval_ready = false;
-  return id;
+  return impl_->surface_of_geom[id];
+}
+
+uint32_t World::set_room(const Vec3& size, float reflectivity, std::string name) {
+  if (!size.allFinite() || !(size.array() > 0).all())
+    throw std::invalid_argument(fmt::format("room size [{}, {}, {}] m: every side must be finite and > 0",
+                                            size.x(), size.y(), size.z()));
+  if (!(reflectivity >= 0.f && reflectivity <= 1.f))
+    throw std::invalid_argument(fmt::format("room '{}': reflectivity {} allowed 0..1", name, reflectivity));
+  if (impl_->has_room)
+    throw std::invalid_argument(fmt::format("room '{}': the world already has a room", name));
+  impl_->has_room = true;
+  impl_->room_lo = Eigen::Array3f(float(-size.x() / 2), float(-size.y() / 2), 0.f);
+  impl_->room_hi = Eigen::Array3f(float(size.x() / 2), float(size.y() / 2), float(size.z()));
+  impl_->room_surface = static_cast<uint32_t>(statics_.size());
+  Aabb b;
+  b.extend(impl_->room_lo.cast<double>().matrix());
+  b.extend(impl_->room_hi.cast<double>().matrix());
+  statics_.push_back({std::move(name), reflectivity, b});
+  impl_->interval_ready = false;
+  return impl_->room_surface;
 }
 
 uint32_t World::add_body(Body body) {
@@ -230,12 +278,26 @@ void World::cast(const std::vector<Ray>& rays, std::vector<RayHit>& hits) const 
       pk.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
       pk.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
     }
+    if (impl_->has_room) {
+      for (size_t j = 0; j < n; ++j) {
+        const Ray& r = rays[begin + j];
+        int axis = 0;
+        const float t = room_hit(r, impl_->room_lo, impl_->room_hi, axis);
+        if (!(t <= pk.ray.tfar[j])) continue;
+        pk.ray.tfar[j] = t;  // the obstacles are cast only up to the wall
+        RayHit& h = hits[begin + j];
+        h.t = t;
+        h.index = impl_->room_surface;
+        h.normal_world = Eigen::Vector3f::Zero();
+        h.normal_world[axis] = r.dir[axis] > 0 ? -1.f : 1.f;
+      }
+    }
     rtcIntersect16(valid, impl_->statics, &ctx, &pk);
     for (size_t j = 0; j < n; ++j) {
       if (pk.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
       RayHit& h = hits[begin + j];
       h.t = pk.ray.tfar[j];
-      h.index = pk.hit.geomID[j];
+      h.index = impl_->surface_of_geom[pk.hit.geomID[j]];
       h.normal_world = Eigen::Vector3f(pk.hit.Ng_x[j], pk.hit.Ng_y[j], pk.hit.Ng_z[j]).normalized();
     }
     if (!movers) continue;

@@ -67,6 +67,10 @@ class World {
 
   /// Adds a static surface; returns its index. Throws on degenerate geometry.
   uint32_t add_static(std::string name, const Mesh& mesh, float reflectivity = 0.5f);
+  /// Sets the room: a closed axis-aligned box [-x/2, x/2] x [-y/2, y/2] x [0, z] (floor, walls and
+  /// ceiling), intersected exactly in closed form rather than as triangles in the BVH that every
+  /// ray would cross. Returns its static surface index; a world has at most one room.
+  uint32_t set_room(const Vec3& size, float reflectivity = 0.6f, std::string name = "room");
   /// Adds a moving body; returns its actor id (1, 2, ...). Throws on degenerate geometry.
   uint32_t add_body(Body body);
 

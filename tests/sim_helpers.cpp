@@ -42,9 +42,12 @@ std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
-RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor, const sim::Vec3& rpy) {
+RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor, const sim::Vec3& rpy, bool mesh) {
   RoomScene s{room, sim::World(), {}};
-  s.world.add_static("room", sim::make_room(room));
+  if (mesh)
+    s.world.add_static("room", sim::make_room(room));
+  else
+    s.world.set_room(room);
   s.rig.platform = std::make_shared<sim::StaticTrajectory>(sim::make_pose(sensor, rpy.x(), rpy.y(), rpy.z()));
   return s;
 }

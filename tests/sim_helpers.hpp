@@ -18,14 +18,15 @@ std::filesystem::path temp_dir(const std::string& name);
 /// Whole file as bytes.
 std::string read_file(const std::filesystem::path& path);
 
-/// A closed room of the given size; the sensor static at `sensor` with roll-pitch-yaw `rpy` (rad).
+/// A closed room of the given size (the analytic room, or its triangle mesh); the sensor static at
+/// `sensor` with roll-pitch-yaw `rpy` (rad).
 struct RoomScene {
   sim::Vec3 room;
   sim::World world;
   sim::SensorRig rig;
 };
 RoomScene make_room_scene(const sim::Vec3& room, const sim::Vec3& sensor,
-                          const sim::Vec3& rpy = sim::Vec3::Zero());
+                          const sim::Vec3& rpy = sim::Vec3::Zero(), bool mesh = false);
 sim::SimulatorConfig noiseless();
 
 }  // namespace storm::test

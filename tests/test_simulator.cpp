@@ -43,14 +43,30 @@ TEST_CASE("box room, noise off: every range equals the exact ray-wall distance w
       {Vec3(1.3, -0.7, 1.1), Vec3(0.2, -0.1, 0.8)},  // off-centre, tilted mount
       {Vec3(-2.5, 1.5, 2.5), Vec3(M_PI, 0, 0)},      // upside down near a corner
   };
-  for (const auto& [at, rpy] : placements) {
-    auto scene = test::make_room_scene(room, at, rpy);
-    sim::Simulator simulator(scene.world, scene.rig, test::noiseless());
-    const sim::Scan scan = simulator.scan(3);
-    const auto r = room_residuals(scan, room);
-    INFO("sensor at " << at.transpose() << " rpy " << rpy.transpose());
-    CHECK(r.n == 20000);
-    CHECK(r.max_abs < 1e-3);
+  for (const bool mesh : {false, true}) {  // the analytic room and the same room as triangles
+    for (const auto& [at, rpy] : placements) {
+      auto scene = test::make_room_scene(room, at, rpy, mesh);
+      sim::Simulator simulator(scene.world, scene.rig, test::noiseless());
+      const sim::Scan scan = simulator.scan(3);
+      const auto r = room_residuals(scan, room);
+      INFO("sensor at " << at.transpose() << " rpy " << rpy.transpose()
+                        << (mesh ? " mesh room" : " analytic room"));
+      CHECK(r.n == 20000);
+      CHECK(r.max_abs < 1e-3);
+      // Intensity from the face's normal: 255 * reflectivity * |cos incidence| with the axis-aligned normals.
+      for (const auto& p : scan.points) {
+        const sim::Pose T = scan.sensor_poses.at(scan.t_start + p.t);
+        const Vec3 w = T * Vec3(p.x, p.y, p.z), d = (w - T.translation()).normalized();
+        const Vec3 lo(-room.x() / 2, -room.y() / 2, 0), hi(room.x() / 2, room.y() / 2, room.z());
+        int axis = 0;
+        double gap = 1e9;
+        for (int k = 0; k < 3; ++k)
+          for (double plane : {lo[k], hi[k]})
+            if (std::abs(w[k] - plane) < gap) gap = std::abs(w[k] - plane), axis = k;
+        REQUIRE(p.intensity ==
+                Approx(255.0 * scene.world.statics()[0].reflectivity * std::abs(d[axis])).margin(0.05));
+      }
+    }
   }
 }
 
