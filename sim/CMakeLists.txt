@@ -1,5 +1,6 @@
 add_library(storm_sim STATIC
   builtin_scenes.cpp
+  footprint.cpp
   io.cpp
   mesh.cpp
   mid360.cpp

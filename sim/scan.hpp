@@ -35,7 +35,7 @@ struct Odometry {
   Vec3 w_body = Vec3::Zero();  // rad/s, angular velocity in the sensor frame
 };
 
-/// Exact ground truth of one actor at the frame's stamp.
+/// Exact ground truth of one actor at the frame's stamp (actors not yet present are left out).
 struct ActorTruth {
   uint32_t id = 0;
   std::string name, kind;
@@ -43,6 +43,7 @@ struct ActorTruth {
   Vec3 center = Vec3::Zero();    // reference position: the centre of box
   Vec3 velocity = Vec3::Zero();  // m/s of the box centre, world frame
   uint32_t returns = 0;          // points of this scan on the actor (visibility)
+  double proximity = 0;          // m to the nearest static obstacle (inf: none), see Simulator::proximity
 };
 
 struct Scan {

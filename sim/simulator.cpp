@@ -69,6 +69,17 @@ void Simulator::check_covers(uint64_t frames) const {
     for (const auto& p : b.parts) covers(*p.trajectory, fmt::format("body '{}' part '{}'", b.name, p.name));
 }
 
+double Simulator::proximity(const Aabb& box) const {
+  const Rect footprint{0.5 * (box.min + box.max).head<2>(), 0.5 * (box.max - box.min).head<2>(), 0.0};
+  double best = kForever;
+  for (const auto& s : world_.statics()) {
+    if (!s.footprint) continue;
+    const double dz = std::max(0.0, box.min.z() - s.height);  // above the obstacle's top
+    best = std::min(best, std::hypot(distance(*s.footprint, footprint), dz));
+  }
+  return best;
+}
+
 Scan Simulator::scan(uint64_t frame) {
   using Clock = std::chrono::steady_clock;
   const auto ms_since = [](Clock::time_point a) {
@@ -184,6 +195,7 @@ Scan Simulator::scan(uint64_t frame) {
   // Ground truth at the stamp.
   for (uint32_t id = 1; id <= world_.bodies().size(); ++id) {
     const Body& body = world_.body(id);
+    if (!body.present(out.stamp)) continue;
     double lo = -kForever, hi = kForever;
     for (const auto& part : body.parts) {
       lo = std::max(lo, part.trajectory->t_begin());
@@ -199,6 +211,7 @@ Scan Simulator::scan(uint64_t frame) {
     if (b > a)
       t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
     t.returns = returns[id];
+    t.proximity = proximity(t.box);
     out.truth.push_back(std::move(t));
   }
   timing_.points_ms = ms_since(t_points);

@@ -48,6 +48,9 @@ class Simulator {
   [[nodiscard]] const SimulatorConfig& config() const { return config_; }
   [[nodiscard]] const World& world() const { return world_; }
   [[nodiscard]] const SimTiming& last_timing() const { return timing_; }
+  /// Distance from a box to the nearest obstacle (statics with a footprint): horizontal gap
+  /// between the footprints, combined with the height above the obstacle's top; inf if none.
+  [[nodiscard]] double proximity(const Aabb& box) const;
 
  private:
   World& world_;

@@ -145,10 +145,21 @@ uint32_t World::add_static(std::string name, const Mesh& mesh, float reflectivit
   impl_->check("adding a static surface");
   if (impl_->surface_of_geom.size() <= id) impl_->surface_of_geom.resize(id + 1);
   impl_->surface_of_geom[id] = static_cast<uint32_t>(statics_.size());
-  statics_.push_back({std::move(name), reflectivity, mesh.bounds()});
+  statics_.push_back({std::move(name), reflectivity, mesh.bounds(), std::nullopt, 0.0});
   impl_->statics_dirty = true;
   impl_->interval_ready = false;
   return impl_->surface_of_geom[id];
+}
+
+uint32_t World::add_obstacle(std::string name, const Mesh& mesh, const Rect& footprint, double height,
+                             float reflectivity) {
+  if (!(height > 0) || !footprint.center.allFinite() || !(footprint.half.array() > 0).all())
+    throw std::invalid_argument(
+        fmt::format("obstacle '{}': footprint and height must be positive and finite", name));
+  const uint32_t id = add_static(std::move(name), mesh, reflectivity);
+  statics_[id].footprint = footprint;
+  statics_[id].height = height;
+  return id;
 }
 
 uint32_t World::set_room(const Vec3& size, float reflectivity, std::string name) {
@@ -166,7 +177,7 @@ uint32_t World::set_room(const Vec3& size, float reflectivity, std::string name)
   Aabb b;
   b.extend(impl_->room_lo.cast<double>().matrix());
   b.extend(impl_->room_hi.cast<double>().matrix());
-  statics_.push_back({std::move(name), reflectivity, b});
+  statics_.push_back({std::move(name), reflectivity, b, std::nullopt, 0.0});
   impl_->interval_ready = false;
   return impl_->room_surface;
 }
@@ -218,7 +229,13 @@ void World::set_interval(double t0, double t1) {
   }
   const int steps = impl_->config.motion_steps;
   for (auto& p : impl_->parts) {
-    const Trajectory& tr = *bodies_[p.actor - 1].parts[p.part].trajectory;
+    const Body& body = bodies_[p.actor - 1];
+    if (!body.present(t1)) {  // not there yet: no returns in this frame
+      rtcDisableGeometry(p.instance);
+      continue;
+    }
+    rtcEnableGeometry(p.instance);
+    const Trajectory& tr = *body.parts[p.part].trajectory;
     p.rotation.resize(static_cast<size_t>(steps));
     p.translation.resize(static_cast<size_t>(steps));
     for (int s = 0; s < steps; ++s) {

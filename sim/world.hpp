@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/footprint.hpp"
 #include "sim/mesh.hpp"
 #include "sim/trajectory.hpp"
 
@@ -20,6 +22,10 @@ struct StaticSurface {
   std::string name;
   float reflectivity = 0.5f;  // 0..1
   Aabb bounds;
+  /// For obstacles standing on the floor: their footprint and height, from which ground truth
+  /// measures each actor's proximity. Walls, floor and ceiling have none.
+  std::optional<Rect> footprint;
+  double height = 0;
 };
 
 struct BodyPart {
@@ -34,6 +40,9 @@ struct Body {
   std::string kind;  // "box", "human", "quadcopter", ...
   std::vector<BodyPart> parts;
   float reflectivity = 0.3f;
+  double appear = -kForever;  // s; absent from the world (no returns, no ground truth) before
+  /// Present at time t?
+  [[nodiscard]] bool present(double t) const { return t >= appear; }
 };
 
 struct WorldConfig {
@@ -67,6 +76,9 @@ class World {
 
   /// Adds a static surface; returns its index. Throws on degenerate geometry.
   uint32_t add_static(std::string name, const Mesh& mesh, float reflectivity = 0.5f);
+  /// Adds an obstacle standing on the floor: a static surface with a footprint and a height.
+  uint32_t add_obstacle(std::string name, const Mesh& mesh, const Rect& footprint, double height,
+                        float reflectivity = 0.5f);
   /// Sets the room: a closed axis-aligned box [-x/2, x/2] x [-y/2, y/2] x [0, z] (floor, walls and
   /// ceiling), intersected exactly in closed form rather than as triangles in the BVH that every
   /// ray would cross. Returns its static surface index; a world has at most one room.
