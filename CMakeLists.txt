@@ -22,6 +22,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(cxxopts REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Warnings live in one INTERFACE target that every project target links privately.
 add_library(storm_warnings INTERFACE)
@@ -32,6 +34,7 @@ add_library(storm::warnings ALIAS storm_warnings)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
 
 add_subdirectory(sim)
+add_subdirectory(scenarios)
 add_subdirectory(harness)
 
 if(STORM_BUILD_TESTS)

@@ -15,6 +15,7 @@ const std::vector<Verb>& verbs() {
       {"demo", "simulate the built-in demo room and print a per-scan summary", cmd_demo},
       {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
        cmd_simulate},
+      {"scenario", "check scenario and suite files, draw a scenario's top view", cmd_scenario},
       {"bench", "measure per-scan times (storm bench sim)", cmd_bench},
   };
   return v;
@@ -31,6 +32,8 @@ void print_help() {
       "\nexamples:\n"
       "  storm demo                                   # the demo room, 5 s, per-scan summary\n"
       "  storm simulate --demo --seconds 5 --out out/demo\n"
+      "  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
+      "  storm scenario check scenarios/paper/*.yaml\n"
       "  storm bench sim\n");
 }
 }  // namespace

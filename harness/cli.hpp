@@ -26,5 +26,6 @@ int run_cli(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_simulate(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
+int cmd_scenario(int argc, char** argv);
 
 }  // namespace storm::harness

@@ -1,4 +1,5 @@
 // storm simulate / storm demo: run the simulator over a scene and write or summarise its scans.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -7,6 +8,8 @@
 #include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
 #include "sim/writers.hpp"
 
@@ -16,7 +19,7 @@ namespace {
 
 struct SimulateOptions {
   double seconds = 5.0;
-  uint64_t seed = 1;
+  std::optional<uint64_t> seed;  // replaces the scene's
   bool noise = true;
   bool per_scan = true;
   std::optional<std::string> out;
@@ -31,20 +34,20 @@ uint64_t frames_for(double seconds, double frame_rate) {
   return static_cast<uint64_t>(std::floor(seconds * frame_rate + 1e-9));
 }
 
-int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
-  sim::SimulatorConfig cfg;
-  cfg.seed = o.seed;
+int simulate_scene(const std::string& name, sim::World& world, const sim::SensorRig& rig,
+                   sim::SimulatorConfig cfg, const SimulateOptions& o) {
+  if (o.seed) cfg.seed = *o.seed;
   if (!o.noise) {
     cfg.sensor.range_sigma = 0;
     cfg.sensor.angle_sigma_deg = 0;
   }
-  sim::Simulator simulator(scene.world, scene.rig, cfg);
+  sim::Simulator simulator(world, rig, cfg);
   const uint64_t frames = frames_for(o.seconds, cfg.sensor.frame_rate);
   simulator.check_covers(frames);
   std::optional<sim::SequenceWriter> writer;
   if (o.out) writer.emplace(*o.out, o.format);
 
-  const auto& bodies = scene.world.bodies();
+  const auto& bodies = world.bodies();
   if (o.per_scan) {
     fmt::print("{:>5} {:>9} {:>7} {:>7} {:>7}", "frame", "stamp[s]", "points", "static", "moving");
     for (const auto& b : bodies) fmt::print(" {:>10}", b.name.substr(0, 10));
@@ -64,7 +67,11 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
       for (const auto& t : scan.truth) moving += t.returns;
       fmt::print("{:>5} {:>9.6f} {:>7} {:>7} {:>7}", k, scan.stamp, scan.points.size(),
                  scan.points.size() - moving, moving);
-      for (const auto& t : scan.truth) fmt::print(" {:>10}", t.returns);
+      for (uint32_t id = 1; id <= bodies.size(); ++id) {
+        const auto t =
+            std::find_if(scan.truth.begin(), scan.truth.end(), [id](const auto& a) { return a.id == id; });
+        fmt::print(" {:>10}", t == scan.truth.end() ? std::string("-") : std::to_string(t->returns));
+      }
       fmt::print(" {:>7.2f}\n", ms);
     }
   }
@@ -73,7 +80,7 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
   fmt::print(
       "{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
       "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
-      scene.name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
+      name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
       total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
       o.out ? fmt::format("; written to {}", *o.out) : std::string());
   return 0;
@@ -82,32 +89,41 @@ int simulate_scene(sim::BuiltinScene& scene, const SimulateOptions& o) {
 }  // namespace
 
 int cmd_simulate(int argc, char** argv) {
-  cxxopts::Options opts("storm simulate",
-                        "Simulate Mid-360 scans of a scene and write them with ground truth.\n\n"
-                        "example:\n  storm simulate --demo --seconds 5 --out out/demo\n"
-                        "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
-                        "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
-                        "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
-  opts.add_options()("demo", "simulate the built-in demo room")("seconds", "simulated time, s",
-                                                                cxxopts::value<double>()->default_value("5"))(
-      "out", "output folder (required)", cxxopts::value<std::string>())(
-      "format", "kitti or pcd", cxxopts::value<std::string>()->default_value("kitti"))(
-      "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
-      "no-noise", "turn range and angle noise off")("quiet", "no per-scan lines")("h,help", "show this help")(
-      "scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
+  cxxopts::Options opts(
+      "storm simulate",
+      "Simulate Mid-360 scans of a scenario (or the built-in demo room) and write them with\n"
+      "exact ground truth.\n\n"
+      "examples:\n  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
+      "  storm simulate --demo --seconds 5 --out out/demo\n"
+      "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
+      "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
+      "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
+  auto add = opts.add_options();
+  add("demo", "simulate the built-in demo room");
+  add("seconds", "simulated time, s (default: the scenario's duration; 5 for the demo)",
+      cxxopts::value<double>());
+  add("out", "output folder (required)", cxxopts::value<std::string>());
+  add("format", "kitti or pcd", cxxopts::value<std::string>()->default_value("kitti"));
+  add("seed", "replace the seed of all randomness (layout, paths, noise)", cxxopts::value<uint64_t>());
+  add("no-noise", "turn range and angle noise off");
+  add("quiet", "no per-scan lines");
+  add("h,help", "show this help");
+  add("scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
   opts.parse_positional({"scenario"});
-  opts.positional_help("--demo");
+  opts.positional_help("SCENARIO | --demo");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());
     return 0;
   }
-  if (r.count("scenario")) throw UsageError("scenario files are not supported by this build yet; use --demo");
-  if (!r.count("demo")) throw UsageError("nothing to simulate: pass --demo");
+  const bool demo = r.count("demo") > 0;
+  std::vector<std::string> files;
+  if (r.count("scenario")) files = r["scenario"].as<std::vector<std::string>>();
+  if (demo == !files.empty()) throw UsageError("name one scenario file, or pass --demo");
+  if (files.size() > 1) throw UsageError("name one scenario file (storm scenario check takes several)");
   if (!r.count("out")) throw UsageError("--out DIR is required");
   SimulateOptions o;
-  o.seconds = r["seconds"].as<double>();
-  o.seed = r["seed"].as<uint64_t>();
+  if (r.count("seed")) o.seed = r["seed"].as<uint64_t>();
   o.noise = !r.count("no-noise");
   o.per_scan = !r.count("quiet");
   o.out = r["out"].as<std::string>();
@@ -116,9 +132,21 @@ int cmd_simulate(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  frames_for(o.seconds, 10.0);  // reject a bad --seconds before building anything
-  auto scene = sim::make_demo_scene(o.seconds + 0.2);
-  return simulate_scene(scene, o);
+  if (demo) {
+    o.seconds = r.count("seconds") ? r["seconds"].as<double>() : 5.0;
+    frames_for(o.seconds, 10.0);  // reject a bad --seconds before building anything
+    auto scene = sim::make_demo_scene(o.seconds + 0.2);
+    sim::SimulatorConfig cfg;
+    cfg.seed = 1;
+    return simulate_scene(scene.name, scene.world, scene.rig, cfg, o);
+  }
+  auto built = scenarios::build_scenario(scenarios::load_scenario(files.front()), o.seed);
+  o.seconds = r.count("seconds") ? r["seconds"].as<double>() : built.spec.duration;
+  if (o.seconds > built.spec.duration + 1e-9)
+    throw UsageError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", o.seconds,
+                                 built.spec.duration));
+  frames_for(o.seconds, built.sim_config.sensor.frame_rate);
+  return simulate_scene(built.spec.name, built.world, built.rig, built.sim_config, o);
 }
 
 int cmd_demo(int argc, char** argv) {
@@ -140,7 +168,7 @@ int cmd_demo(int argc, char** argv) {
   if (r.count("out")) o.out = r["out"].as<std::string>();
   frames_for(o.seconds, 10.0);
   auto scene = sim::make_demo_scene(o.seconds + 0.2);
-  return simulate_scene(scene, o);
+  return simulate_scene(scene.name, scene.world, scene.rig, sim::SimulatorConfig{}, o);
 }
 
 }  // namespace storm::harness

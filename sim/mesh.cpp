@@ -83,6 +83,63 @@ Mesh make_cylinder(double radius, double height, int segments) {
   return m;
 }
 
+namespace {
+// A surface of revolution about z through the profile points (r_i, z_i), from the bottom pole to
+// the top pole (r = 0 at both ends).
+Mesh revolve(const std::vector<std::pair<double, double>>& profile, int segments) {
+  Mesh m;
+  const int rings = static_cast<int>(profile.size());
+  m.vertices.emplace_back(0.f, 0.f, static_cast<float>(profile.front().second));
+  for (int k = 1; k + 1 < rings; ++k)
+    for (int i = 0; i < segments; ++i) {
+      const double a = 2.0 * M_PI * i / segments;
+      m.vertices.emplace_back(static_cast<float>(profile[k].first * std::cos(a)),
+                              static_cast<float>(profile[k].first * std::sin(a)),
+                              static_cast<float>(profile[k].second));
+    }
+  m.vertices.emplace_back(0.f, 0.f, static_cast<float>(profile.back().second));
+  const int top = static_cast<int>(m.vertices.size()) - 1;
+  auto ring = [&](int k, int i) { return 1 + (k - 1) * segments + (i % segments); };
+  for (int i = 0; i < segments; ++i) {
+    m.triangles.emplace_back(0, ring(1, i + 1), ring(1, i));
+    m.triangles.emplace_back(top, ring(rings - 2, i), ring(rings - 2, i + 1));
+  }
+  for (int k = 1; k + 2 < rings; ++k)
+    for (int i = 0; i < segments; ++i) {
+      m.triangles.emplace_back(ring(k, i), ring(k, i + 1), ring(k + 1, i + 1));
+      m.triangles.emplace_back(ring(k, i), ring(k + 1, i + 1), ring(k + 1, i));
+    }
+  return m;
+}
+}  // namespace
+
+Mesh make_capsule(double radius, double length, int segments, int rings) {
+  if (!(radius > 0) || !(length >= 0) || segments < 3 || rings < 1)
+    throw std::invalid_argument(
+        fmt::format("capsule radius {} m, length {} m: radius must be > 0, length >= 0", radius, length));
+  std::vector<std::pair<double, double>> profile;
+  for (int k = 0; k <= rings; ++k) {  // bottom cap, centred at z = -length
+    const double a = -M_PI / 2 + (M_PI / 2) * k / rings;
+    profile.emplace_back(radius * std::cos(a), -length + radius * std::sin(a));
+  }
+  for (int k = 0; k <= rings; ++k) {  // top cap, centred at z = 0
+    const double a = (M_PI / 2) * k / rings;
+    profile.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return revolve(profile, segments);
+}
+
+Mesh make_sphere(double radius, int segments, int rings) {
+  if (!(radius > 0) || segments < 3 || rings < 2)
+    throw std::invalid_argument(fmt::format("sphere radius {} m: must be > 0", radius));
+  std::vector<std::pair<double, double>> profile;
+  for (int k = 0; k <= rings; ++k) {
+    const double a = -M_PI / 2 + M_PI * k / rings;
+    profile.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return revolve(profile, segments);
+}
+
 Mesh make_table(const Vec3& top_size, double height, double leg_radius, double leg_inset) {
   if (!(height > top_size.z()) || !(leg_inset > leg_radius) ||
       !(2 * leg_inset < std::min(top_size.x(), top_size.y())))

@@ -23,6 +23,11 @@ struct Mesh {
 Mesh make_box(const Vec3& size);
 /// Closed cylinder along z, centred on the origin.
 Mesh make_cylinder(double radius, double height, int segments = 12);
+/// Capsule of the given radius whose axis runs from the origin down to (0, 0, -length): a limb
+/// hanging from its joint. `segments` around, `rings` per hemispherical cap.
+Mesh make_capsule(double radius, double length, int segments = 8, int rings = 3);
+/// Sphere centred on the origin (a UV sphere, `segments` around, `rings` from pole to pole).
+Mesh make_sphere(double radius, int segments = 10, int rings = 6);
 /// Collapsible table: a top of `top_size` (x length, y width, z thickness) whose upper surface is at
 /// `height`, on four thin legs of `leg_radius`, inset `leg_inset` from the corners. The origin is
 /// the centre of the footprint on the floor.

@@ -1,0 +1,11 @@
+add_library(storm_scenarios STATIC
+  builder.cpp
+  free_space.cpp
+  human.cpp
+  loader.cpp
+  obstacles.cpp
+  quadcopter.cpp
+  topview.cpp)
+add_library(storm::scenarios ALIAS storm_scenarios)
+target_include_directories(storm_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(storm_scenarios PUBLIC storm::sim PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs storm::warnings)

@@ -1,0 +1,306 @@
+#include "scenarios/builder.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "scenarios/free_space.hpp"
+#include "scenarios/human.hpp"
+#include "scenarios/loader.hpp"
+#include "scenarios/quadcopter.hpp"
+
+namespace storm::scenarios {
+
+using sim::Vec3;
+
+namespace {
+
+constexpr uint64_t kActorStream = 1ULL << 51;  // RNG streams of the actors (per actor index)
+constexpr double kTrajectoryMargin = 0.5;      // s of trajectory beyond the last frame
+
+float reflectivity_of(const std::string& kind) {
+  if (kind == "pillar") return 0.35f;  // foam
+  if (kind == "panel") return 0.4f;
+  return 0.5f;
+}
+
+// The sensor's platform as an obstacle for walkers and flyers: nobody walks through it.
+Obstacle sensor_keep_out(const SensorSpec& s) {
+  Obstacle o;
+  o.name = "sensor";
+  o.kind = "sensor";
+  o.footprint = {Vec2(s.mount_at[0], s.mount_at[1]), Vec2(0.35, 0.35), 0.0};
+  o.height = s.mount_at[2] + 0.2;
+  return o;
+}
+
+sim::SensorRig make_rig(const ScenarioSpec& spec, const std::vector<Obstacle>& obstacles, double t_end) {
+  const SensorSpec& s = spec.sensor;
+  const Vec3 at(s.mount_at[0], s.mount_at[1], s.mount_at[2]);
+  const double rx = spec.room.size[0], ry = spec.room.size[1], rz = spec.room.size[2];
+  auto inside = [&](const Vec3& p, const std::string& what) {
+    if (std::abs(p.x()) >= rx / 2 - 0.1 || std::abs(p.y()) >= ry / 2 - 0.1 || p.z() <= 0.05 ||
+        p.z() >= rz - 0.05)
+      fail(s.origin,
+           fmt::format("{} [{}, {}, {}] is outside the {} x {} x {} m room (allowed: 0.1 m inside the walls)",
+                       what, p.x(), p.y(), p.z(), rx, ry, rz));
+    for (const auto& o : obstacles)
+      if (p.z() < o.height + 0.05 && distance(o.footprint, p.head<2>()) < 0.1)
+        fail(s.origin, fmt::format("{} [{}, {}, {}] is inside obstacle {} (a {})", what, p.x(), p.y(), p.z(),
+                                   o.name, o.kind));
+  };
+  inside(at, "sensor.mount.at");
+  const sim::Pose mount =
+      sim::make_pose(at, s.mount_rpy_deg[0] * sim::kDegToRad, s.mount_rpy_deg[1] * sim::kDegToRad,
+                     s.mount_rpy_deg[2] * sim::kDegToRad);
+  sim::SensorRig rig;
+  if (s.motion == "static") {
+    rig.platform = std::make_shared<sim::StaticTrajectory>(mount, "sensor", 0.0, t_end);
+  } else if (s.motion == "hover") {
+    rig.platform = std::make_shared<sim::HoverTrajectory>(mount, s.hover_amplitude, 0.0, t_end, "sensor");
+  } else {
+    std::vector<Vec3> pts{at};
+    for (size_t i = 0; i < s.waypoints.size(); ++i) {
+      const Vec3 p(s.waypoints[i][0], s.waypoints[i][1], s.waypoints[i][2]);
+      inside(p, fmt::format("sensor.motion.points[{}]", i));
+      if ((p - pts.back()).norm() < 1e-6)
+        fail(s.origin, fmt::format("sensor.motion.points[{}] repeats the point before it", i));
+      pts.push_back(p);
+    }
+    rig.platform =
+        std::make_shared<sim::WaypointTrajectory>(pts, s.waypoint_speed, false, 0.0, t_end, "sensor");
+    rig.T_platform_sensor.linear() = mount.linear();
+  }
+  return rig;
+}
+
+// A route visiting the points in order, each leg planned through free space.
+std::vector<Vec2> plan_route(const FreeSpace& space, const std::vector<Vec2>& points,
+                             const std::vector<Origin>& origins, const std::string& who) {
+  std::vector<Vec2> route{points.front()};
+  for (size_t i = 1; i < points.size(); ++i) {
+    const auto leg = space.plan(route.back(), points[i]);
+    if (!leg)
+      fail(
+          origins[std::min(i, origins.size() - 1)],
+          fmt::format(
+              "{}: waypoint [{:.2f}, {:.2f}] cannot be reached from [{:.2f}, {:.2f}] without passing through "
+              "an obstacle (walkers keep {:.2f} m from obstacles and walls)",
+              who, points[i].x(), points[i].y(), route.back().x(), route.back().y(), space.clearance()));
+    route.insert(route.end(), leg->begin() + 1, leg->end());
+  }
+  return route;
+}
+
+void check_free(const FreeSpace& space, const Vec2& p, const Origin& origin, const std::string& what) {
+  if (!space.free(p))
+    fail(origin,
+         fmt::format("{} [{:.2f}, {:.2f}] is not free: it must be at least {:.2f} m from every obstacle and "
+                     "wall (it is {:.2f} m)",
+                     what, p.x(), p.y(), space.clearance(), space.clearance_at(p)));
+}
+
+}  // namespace
+
+double walking_clearance(double height, double build) { return human_half_width({height, build}) + 0.05; }
+
+uint64_t BuiltScenario::frames() const {
+  return static_cast<uint64_t>(std::floor(spec.duration * sim_config.sensor.frame_rate + 1e-9));
+}
+
+BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> seed) {
+  BuiltScenario b{in, {}, sim::World(), {}, {}};
+  ScenarioSpec& spec = b.spec;
+  if (seed) spec.seed = *seed;
+  const double t_end = spec.duration + kTrajectoryMargin;
+  const double rx = spec.room.size[0], ry = spec.room.size[1];
+  b.obstacles = place_obstacles(spec);
+  b.world.set_room(Vec3(rx, ry, spec.room.size[2]), 0.6f, "room");
+  for (const auto& o : b.obstacles)
+    b.world.add_obstacle(o.name, o.mesh, o.footprint, o.height, reflectivity_of(o.kind));
+  b.rig = make_rig(spec, b.obstacles, t_end);
+
+  sim::SimulatorConfig& cfg = b.sim_config;
+  cfg.seed = spec.seed;
+  cfg.sensor.range_sigma = spec.sensor.range_sigma;
+  cfg.sensor.angle_sigma_deg = spec.sensor.angle_sigma_deg;
+  cfg.sensor.dropout = spec.sensor.dropout;
+  cfg.velocity_sigma = spec.sensor.velocity_sigma;
+
+  std::vector<Obstacle> keep_out = b.obstacles;
+  keep_out.push_back(sensor_keep_out(spec.sensor));
+
+  // People: routes on the free floor, walked together so that they avoid each other.
+  std::vector<size_t> humans;
+  std::vector<HumanShape> shapes;
+  std::vector<Walker> walkers;
+  double max_half = 0;
+  for (size_t i = 0; i < spec.actors.size(); ++i) {
+    if (spec.actors[i].kind != "human") continue;
+    sim::Rng rng(spec.seed, kActorStream + i);
+    shapes.push_back({spec.actors[i].height, rng.uniform(0.9, 1.15)});
+    max_half = std::max(max_half, human_half_width(shapes.back()));
+    humans.push_back(i);
+  }
+  if (!humans.empty()) {
+    const FreeSpace space(rx, ry, keep_out, max_half + 0.05);
+    for (size_t h = 0; h < humans.size(); ++h) {
+      const ActorSpec& a = spec.actors[humans[h]];
+      const std::string who = fmt::format("actors[{}] (human)", humans[h]);
+      sim::Rng rng(spec.seed, kActorStream + 1000 + humans[h]);
+      std::vector<Vec2> points;
+      std::vector<Origin> origins;
+      if (a.path.type == "waypoints") {
+        for (size_t k = 0; k < a.path.points.size(); ++k) {
+          points.emplace_back(a.path.points[k][0], a.path.points[k][1]);
+          check_free(space, points.back(), a.path.point_origins[k],
+                     fmt::format("{}.path.points[{}]", who, k));
+        }
+        origins = a.path.point_origins;
+        if (a.path.loop) {
+          points.push_back(points.front());
+          origins.push_back(a.path.point_origins.front());
+        }
+      } else {
+        for (int k = 0; k <= a.path.goals; ++k) {
+          std::optional<Vec2> p;
+          for (int attempt = 0; attempt < 200 && !p; ++attempt) {
+            p = space.random_free(rng, 0.1);
+            if (p && !points.empty() && (!space.plan(points.back(), *p) || (*p - points.back()).norm() < 1.5))
+              p.reset();
+          }
+          if (!p)
+            fail(a.path.origin,
+                 fmt::format("{}: no reachable free goal found (the room is too full for a person)", who));
+          points.push_back(*p);
+          origins.push_back(a.path.origin);
+        }
+      }
+      Walker w;
+      w.route = plan_route(space, points, origins, who);
+      w.loop = a.path.type == "waypoints" && a.path.loop;
+      w.speed = a.speed;
+      w.start = a.start;
+      walkers.push_back(std::move(w));
+    }
+    const auto paths = simulate_walkers(walkers, space, t_end);
+    for (size_t h = 0; h < humans.size(); ++h) {
+      sim::Body body = make_human(fmt::format("human-{}", humans[h]), shapes[h],
+                                  std::make_shared<WalkPath>(paths[h]), t_end);
+      body.appear = spec.actors[humans[h]].start;
+      b.world.add_body(std::move(body));
+    }
+  }
+
+  // Quadcopters and boxes, in the order of the file.
+  for (size_t i = 0; i < spec.actors.size(); ++i) {
+    const ActorSpec& a = spec.actors[i];
+    const std::string who = fmt::format("actors[{}] ({})", i, a.kind);
+    sim::Rng rng(spec.seed, kActorStream + 2000 + i);
+    if (a.kind == "quadcopter") {
+      const double inset = kQuadRadius + 0.15;
+      const double zmax = std::min(a.altitude[1], spec.room.size[2] - 0.3);
+      if (a.altitude[0] >= zmax)
+        fail(a.origin, fmt::format("{}: altitude [{}, {}] m leaves no room below the {} m ceiling", who,
+                                   a.altitude[0], a.altitude[1], spec.room.size[2]));
+      auto clear_point = [&](const Vec3& p) {
+        if (std::abs(p.x()) > rx / 2 - inset || std::abs(p.y()) > ry / 2 - inset) return false;
+        for (const auto& o : keep_out)
+          if (p.z() - o.height < 0.35 && distance(o.footprint, p.head<2>()) < kQuadRadius + 0.25)
+            return false;
+        return true;
+      };
+      std::optional<FlightPath> flight;
+      if (a.path.type == "waypoints") {
+        std::vector<Vec3> wp;
+        for (size_t k = 0; k < a.path.points.size(); ++k) {
+          const auto& q = a.path.points[k];
+          wp.emplace_back(q[0], q[1], q[2]);
+          if (!clear_point(wp.back()))
+            fail(a.path.point_origins[k],
+                 fmt::format("{}.path.points[{}] [{}, {}, {}] is too close to an obstacle, the "
+                             "sensor or a wall for a {:.2f} m wide quadcopter",
+                             who, k, q[0], q[1], q[2], 2 * kQuadRadius));
+        }
+        if (a.path.loop) wp.push_back(wp.front());
+        flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
+        if (flight_clearance(*flight, keep_out, 0.3, t_end) < kQuadRadius + 0.05)
+          fail(a.path.origin,
+               fmt::format("{}: the smooth flight through these waypoints passes within {:.2f} m of an "
+                           "obstacle (allowed: at least {:.2f} m)",
+                           who, flight_clearance(*flight, keep_out, 0.3, t_end), kQuadRadius + 0.05));
+      } else {
+        for (int attempt = 0; attempt < 300 && !flight; ++attempt) {
+          std::vector<Vec3> wp;
+          for (int k = 0; k <= a.path.goals; ++k) {
+            for (int tries = 0; tries < 500; ++tries) {
+              const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2),
+                           rng.uniform(a.altitude[0], zmax));
+              if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
+              wp.push_back(p);
+              break;
+            }
+          }
+          if (wp.size() < 2) continue;
+          FlightPath f = time_flight(wp, a.max_speed, a.max_accel, a.start);
+          bool ok = flight_clearance(f, keep_out, 0.3, t_end) >= kQuadRadius + 0.05;
+          for (size_t k = 0; ok && k < f.p.size(); ++k)
+            ok = std::abs(f.p[k].x()) < rx / 2 - kQuadRadius && std::abs(f.p[k].y()) < ry / 2 - kQuadRadius &&
+                 f.p[k].z() > a.altitude[0] - 0.1 && f.p[k].z() < zmax + 0.1;
+          if (ok) flight = std::move(f);
+        }
+        if (!flight)
+          fail(a.path.origin,
+               fmt::format("{}: no flight clear of the obstacles found in 300 tries; allowed: fewer "
+                           "goals, fewer obstacles or a wider altitude range",
+                           who));
+      }
+      sim::Body body =
+          make_quadcopter(fmt::format("quadcopter-{}", i), std::make_shared<FlightPath>(*flight), t_end);
+      body.appear = a.start;
+      b.world.add_body(std::move(body));
+    } else if (a.kind == "box") {
+      const double half = 0.5 * std::hypot(a.size[0], a.size[1]);
+      const FreeSpace space(rx, ry, keep_out, half + 0.05);
+      std::vector<Vec2> points;
+      std::vector<Origin> origins;
+      if (a.path.type == "waypoints") {
+        for (size_t k = 0; k < a.path.points.size(); ++k) {
+          points.emplace_back(a.path.points[k][0], a.path.points[k][1]);
+          check_free(space, points.back(), a.path.point_origins[k],
+                     fmt::format("{}.path.points[{}]", who, k));
+        }
+        origins = a.path.point_origins;
+      } else {
+        for (int k = 0; k <= a.path.goals; ++k) {
+          const auto p = space.random_free(rng);
+          if (!p) fail(a.path.origin, who + ": no free goal found");
+          points.push_back(*p);
+          origins.push_back(a.path.origin);
+        }
+      }
+      std::vector<Vec2> route = plan_route(space, points, origins, who);
+      if (a.path.loop) {
+        const auto back =
+            plan_route(space, {route.back(), route.front()}, {origins.front(), origins.front()}, who);
+        route.insert(route.end(), back.begin() + 1, back.end() - 1);
+      }
+      std::vector<Vec3> pts;
+      for (const auto& p : route)
+        if (pts.empty() || (Vec3(p.x(), p.y(), a.size[2] / 2) - pts.back()).norm() > 1e-6)
+          pts.emplace_back(p.x(), p.y(), a.size[2] / 2);
+      if (pts.size() < 2) pts.push_back(pts.back() + Vec3(1e-3, 0, 0));
+      sim::Body body;
+      body.name = fmt::format("box-{}", i);
+      body.kind = "box";
+      body.parts.push_back(
+          {"box", sim::make_box(Vec3(a.size[0], a.size[1], a.size[2])),
+           std::make_shared<sim::WaypointTrajectory>(pts, a.speed, a.path.loop, a.start, t_end, body.name)});
+      body.appear = a.start;
+      b.world.add_body(std::move(body));
+    }
+  }
+  return b;
+}
+
+}  // namespace storm::scenarios

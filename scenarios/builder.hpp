@@ -1,0 +1,30 @@
+#pragma once
+// From a ScenarioSpec to a simulated world: obstacles placed, people and quadcopters on their
+// paths, the sensor on its rig, the simulator configured. Geometry errors (an obstacle outside
+// the room, an unreachable waypoint, too many obstacles) are ScenarioErrors with file:line.
+#include <optional>
+#include <vector>
+
+#include "scenarios/obstacles.hpp"
+#include "scenarios/spec.hpp"
+#include "sim/simulator.hpp"
+
+namespace storm::scenarios {
+
+struct BuiltScenario {
+  ScenarioSpec spec;  // with the seed actually used
+  std::vector<Obstacle> obstacles;
+  sim::World world;
+  sim::SensorRig rig;
+  sim::SimulatorConfig sim_config;
+  /// Frames of the whole duration (at the sensor's frame rate).
+  [[nodiscard]] uint64_t frames() const;
+};
+
+/// `seed` replaces the scenario's seed (suites run one scenario under several seeds).
+BuiltScenario build_scenario(const ScenarioSpec& spec, std::optional<uint64_t> seed = std::nullopt);
+
+/// Clearance kept between a walking person's centre line and obstacles: its half width plus 5 cm.
+double walking_clearance(double height, double build);
+
+}  // namespace storm::scenarios

@@ -1,0 +1,240 @@
+#include "scenarios/human.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace storm::scenarios {
+
+using sim::Pose;
+using sim::Vec3;
+
+WalkSample WalkPath::at(double t) const {
+  const double u = std::clamp((t - t0) / dt, 0.0, static_cast<double>(samples.size() - 1));
+  const size_t i = std::min(static_cast<size_t>(u), samples.size() - 1);
+  if (i + 1 >= samples.size()) return samples.back();
+  const double w = u - static_cast<double>(i);
+  const WalkSample &a = samples[i], &b = samples[i + 1];
+  return {a.x + w * (b.x - a.x), a.y + w * (b.y - a.y), a.heading + w * (b.heading - a.heading),
+          a.distance + w * (b.distance - a.distance), a.speed + w * (b.speed - a.speed)};
+}
+
+namespace {
+
+struct Agent {
+  double s = 0;       // progress along the route, m
+  double offset = 0;  // m to the right of the route (to pass others)
+  Vec2 p = Vec2::Zero();
+  double heading = 0;  // unwrapped
+  Vec2 v_smooth = Vec2::Zero();
+  double distance = 0;
+  std::vector<double> arc;  // cumulative length at each route point
+};
+
+// Point and unit direction of the route at arc length s.
+std::pair<Vec2, Vec2> route_at(const Walker& w, const Agent& a, double s) {
+  const double total = a.arc.back();
+  if (w.loop && total > 0) s = std::fmod(s, total);
+  s = std::clamp(s, 0.0, total);
+  size_t i = static_cast<size_t>(std::upper_bound(a.arc.begin(), a.arc.end(), s) - a.arc.begin());
+  i = std::clamp<size_t>(i, 1, a.arc.size() - 1);
+  const Vec2 d = w.route[i] - w.route[i - 1];
+  const double seg = a.arc[i] - a.arc[i - 1];
+  const double u = seg > 0 ? (s - a.arc[i - 1]) / seg : 0.0;
+  return {w.route[i - 1] + u * d, seg > 0 ? Vec2(d / seg) : Vec2(1, 0)};
+}
+
+}  // namespace
+
+std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const FreeSpace& space,
+                                       double t_end) {
+  constexpr double kDt = 0.05, kRange = 1.2, kPass = 0.3, kSmooth = 0.25;
+  std::vector<Agent> agents(walkers.size());
+  std::vector<WalkPath> paths(walkers.size());
+  for (size_t i = 0; i < walkers.size(); ++i) {
+    const Walker& w = walkers[i];
+    Agent& a = agents[i];
+    a.arc.push_back(0.0);
+    for (size_t k = 1; k < w.route.size(); ++k)
+      a.arc.push_back(a.arc.back() + (w.route[k] - w.route[k - 1]).norm());
+    if (a.arc.size() < 2) a.arc.push_back(0.0);
+    a.p = w.route.front();
+    const Vec2 d = route_at(w, a, 0.0).second;
+    a.heading = std::atan2(d.y(), d.x());
+    paths[i].dt = kDt;
+  }
+  const auto steps = static_cast<size_t>(std::ceil(t_end / kDt)) + 1;
+  for (size_t k = 0; k < steps; ++k) {
+    const double t = static_cast<double>(k) * kDt;
+    for (size_t i = 0; i < walkers.size(); ++i)
+      paths[i].samples.push_back({agents[i].p.x(), agents[i].p.y(), agents[i].heading, agents[i].distance,
+                                  agents[i].v_smooth.norm()});
+    std::vector<Vec2> next(walkers.size());
+    for (size_t i = 0; i < walkers.size(); ++i) {
+      const Walker& w = walkers[i];
+      Agent& a = agents[i];
+      next[i] = a.p;
+      if (t < w.start || a.arc.back() <= 0 || (!w.loop && a.s >= a.arc.back())) continue;
+      const Vec2 dir = route_at(w, a, a.s).second;
+      // The social rule: near a lower-numbered walker (which keeps right of way), step aside to
+      // the right of the route where the floor is free, and slow down while it is ahead.
+      double slow = 1.0;
+      bool meet = false;
+      for (size_t j = 0; j < i; ++j) {
+        if (t < walkers[j].start) continue;
+        const Vec2 d = agents[j].p - a.p;
+        const double dist = d.norm();
+        if (dist >= kRange) continue;
+        meet = true;
+        if (dist > 1e-6 && (d / dist).dot(dir) > 0.5)
+          slow = std::min(slow, std::max(0.2, (dist - 0.5) / (kRange - 0.5)));
+      }
+      const double s_next = a.s + w.speed * slow * kDt;
+      const auto [on_route, tangent] = route_at(w, a, s_next);
+      const Vec2 right(tangent.y(), -tangent.x());
+      const double want = meet ? kPass : 0.0;
+      double offset = a.offset + std::clamp(want - a.offset, -0.02, 0.02);  // ease sideways
+      while (offset > 0 && !space.free(on_route + offset * right)) offset = std::max(0.0, offset - 0.05);
+      a.s = s_next;
+      a.offset = offset;
+      next[i] = on_route + offset * right;
+    }
+    for (size_t i = 0; i < walkers.size(); ++i) {
+      Agent& a = agents[i];
+      const Vec2 step = next[i] - a.p;
+      a.distance += step.norm();
+      a.v_smooth = (1 - kSmooth) * a.v_smooth + kSmooth * step / kDt;
+      if (a.v_smooth.norm() > 0.1) {  // face the smoothed direction of travel, turning continuously
+        const double target = std::atan2(a.v_smooth.y(), a.v_smooth.x());
+        a.heading += std::remainder(target - a.heading, 2 * M_PI) * 0.5;
+      }
+      a.p = next[i];
+    }
+  }
+  return paths;
+}
+
+double human_half_width(const HumanShape& shape) { return (0.13 + 0.03) * shape.height * shape.build; }
+
+namespace {
+
+// Body dimensions as shares of the height (anthropometric tables, rounded).
+struct Dims {
+  double hip_z, hip_y, thigh, shank, leg_r_thigh, leg_r_shank;
+  double torso_w, torso_d, torso_h, shoulder_z, shoulder_y, upper_arm, forearm, arm_r;
+  double head_r, head_z;
+  explicit Dims(const HumanShape& s) {
+    const double H = s.height, b = s.build;
+    hip_z = 0.53 * H;
+    hip_y = 0.055 * H * b;
+    thigh = 0.245 * H;
+    shank = hip_z - thigh - 0.04 * H * b;  // leaves the foot's radius to reach the floor
+    leg_r_thigh = 0.04 * H * b;
+    leg_r_shank = 0.03 * H * b;
+    torso_w = 0.2 * H * b;
+    torso_d = 0.11 * H * b;
+    torso_h = 0.29 * H;
+    shoulder_z = 0.81 * H;
+    shoulder_y = 0.13 * H * b;
+    upper_arm = 0.17 * H;
+    forearm = 0.2 * H;
+    arm_r = 0.025 * H * b;
+    head_r = 0.065 * H;
+    head_z = 0.925 * H;
+  }
+};
+
+struct Gait {
+  double hip_amp, knee_amp, arm_amp, stride;  // rad, rad, rad, m per full cycle (two steps)
+  Gait(const Dims& d, double speed) {
+    const double cadence = 1.8 * std::sqrt(std::max(speed, 0.3) / 1.3);  // steps per second
+    const double step = std::max(speed, 0.3) / cadence;
+    const double leg = d.thigh + d.shank;
+    hip_amp = std::asin(std::min(0.9, step / (2 * leg)));
+    knee_amp = 1.1 * hip_amp + 0.2;
+    arm_amp = 0.7 * hip_amp;
+    stride = 2 * step;
+  }
+};
+
+Pose rot_y(double a) { return sim::make_pose(Vec3::Zero(), 0, a, 0); }
+Pose shift(double x, double y, double z) { return sim::make_pose(Vec3(x, y, z)); }
+
+}  // namespace
+
+sim::Body make_human(const std::string& name, const HumanShape& shape, std::shared_ptr<const WalkPath> path,
+                     double t_end) {
+  const Dims d(shape);
+  const double speed_hint = [&] {
+    double v = 0;
+    for (const auto& s : path->samples) v = std::max(v, s.speed);
+    return std::clamp(v, 0.5, 2.0);
+  }();
+  const Gait g(d, speed_hint);
+  // The pelvis frame: on the walk path, facing the heading, bobbing 1.5 cm twice per stride.
+  auto pelvis = [path, d, g](double t, double& phase, double& amp) {
+    const WalkSample s = path->at(t);
+    phase = 2 * M_PI * s.distance / g.stride;
+    amp = std::clamp(s.speed / 0.6, 0.0, 1.0);  // standing still: limbs at rest
+    const double bob = -0.015 * amp * 0.5 * (1 - std::cos(2 * phase));
+    return sim::make_pose(Vec3(s.x, s.y, d.hip_z + bob), 0, 0, s.heading);
+  };
+  sim::Body body;
+  body.name = name;
+  body.kind = "human";
+  body.reflectivity = 0.35f;
+  auto add = [&](const std::string& part, sim::Mesh mesh, std::function<Pose(double)> f) {
+    body.parts.push_back(
+        {part, std::move(mesh),
+         std::make_shared<sim::FunctionTrajectory>(std::move(f), path->t0, t_end, name + "/" + part)});
+  };
+  add(
+      "torso",
+      [&] {
+        sim::Mesh m;
+        m.append(sim::make_box(Vec3(d.torso_d, d.torso_w, d.torso_h)),
+                 shift(0, 0, d.torso_h / 2 - 0.02 * shape.height));
+        return m;
+      }(),
+      [pelvis](double t) {
+        double ph, amp;
+        return pelvis(t, ph, amp);
+      });
+  add("head", sim::make_sphere(d.head_r), [pelvis, d](double t) {
+    double ph, amp;
+    return pelvis(t, ph, amp) * shift(0, 0, d.head_z - d.hip_z);
+  });
+  for (int side : {1, -1}) {                      // +1: left (body +y), -1: right
+    const double offset = side > 0 ? 0.0 : M_PI;  // legs in antiphase
+    const std::string s = side > 0 ? "left" : "right";
+    // Hip flexion (forward positive) and knee flexion in the swing phase.
+    auto hip = [pelvis, d, g, side, offset](double t, double& knee) {
+      double ph, amp;
+      const Pose P = pelvis(t, ph, amp);
+      const double a = amp * g.hip_amp * std::sin(ph + offset);
+      knee = amp * g.knee_amp * std::max(0.0, std::cos(ph + offset));
+      return P * shift(0, side * d.hip_y, 0) * rot_y(-a);
+    };
+    add("thigh-" + s, sim::make_capsule(d.leg_r_thigh, d.thigh), [hip](double t) {
+      double k;
+      return hip(t, k);
+    });
+    add("shank-" + s, sim::make_capsule(d.leg_r_shank, d.shank), [hip, d](double t) {
+      double k;
+      const Pose H = hip(t, k);
+      return H * shift(0, 0, -d.thigh) * rot_y(k);
+    });
+    // Arms swing opposite to the leg on the same side, elbows slightly bent.
+    auto shoulder = [pelvis, d, g, side, offset](double t) {
+      double ph, amp;
+      const Pose P = pelvis(t, ph, amp);
+      const double a = -amp * g.arm_amp * std::sin(ph + offset);
+      return P * shift(0, side * d.shoulder_y, d.shoulder_z - d.hip_z) * rot_y(-a);
+    };
+    add("upper-arm-" + s, sim::make_capsule(d.arm_r, d.upper_arm), shoulder);
+    add("forearm-" + s, sim::make_capsule(0.85 * d.arm_r, d.forearm),
+        [shoulder, d](double t) { return shoulder(t) * shift(0, 0, -d.upper_arm) * rot_y(-0.3); });
+  }
+  return body;
+}
+
+}  // namespace storm::scenarios

@@ -1,0 +1,484 @@
+#include "scenarios/loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace storm::scenarios {
+
+std::string Origin::str() const { return line > 0 ? fmt::format("{}:{}", file, line) : file; }
+
+void fail(const Origin& at, const std::string& message) {
+  throw ScenarioError(fmt::format("{}: {}", at.str(), message));
+}
+
+const std::vector<std::string>& known_detectors() {
+  static const std::vector<std::string> names = {"storm", "storm-ng", "dynablox", "lvdot-nc"};
+  return names;
+}
+
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Reads one YAML document with the file's name at hand for every message.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[nodiscard]] Origin at(const YAML::Node& n) const { return {file_, n.Mark().line + 1}; }
+  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& msg) const { fail(at(n), msg); }
+
+  void require_map(const YAML::Node& n, const std::string& where) const {
+    if (!n.IsMap()) fail_at(n, fmt::format("{} must be a mapping of keys to values", where));
+  }
+
+  /// Every key of `map` must be one of `allowed`.
+  void only_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
+                 const std::string& where) const {
+    require_map(map, where);
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string hint;
+      for (const auto& a : allowed)
+        if (edit_distance(key, a) <= 2) hint = fmt::format(" (did you mean '{}'?)", a);
+      fail_at(it->first,
+              fmt::format("unknown key '{}' in {}{}; allowed: {}", key, where, hint, join(allowed)));
+    }
+  }
+
+  static YAML::Node get(const YAML::Node& map, const std::string& key) {
+    const YAML::Node& m = map;
+    return m[key];
+  }
+
+  double number(const YAML::Node& n, const std::string& name, double lo, double hi, const std::string& unit,
+                bool lo_open = false) const {
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail_at(
+          n, fmt::format("{} = '{}': expected a number ({})", name, n.IsScalar() ? n.Scalar() : "...", unit));
+    }
+    if (!std::isfinite(v) || (lo_open ? v <= lo : v < lo) || v > hi)
+      fail_at(n,
+              fmt::format("{} = {}: allowed {} {} .. {} {}", name, v, lo_open ? "above" : "", lo, hi, unit));
+    return v;
+  }
+  double number(const YAML::Node& map, const std::string& key, const std::string& name, double def, double lo,
+                double hi, const std::string& unit, bool lo_open = false) const {
+    const YAML::Node n = get(map, key);
+    return n ? number(n, name, lo, hi, unit, lo_open) : def;
+  }
+
+  int64_t integer(const YAML::Node& n, const std::string& name, int64_t lo, int64_t hi) const {
+    int64_t v = 0;
+    try {
+      v = n.as<int64_t>();
+    } catch (const YAML::Exception&) {
+      fail_at(n, fmt::format("{} = '{}': expected a whole number", name, n.IsScalar() ? n.Scalar() : "..."));
+    }
+    if (v < lo || v > hi) fail_at(n, fmt::format("{} = {}: allowed {} .. {}", name, v, lo, hi));
+    return v;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsScalar()) fail_at(n, fmt::format("{} must be a text value", name));
+    return n.Scalar();
+  }
+  std::string choice(const YAML::Node& n, const std::string& name,
+                     const std::vector<std::string>& allowed) const {
+    const std::string v = string(n, name);
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end())
+      fail_at(n, fmt::format("{} = '{}': allowed {}", name, v, join(allowed)));
+    return v;
+  }
+  bool boolean(const YAML::Node& n, const std::string& name) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail_at(n, fmt::format("{} = '{}': expected true or false", name, n.IsScalar() ? n.Scalar() : "..."));
+    }
+  }
+
+  template <size_t N>
+  std::array<double, N> vec(const YAML::Node& n, const std::string& name, double lo, double hi,
+                            const std::string& unit) const {
+    if (!n.IsSequence() || n.size() != N)
+      fail_at(n, fmt::format("{} must be a list of {} numbers ({})", name, N, unit));
+    std::array<double, N> v{};
+    for (size_t i = 0; i < N; ++i) v[i] = number(n[i], fmt::format("{}[{}]", name, i), lo, hi, unit);
+    return v;
+  }
+
+  void require_sequence(const YAML::Node& n, const std::string& name) const {
+    if (!n.IsSequence()) fail_at(n, fmt::format("{} must be a list", name));
+  }
+
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsMap())
+      fail({file, root.IsDefined() ? root.Mark().line + 1 : 1}, "the file must be a YAML mapping");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    fail({file, e.mark.line + 1}, fmt::format("YAML syntax error: {}", e.msg));
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(fmt::format("{}: cannot read the file", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+constexpr double kMaxRoom = 100.0;
+
+PathSpec parse_path(const Reader& r, const YAML::Node& n, const std::string& where, const std::string& kind) {
+  PathSpec p;
+  p.origin = r.at(n);
+  r.require_map(n, where);
+  const YAML::Node type = Reader::get(n, "type");
+  if (!type) r.fail_at(n, fmt::format("{}.type is required: random or waypoints", where));
+  p.type = r.choice(type, where + ".type", {"random", "waypoints"});
+  if (p.type == "random") {
+    r.only_keys(n, {"type", "goals"}, where);
+    if (const auto g = Reader::get(n, "goals"))
+      p.goals = static_cast<int>(r.integer(g, where + ".goals", 1, 1000));
+  } else {
+    r.only_keys(n, {"type", "points", "loop"}, where);
+    const YAML::Node pts = Reader::get(n, "points");
+    if (!pts) r.fail_at(n, fmt::format("{}.points is required for waypoints", where));
+    r.require_sequence(pts, where + ".points");
+    if (pts.size() < 2)
+      r.fail_at(pts, fmt::format("{}.points: need at least 2 points, got {}", where, pts.size()));
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const std::string name = fmt::format("{}.points[{}]", where, i);
+      const YAML::Node q = pts[i];
+      const bool three = kind == "quadcopter";
+      if (!q.IsSequence() || q.size() != (three ? 3u : 2u))
+        r.fail_at(q, fmt::format("{} must be [x, y]{} in metres", name, three ? " plus z: [x, y, z]" : ""));
+      std::array<double, 3> v{0, 0, 0};
+      for (size_t k = 0; k < q.size(); ++k)
+        v[k] = r.number(q[k], fmt::format("{}[{}]", name, k), -kMaxRoom, kMaxRoom, "m");
+      p.points.push_back(v);
+      p.point_origins.push_back(r.at(q));
+    }
+    if (const auto l = Reader::get(n, "loop")) p.loop = r.boolean(l, where + ".loop");
+  }
+  return p;
+}
+
+ActorSpec parse_actor(const Reader& r, const YAML::Node& n, const std::string& where, double duration) {
+  ActorSpec a;
+  a.origin = r.at(n);
+  r.require_map(n, where);
+  const YAML::Node kind = Reader::get(n, "kind");
+  if (!kind) r.fail_at(n, fmt::format("{}.kind is required: human, quadcopter or box", where));
+  a.kind = r.choice(kind, where + ".kind", {"human", "quadcopter", "box"});
+  if (a.kind == "human") {
+    r.only_keys(n, {"kind", "height", "speed", "path", "start"}, where);
+    a.height = r.number(n, "height", where + ".height", a.height, 1.2, 2.1, "m");
+    a.speed = r.number(n, "speed", where + ".speed", a.speed, 0.5, 2.0, "m/s");
+  } else if (a.kind == "quadcopter") {
+    r.only_keys(n, {"kind", "max_speed", "max_accel", "altitude", "path", "start"}, where);
+    a.max_speed = r.number(n, "max_speed", where + ".max_speed", a.max_speed, 0.5, 6.0, "m/s");
+    a.max_accel = r.number(n, "max_accel", where + ".max_accel", a.max_accel, 1.0, 15.0, "m/s^2");
+    if (const auto alt = Reader::get(n, "altitude")) {
+      a.altitude = r.vec<2>(alt, where + ".altitude", 0.2, 20.0, "m");
+      if (!(a.altitude[1] >= a.altitude[0] + 0.2))
+        r.fail_at(alt, fmt::format(
+                           "{}.altitude = [{}, {}]: the upper bound must exceed the lower by at least 0.2 m",
+                           where, a.altitude[0], a.altitude[1]));
+    }
+  } else {
+    r.only_keys(n, {"kind", "size", "speed", "path", "start"}, where);
+    if (const auto s = Reader::get(n, "size")) a.size = r.vec<3>(s, where + ".size", 0.05, 5.0, "m");
+    a.speed = r.number(n, "speed", where + ".speed", 1.0, 0.1, 10.0, "m/s");
+  }
+  if (const auto p = Reader::get(n, "path"))
+    a.path = parse_path(r, p, where + ".path", a.kind);
+  else
+    a.path.origin = a.origin;
+  if (a.kind == "quadcopter" && a.path.type == "waypoints")
+    for (size_t i = 0; i < a.path.points.size(); ++i) {
+      const double z = a.path.points[i][2];
+      if (z < a.altitude[0] || z > a.altitude[1])
+        fail(a.path.point_origins[i],
+             fmt::format("{}.path.points[{}] z = {}: outside the altitude range [{}, {}] m", where, i, z,
+                         a.altitude[0], a.altitude[1]));
+    }
+  a.start = r.number(n, "start", where + ".start", 0.0, 0.0, duration, "s");
+  if (a.start >= duration)
+    r.fail_at(Reader::get(n, "start"), fmt::format("{}.start = {}: must be before the end of the "
+                                                   "scenario ({} s)",
+                                                   where, a.start, duration));
+  return a;
+}
+
+FixedObstacle parse_fixed(const Reader& r, const YAML::Node& n, const std::string& where) {
+  FixedObstacle o;
+  o.origin = r.at(n);
+  r.require_map(n, where);
+  const YAML::Node kind = Reader::get(n, "kind");
+  if (!kind) r.fail_at(n, fmt::format("{}.kind is required: table, pillar, panel or box", where));
+  o.kind = r.choice(kind, where + ".kind", {"table", "pillar", "panel", "box"});
+  std::vector<std::string> keys = {"kind", "at", "yaw"};
+  if (o.kind == "table") keys.insert(keys.end(), {"height", "size"});
+  if (o.kind == "pillar") keys.insert(keys.end(), {"height"});
+  if (o.kind == "panel") keys.insert(keys.end(), {"height", "width"});
+  if (o.kind == "box") keys.insert(keys.end(), {"size"});
+  r.only_keys(n, keys, where + fmt::format(" (a {})", o.kind));
+  const YAML::Node at = Reader::get(n, "at");
+  if (!at) r.fail_at(n, fmt::format("{}.at is required: [x, y] in metres", where));
+  o.at = r.vec<2>(at, where + ".at", -kMaxRoom, kMaxRoom, "m");
+  o.yaw_deg = r.number(n, "yaw", where + ".yaw", 0.0, -360, 360, "degrees");
+  if (const auto h = Reader::get(n, "height")) {
+    const double lo = o.kind == "table" ? 0.4 : 0.3;
+    o.height = r.number(h, where + ".height", lo, 3.0, "m");
+  }
+  if (const auto w = Reader::get(n, "width")) o.width = r.number(w, where + ".width", 0.2, 5.0, "m");
+  if (const auto s = Reader::get(n, "size")) {
+    if (o.kind == "table") {
+      const auto v = r.vec<2>(s, where + ".size", 0.3, 4.0, "m");
+      o.size = std::array<double, 3>{v[0], v[1], 0.03};
+    } else {
+      o.size = r.vec<3>(s, where + ".size", 0.05, 5.0, "m");
+    }
+  }
+  return o;
+}
+
+SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
+  SensorSpec s;
+  s.origin = r.at(n);
+  r.only_keys(n, {"model", "mount", "motion", "noise", "odometry_noise"}, "sensor");
+  if (const auto m = Reader::get(n, "model")) s.model = r.choice(m, "sensor.model", {"mid360"});
+  if (const auto m = Reader::get(n, "mount")) {
+    r.only_keys(m, {"at", "rpy"}, "sensor.mount");
+    if (const auto a = Reader::get(m, "at"))
+      s.mount_at = r.vec<3>(a, "sensor.mount.at", -kMaxRoom, kMaxRoom, "m");
+    if (const auto a = Reader::get(m, "rpy"))
+      s.mount_rpy_deg = r.vec<3>(a, "sensor.mount.rpy", -360, 360, "degrees");
+  }
+  if (const auto m = Reader::get(n, "motion")) {
+    r.require_map(m, "sensor.motion");
+    const YAML::Node type = Reader::get(m, "type");
+    if (!type) r.fail_at(m, "sensor.motion.type is required: static, hover or waypoints");
+    s.motion = r.choice(type, "sensor.motion.type", {"static", "hover", "waypoints"});
+    if (s.motion == "static") r.only_keys(m, {"type"}, "sensor.motion (static)");
+    if (s.motion == "hover") {
+      r.only_keys(m, {"type", "amplitude"}, "sensor.motion (hover)");
+      s.hover_amplitude =
+          r.number(m, "amplitude", "sensor.motion.amplitude", s.hover_amplitude, 0.0, 1.0, "m");
+    }
+    if (s.motion == "waypoints") {
+      r.only_keys(m, {"type", "points", "speed"}, "sensor.motion (waypoints)");
+      const YAML::Node pts = Reader::get(m, "points");
+      if (!pts) r.fail_at(m, "sensor.motion.points is required for waypoints");
+      r.require_sequence(pts, "sensor.motion.points");
+      if (pts.size() < 1) r.fail_at(pts, "sensor.motion.points: need at least one point");
+      for (size_t i = 0; i < pts.size(); ++i)
+        s.waypoints.push_back(
+            r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
+      s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
+    }
+  }
+  if (const auto m = Reader::get(n, "noise")) {
+    r.only_keys(m, {"range_sigma", "angle_sigma", "dropout"}, "sensor.noise");
+    s.range_sigma = r.number(m, "range_sigma", "sensor.noise.range_sigma", s.range_sigma, 0.0, 1.0, "m");
+    s.angle_sigma_deg =
+        r.number(m, "angle_sigma", "sensor.noise.angle_sigma", s.angle_sigma_deg, 0.0, 5.0, "degrees");
+    s.dropout = r.number(m, "dropout", "sensor.noise.dropout", s.dropout, 0.0, 0.99, "(probability)");
+  }
+  if (const auto m = Reader::get(n, "odometry_noise")) {
+    r.only_keys(m, {"velocity_sigma"}, "sensor.odometry_noise");
+    s.velocity_sigma = r.number(m, "velocity_sigma", "sensor.odometry_noise.velocity_sigma", s.velocity_sigma,
+                                0.0, 10.0, "m/s");
+  }
+  return s;
+}
+
+}  // namespace
+
+ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
+  const YAML::Node root = parse_yaml(text, file);
+  const Reader r(file);
+  ScenarioSpec s;
+  s.file = file;
+  r.only_keys(root,
+              {"name", "description", "seed", "duration", "burn_in", "room", "obstacles", "sensor", "actors"},
+              "the scenario");
+  const YAML::Node name = Reader::get(root, "name");
+  if (!name) fail({file, 1}, "name is required ([a-z0-9_-]+)");
+  s.name = r.string(name, "name");
+  if (!std::regex_match(s.name, std::regex("[a-z0-9_-]+")))
+    r.fail_at(name, fmt::format("name = '{}': allowed lower-case letters, digits, '_' and '-'", s.name));
+  if (const auto d = Reader::get(root, "description")) s.description = r.string(d, "description");
+  if (const auto v = Reader::get(root, "seed"))
+    s.seed = static_cast<uint64_t>(r.integer(v, "seed", 0, INT64_MAX));
+  s.duration = r.number(root, "duration", "duration", s.duration, 0.1, 3600.0, "s");
+  s.burn_in = r.number(root, "burn_in", "burn_in", s.burn_in, 0.0, 3600.0, "s");
+  if (s.burn_in >= s.duration)
+    r.fail_at(Reader::get(root, "burn_in") ? Reader::get(root, "burn_in") : root,
+              fmt::format("burn_in = {}: must be shorter than duration ({} s)", s.burn_in, s.duration));
+  if (const auto room = Reader::get(root, "room")) {
+    r.only_keys(room, {"size"}, "room");
+    if (const auto sz = Reader::get(room, "size")) {
+      s.room.size = r.vec<3>(sz, "room.size", 1.0, kMaxRoom, "m");
+      if (s.room.size[2] > 20.0)
+        r.fail_at(sz, fmt::format("room.size[2] = {}: allowed 1 .. 20 m", s.room.size[2]));
+    }
+  }
+  if (const auto obs = Reader::get(root, "obstacles")) {
+    r.only_keys(obs, {"random", "fixed"}, "obstacles");
+    if (const auto rnd = Reader::get(obs, "random")) {
+      r.only_keys(rnd, {"count", "kinds", "min_gap", "keep_clear"}, "obstacles.random");
+      RandomObstacles& ro = s.obstacles.random;
+      ro.origin = r.at(rnd);
+      if (const auto c = Reader::get(rnd, "count")) {
+        ro.count = static_cast<int>(r.integer(c, "obstacles.random.count", 0, 200));
+        ro.origin = r.at(c);
+      }
+      if (const auto k = Reader::get(rnd, "kinds")) {
+        r.require_sequence(k, "obstacles.random.kinds");
+        if (k.size() == 0)
+          r.fail_at(k, "obstacles.random.kinds: name at least one of table, pillar, panel, box");
+        ro.kinds.clear();
+        for (size_t i = 0; i < k.size(); ++i)
+          ro.kinds.push_back(r.choice(k[i], fmt::format("obstacles.random.kinds[{}]", i),
+                                      {"table", "pillar", "panel", "box"}));
+      }
+      ro.min_gap = r.number(rnd, "min_gap", "obstacles.random.min_gap", ro.min_gap, 0.0, 5.0, "m");
+      ro.keep_clear =
+          r.number(rnd, "keep_clear", "obstacles.random.keep_clear", ro.keep_clear, 0.0, 10.0, "m");
+    }
+    if (const auto fx = Reader::get(obs, "fixed")) {
+      r.require_sequence(fx, "obstacles.fixed");
+      for (size_t i = 0; i < fx.size(); ++i)
+        s.obstacles.fixed.push_back(parse_fixed(r, fx[i], fmt::format("obstacles.fixed[{}]", i)));
+    }
+  }
+  if (const auto sen = Reader::get(root, "sensor"))
+    s.sensor = parse_sensor(r, sen);
+  else
+    s.sensor.origin = {file, 1};
+  if (const auto act = Reader::get(root, "actors")) {
+    r.require_sequence(act, "actors");
+    for (size_t i = 0; i < act.size(); ++i)
+      s.actors.push_back(parse_actor(r, act[i], fmt::format("actors[{}]", i), s.duration));
+  }
+  return s;
+}
+
+ScenarioSpec load_scenario(const std::string& path) { return parse_scenario(read_text(path), path); }
+
+SuiteSpec parse_suite(const std::string& text, const std::string& file) {
+  const YAML::Node root = parse_yaml(text, file);
+  const Reader r(file);
+  SuiteSpec s;
+  s.file = file;
+  r.only_keys(root, {"name", "description", "detectors", "seeds", "jobs"}, "the suite");
+  const YAML::Node name = Reader::get(root, "name");
+  if (!name) fail({file, 1}, "name is required");
+  s.name = r.string(name, "name");
+  if (const auto d = Reader::get(root, "detectors")) {
+    r.require_sequence(d, "detectors");
+    s.detectors.clear();
+    for (size_t i = 0; i < d.size(); ++i)
+      s.detectors.push_back(r.choice(d[i], fmt::format("detectors[{}]", i), known_detectors()));
+  }
+  if (const auto sd = Reader::get(root, "seeds")) {
+    r.require_sequence(sd, "seeds");
+    for (size_t i = 0; i < sd.size(); ++i)
+      s.seeds.push_back(static_cast<uint64_t>(r.integer(sd[i], fmt::format("seeds[{}]", i), 0, INT64_MAX)));
+  }
+  const YAML::Node jobs = Reader::get(root, "jobs");
+  if (!jobs) fail({file, 1}, "jobs is required: a list of {scenario, criteria}");
+  r.require_sequence(jobs, "jobs");
+  const auto dir = std::filesystem::path(file).parent_path();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const std::string where = fmt::format("jobs[{}]", i);
+    const YAML::Node j = jobs[i];
+    r.only_keys(j, {"scenario", "criteria"}, where);
+    SuiteJob job;
+    job.origin = r.at(j);
+    const YAML::Node sc = Reader::get(j, "scenario");
+    if (!sc) r.fail_at(j, where + ".scenario is required (a path relative to the suite file)");
+    job.scenario = r.string(sc, where + ".scenario");
+    job.scenario_path = (dir / job.scenario).lexically_normal().string();
+    if (!std::filesystem::exists(job.scenario_path))
+      r.fail_at(sc,
+                fmt::format("{}.scenario = '{}': no such file ({})", where, job.scenario, job.scenario_path));
+    if (const auto cr = Reader::get(j, "criteria")) {
+      r.require_sequence(cr, where + ".criteria");
+      for (size_t k = 0; k < cr.size(); ++k) {
+        const std::string cw = fmt::format("{}.criteria[{}]", where, k);
+        const YAML::Node c = cr[k];
+        r.only_keys(c, {"detector", "metric", "dist", "min", "max"}, cw);
+        Criterion crit;
+        crit.origin = r.at(c);
+        const YAML::Node det = Reader::get(c, "detector"), met = Reader::get(c, "metric");
+        if (!det) r.fail_at(c, cw + ".detector is required");
+        if (!met) r.fail_at(c, cw + ".metric is required: precision, recall, f1, pos_err or ms_per_scan");
+        crit.detector = r.choice(det, cw + ".detector", s.detectors);
+        crit.metric = r.choice(met, cw + ".metric", {"precision", "recall", "f1", "pos_err", "ms_per_scan"});
+        if (const auto d = Reader::get(c, "dist")) crit.dist = r.number(d, cw + ".dist", 0.0, 5.0, "m", true);
+        if (crit.metric != "ms_per_scan" && !crit.dist)
+          r.fail_at(
+              c, fmt::format("{}: metric {} needs dist (the distance threshold in metres)", cw, crit.metric));
+        if (const auto m = Reader::get(c, "min")) crit.min = r.number(m, cw + ".min", -1e9, 1e9, "");
+        if (const auto m = Reader::get(c, "max")) crit.max = r.number(m, cw + ".max", -1e9, 1e9, "");
+        if (!crit.min && !crit.max) r.fail_at(c, cw + ": give min and/or max");
+        job.criteria.push_back(crit);
+      }
+    }
+    s.jobs.push_back(std::move(job));
+  }
+  return s;
+}
+
+SuiteSpec load_suite(const std::string& path) { return parse_suite(read_text(path), path); }
+
+bool is_suite_file(const std::string& path) {
+  const YAML::Node root = parse_yaml(read_text(path), path);
+  return static_cast<bool>(Reader::get(root, "jobs"));
+}
+
+}  // namespace storm::scenarios

@@ -1,0 +1,126 @@
+#pragma once
+// Scenario and suite files as plain structs, with the defaults of ../../shared/SCENARIOS.md (every
+// field, unit and default is documented in scenarios/README.md). Parsing and validation live in
+// loader.hpp; nothing here reads files.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace storm::scenarios {
+
+/// Where in a file a value came from, for error messages ("file:line").
+struct Origin {
+  std::string file;
+  int line = 0;  // 1-based; 0 when unknown
+  [[nodiscard]] std::string str() const;
+};
+
+struct RoomSpec {
+  std::array<double, 3> size{10.0, 10.0, 3.0};  // m, x y z extent
+};
+
+struct RandomObstacles {
+  int count = 0;
+  std::vector<std::string> kinds{"table", "pillar", "panel"};  // drawn uniformly
+  double min_gap = 0.5;                                        // m between obstacle footprints
+  double keep_clear = 1.0;                                     // m radius kept free around the sensor
+  Origin origin;
+};
+
+struct FixedObstacle {
+  std::string kind;                // table | pillar | panel | box
+  std::array<double, 2> at{0, 0};  // m, centre of the footprint
+  double yaw_deg = 0;
+  std::optional<double> height;               // m (table, pillar, panel)
+  std::optional<double> width;                // m (panel)
+  std::optional<std::array<double, 3>> size;  // m (box; table: top length, width, thickness)
+  Origin origin;
+};
+
+struct ObstaclesSpec {
+  RandomObstacles random;
+  std::vector<FixedObstacle> fixed;
+};
+
+struct SensorSpec {
+  std::string model = "mid360";
+  std::array<double, 3> mount_at{0.0, 0.0, 0.5};  // m, the sensor's pose at t = 0, world frame
+  std::array<double, 3> mount_rpy_deg{0, 0, 0};
+  std::string motion = "static";                 // static | hover | waypoints
+  double hover_amplitude = 0.05;                 // m
+  std::vector<std::array<double, 3>> waypoints;  // m, world frame, after mount_at
+  double waypoint_speed = 1.0;                   // m/s
+  double range_sigma = 0.02;                     // m
+  double angle_sigma_deg = 0.15;
+  double dropout = 0.0;
+  double velocity_sigma = 0.0;  // m/s, odometry noise
+  Origin origin;
+};
+
+struct PathSpec {
+  std::string type = "random";                // random | waypoints
+  int goals = 10;                             // random: how many goals to visit
+  std::vector<std::array<double, 3>> points;  // waypoints: [x, y] (z filled per kind) or [x, y, z]
+  std::vector<Origin> point_origins;
+  bool loop = false;
+  Origin origin;
+};
+
+struct ActorSpec {
+  std::string kind;  // human | quadcopter | box
+  // human
+  double height = 1.75;  // m
+  double speed = 1.3;    // m/s walking speed (human), travel speed (box)
+  // quadcopter
+  double max_speed = 3.0;                    // m/s
+  double max_accel = 8.0;                    // m/s^2
+  std::array<double, 2> altitude{0.8, 2.2};  // m
+  // box
+  std::array<double, 3> size{0.5, 0.5, 1.0};  // m
+  PathSpec path;
+  double start = 0.0;  // s; the actor appears then
+  Origin origin;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string description;
+  uint64_t seed = 0;
+  double duration = 60.0;  // s
+  double burn_in = 2.0;    // s excluded from scoring
+  RoomSpec room;
+  ObstaclesSpec obstacles;
+  SensorSpec sensor;
+  std::vector<ActorSpec> actors;
+  std::string file;  // where it was loaded from
+};
+
+struct Criterion {
+  std::string detector;
+  std::string metric;          // precision | recall | f1 | pos_err | ms_per_scan
+  std::optional<double> dist;  // m, required for all but ms_per_scan
+  std::optional<double> min, max;
+  Origin origin;
+};
+
+struct SuiteJob {
+  std::string scenario;       // path as written, relative to the suite file
+  std::string scenario_path;  // resolved
+  std::vector<Criterion> criteria;
+  Origin origin;
+};
+
+struct SuiteSpec {
+  std::string name;
+  std::vector<std::string> detectors{"storm", "storm-ng", "dynablox", "lvdot-nc"};
+  std::vector<uint64_t> seeds;  // empty: each scenario's own seed
+  std::vector<SuiteJob> jobs;
+  std::string file;
+};
+
+/// The detector names the product knows (ARCHITECTURE.md).
+const std::vector<std::string>& known_detectors();
+
+}  // namespace storm::scenarios
