@@ -4,11 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
 
 namespace storm::harness {
@@ -29,6 +32,7 @@ int bench_sim(int argc, char** argv) {
   add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("200"));
   add("obstacles", "static obstacles", cxxopts::value<int>()->default_value("31"));
   add("movers", "moving bodies", cxxopts::value<int>()->default_value("3"));
+  add("scenario", "time this scenario file's world instead of the bench room", cxxopts::value<std::string>());
   add("seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"));
   add("cpu", "pin to this core (-1: leave it to the scheduler); a VM's cores can differ in speed",
       cxxopts::value<int>()->default_value("-1"));
@@ -50,12 +54,29 @@ int bench_sim(int argc, char** argv) {
   }
   constexpr int kWarmup = 10;
   const double duration = (scans + kWarmup + 1) / 10.0;
-  auto scene = sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(),
-                                     r["seed"].as<uint64_t>(), duration);
+  // The built-in bench room, or a scenario file's world.
+  std::optional<sim::BuiltinScene> bench;
+  std::optional<scenarios::BuiltScenario> built;
   sim::SimulatorConfig cfg;
   cfg.seed = r["seed"].as<uint64_t>();
-  sim::Simulator simulator(scene.world, scene.rig, cfg);
-  std::vector<double> total, prepare, cast, points;
+  std::string what;
+  if (r.count("scenario")) {
+    built.emplace(scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>()), cfg.seed));
+    if (built->frames() < static_cast<uint64_t>(scans + kWarmup))
+      throw UsageError(fmt::format("--scans {}: the scenario has only {} scans after {} warm-up scans", scans,
+                                   built->frames() - std::min<uint64_t>(built->frames(), kWarmup), kWarmup));
+    cfg = built->sim_config;
+    what = fmt::format("scenario {} ({} obstacles, {} actors)", built->spec.name, built->obstacles.size(),
+                       built->world.bodies().size());
+  } else {
+    bench.emplace(sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(), r["seed"].as<uint64_t>(),
+                                        duration));
+    what = fmt::format("{} obstacles, {} moving boxes", r["obstacles"].as<int>(), r["movers"].as<int>());
+  }
+  sim::World& world = built ? built->world : bench->world;
+  const sim::SensorRig& rig = built ? built->rig : bench->rig;
+  sim::Simulator simulator(world, rig, cfg);
+  std::vector<double> total, prepare, motion, cast, points;
   size_t n_points = 0;
   for (int k = 0; k < scans + kWarmup; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -65,6 +86,7 @@ int bench_sim(int argc, char** argv) {
     if (k < kWarmup) continue;
     total.push_back(ms);
     prepare.push_back(simulator.last_timing().prepare_ms);
+    motion.push_back(simulator.last_timing().motion_ms);
     cast.push_back(simulator.last_timing().cast_ms);
     points.push_back(simulator.last_timing().points_ms);
     n_points += s.points.size();
@@ -73,16 +95,15 @@ int bench_sim(int argc, char** argv) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
   };
   fmt::print(
-      "storm bench sim: {} scans of {} firings, {} obstacles, {} moving bodies, noise on, one thread on core "
-      "{}\n",
-      scans, cfg.sensor.points_per_frame(), r["obstacles"].as<int>(), r["movers"].as<int>(), sched_getcpu());
+      "storm bench sim: {} scans of {} firings, {}, noise on, one thread on core {}\n", scans,
+      cfg.sensor.points_per_frame(), what, sched_getcpu());
   fmt::print("  points per scan      {:.0f}\n", double(n_points) / scans);
   fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
              percentile(total, 0.5), percentile(total, 0.95));
   fmt::print(
-      "    prepare (poses, rays, noise)  {:.3f}\n    cast (Embree)                 {:.3f}\n"
-      "    returns + ground truth        {:.3f}\n",
-      mean(prepare), mean(cast), mean(points));
+      "    prepare (poses, rays, noise)  {:.3f}\n      of which moving parts placed {:.3f}\n"
+      "    cast (Embree)                 {:.3f}\n    returns + ground truth        {:.3f}\n",
+      mean(prepare), mean(motion), mean(cast), mean(points));
   fmt::print("  real-time factor     {:.0f}x (100 ms of sensor time per scan)\n", 100.0 / mean(total));
   const auto st = sim::pattern_stats(sim::Mid360Pattern(cfg.sensor), cfg.sensor);
   fmt::print("  pattern: band shares");

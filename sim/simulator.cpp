@@ -94,7 +94,9 @@ Scan Simulator::scan(uint64_t frame) {
   out.index = frame;
   out.t_start = frame_start(frame);
   out.stamp = frame_stamp(frame);
+  const auto t_motion = Clock::now();
   world_.set_interval(out.t_start, out.stamp);
+  timing_.motion_ms = ms_since(t_motion);
 
   // Sensor poses across the frame; each ray starts from the pose at its own firing time.
   const auto ns = static_cast<size_t>(config_.pose_samples);

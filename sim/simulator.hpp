@@ -26,6 +26,7 @@ struct SimulatorConfig {
 /// Where the last scan's time went, ms of wall time on the calling thread.
 struct SimTiming {
   double prepare_ms = 0;  // moving parts placed, sensor poses, rays and noise drawn
+  double motion_ms = 0;   // of which: moving parts placed (poses at the motion steps, Embree commit)
   double cast_ms = 0;     // Embree
   double points_ms = 0;   // returns, odometry, ground truth
 };

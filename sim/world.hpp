@@ -2,9 +2,10 @@
 // The Embree world: static surfaces (one triangle mesh each) and moving bodies made of rigid parts,
 // each part on its own trajectory. A ray is cast at its own time within the current interval:
 // moving parts are Embree instances with one rigid transform per motion step across the interval,
-// interpolated at the ray's time (slerp + lerp: exact for constant velocity and constant spin
-// about the part's origin, and within a*h^2/8 of the true path
-// for acceleration a and step h otherwise: 0.8 mm for 10 m/s^2 and the default 25 ms steps).
+// whose matrices Embree interpolates linearly at the ray's time: exact for constant velocity,
+// within a*h^2/8 of the true path for acceleration a and step h (0.8 mm for 10 m/s^2 and the
+// default 25 ms steps), and a rotation by angle w*h per step is off by r*(w*h)^2/8 at radius r
+// (under 1 mm for a 0.5 m limb at 5 rad/s).
 #include <cstdint>
 #include <limits>
 #include <memory>
