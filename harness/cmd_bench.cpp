@@ -61,7 +61,8 @@ int bench_sim(int argc, char** argv) {
   cfg.seed = r["seed"].as<uint64_t>();
   std::string what;
   if (r.count("scenario")) {
-    built.emplace(scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>()), cfg.seed));
+    built.emplace(
+        scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>()), cfg.seed));
     if (built->frames() < static_cast<uint64_t>(scans + kWarmup))
       throw UsageError(fmt::format("--scans {}: the scenario has only {} scans after {} warm-up scans", scans,
                                    built->frames() - std::min<uint64_t>(built->frames(), kWarmup), kWarmup));
@@ -69,8 +70,8 @@ int bench_sim(int argc, char** argv) {
     what = fmt::format("scenario {} ({} obstacles, {} actors)", built->spec.name, built->obstacles.size(),
                        built->world.bodies().size());
   } else {
-    bench.emplace(sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(), r["seed"].as<uint64_t>(),
-                                        duration));
+    bench.emplace(sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(),
+                                        r["seed"].as<uint64_t>(), duration));
     what = fmt::format("{} obstacles, {} moving boxes", r["obstacles"].as<int>(), r["movers"].as<int>());
   }
   sim::World& world = built ? built->world : bench->world;
@@ -94,9 +95,8 @@ int bench_sim(int argc, char** argv) {
   const auto mean = [](const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
   };
-  fmt::print(
-      "storm bench sim: {} scans of {} firings, {}, noise on, one thread on core {}\n", scans,
-      cfg.sensor.points_per_frame(), what, sched_getcpu());
+  fmt::print("storm bench sim: {} scans of {} firings, {}, noise on, one thread on core {}\n", scans,
+             cfg.sensor.points_per_frame(), what, sched_getcpu());
   fmt::print("  points per scan      {:.0f}\n", double(n_points) / scans);
   fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
              percentile(total, 0.5), percentile(total, 0.95));

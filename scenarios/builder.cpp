@@ -222,7 +222,15 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
                              "sensor or a wall for a {:.2f} m wide quadcopter",
                              who, k, q[0], q[1], q[2], 2 * kQuadRadius));
         }
-        if (a.path.loop) wp.push_back(wp.front());
+        if (a.path
+                .loop) {  // lap after lap until the scenario ends (at no less than a twentieth of max_speed)
+          const std::vector<Vec3> lap = wp;
+          double length = 0;
+          for (size_t k = 0; k < lap.size(); ++k) length += (lap[(k + 1) % lap.size()] - lap[k]).norm();
+          const int laps = 1 + static_cast<int>(t_end / (length / (0.05 * a.max_speed)));
+          for (int l = 0; l < laps; ++l) wp.insert(wp.end(), lap.begin(), lap.end());
+          wp.push_back(lap.front());
+        }
         flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
         if (flight_clearance(*flight, keep_out, 0.3, t_end) < kQuadRadius + 0.05)
           fail(a.path.origin,
@@ -230,30 +238,46 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
                            "obstacle (allowed: at least {:.2f} m)",
                            who, flight_clearance(*flight, keep_out, 0.3, t_end), kQuadRadius + 0.05));
       } else {
-        for (int attempt = 0; attempt < 300 && !flight; ++attempt) {
-          std::vector<Vec3> wp;
-          for (int k = 0; k <= a.path.goals; ++k) {
-            for (int tries = 0; tries < 500; ++tries) {
-              const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2),
-                           rng.uniform(a.altitude[0], zmax));
-              if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
-              wp.push_back(p);
-              break;
-            }
+        // Waypoints one at a time: a candidate is kept when the curve segment it completes (the
+        // spline between the two waypoints before it) stays clear, so one bad stretch costs one
+        // redraw, not the whole flight.
+        auto segment_clear = [&](const std::vector<Vec3>& wp, size_t seg) {
+          for (int k = 0; k <= 40; ++k) {
+            const Vec3 q = spline_point(wp, seg, k / 40.0);
+            if (!clear_point(q) || q.z() < a.altitude[0] - 0.1 || q.z() > zmax + 0.1) return false;
           }
-          if (wp.size() < 2) continue;
-          FlightPath f = time_flight(wp, a.max_speed, a.max_accel, a.start);
-          bool ok = flight_clearance(f, keep_out, 0.3, t_end) >= kQuadRadius + 0.05;
-          for (size_t k = 0; ok && k < f.p.size(); ++k)
-            ok = std::abs(f.p[k].x()) < rx / 2 - kQuadRadius && std::abs(f.p[k].y()) < ry / 2 - kQuadRadius &&
-                 f.p[k].z() > a.altitude[0] - 0.1 && f.p[k].z() < zmax + 0.1;
-          if (ok) flight = std::move(f);
+          return true;
+        };
+        std::vector<Vec3> wp;
+        int tries = 0, misses = 0;
+        while (static_cast<int>(wp.size()) <= a.path.goals && tries < 50000) {
+          ++tries;
+          const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2),
+                       rng.uniform(a.altitude[0], zmax));
+          if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
+          bool chord = true;  // the straight line there must be clear: the curve stays near it
+          for (int k = 1; chord && !wp.empty() && k < 20; ++k)
+            chord = clear_point(wp.back() + (p - wp.back()) * (k / 20.0));
+          if (!chord) continue;
+          wp.push_back(p);
+          if (wp.size() >= 3 && !segment_clear(wp, wp.size() - 3)) {
+            wp.pop_back();
+            if (++misses > 100 && wp.size() > 1) {  // a dead end: step back one waypoint
+              wp.pop_back();
+              misses = 0;
+            }
+            continue;
+          }
+          misses = 0;
         }
-        if (!flight)
+        // The last segment (its far end mirrored) must be clear too; drop waypoints until it is.
+        while (wp.size() >= 2 && !segment_clear(wp, wp.size() - 2)) wp.pop_back();
+        if (wp.size() < 2)
           fail(a.path.origin,
-               fmt::format("{}: no flight clear of the obstacles found in 300 tries; allowed: fewer "
-                           "goals, fewer obstacles or a wider altitude range",
+               fmt::format("{}: no flight clear of the obstacles found; allowed: fewer obstacles or a "
+                           "wider altitude range",
                            who));
+        flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
       }
       sim::Body body =
           make_quadcopter(fmt::format("quadcopter-{}", i), std::make_shared<FlightPath>(*flight), t_end);

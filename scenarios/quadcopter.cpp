@@ -45,6 +45,12 @@ Vec3 catmull_rom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3,
 
 }  // namespace
 
+Vec3 spline_point(const std::vector<Vec3>& wp, size_t i, double u) {
+  const Vec3 p0 = i == 0 ? 2 * wp[0] - wp[1] : wp[i - 1];
+  const Vec3 p3 = i + 2 < wp.size() ? wp[i + 2] : 2 * wp[i + 1] - wp[i];
+  return catmull_rom(p0, wp[i], wp[i + 1], p3, u);
+}
+
 FlightPath time_flight(const std::vector<Vec3>& wp, double max_speed, double max_accel, double t0) {
   if (!(max_speed > 0) || !(max_accel > 0) || wp.empty())
     throw std::invalid_argument(fmt::format(

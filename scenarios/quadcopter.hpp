@@ -20,6 +20,10 @@ struct FlightPath {
   [[nodiscard]] sim::Vec3 acceleration(double t) const;
 };
 
+/// The flight's curve: segment i (from waypoints[i] to waypoints[i + 1]) at u in [0, 1], a
+/// centripetal Catmull-Rom spline (the ends mirrored). Segment i depends on waypoints i-1 .. i+2.
+sim::Vec3 spline_point(const std::vector<sim::Vec3>& waypoints, size_t i, double u);
+
 /// Times a flight through the waypoints (first: where it starts, at rest; it comes to rest at
 /// the last). Throws std::invalid_argument if the limits are not positive.
 FlightPath time_flight(const std::vector<sim::Vec3>& waypoints, double max_speed, double max_accel,
