@@ -222,16 +222,19 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
                              "sensor or a wall for a {:.2f} m wide quadcopter",
                              who, k, q[0], q[1], q[2], 2 * kQuadRadius));
         }
-        if (a.path
-                .loop) {  // lap after lap until the scenario ends (at no less than a twentieth of max_speed)
-          const std::vector<Vec3> lap = wp;
-          double length = 0;
-          for (size_t k = 0; k < lap.size(); ++k) length += (lap[(k + 1) % lap.size()] - lap[k]).norm();
-          const int laps = 1 + static_cast<int>(t_end / (length / (0.05 * a.max_speed)));
-          for (int l = 0; l < laps; ++l) wp.insert(wp.end(), lap.begin(), lap.end());
-          wp.push_back(lap.front());
-        }
         flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
+        if (a.path.loop) {
+          // Lap after lap until the scenario ends.
+          const std::vector<Vec3> lap = wp;
+          wp.push_back(lap.front());
+          flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
+          for (int laps = 1; laps < 1000 && flight->t0 + flight->dt * double(flight->p.size()) < t_end;
+               ++laps) {
+            wp.insert(wp.end(), lap.begin() + 1, lap.end());
+            wp.push_back(lap.front());
+            flight = time_flight(wp, a.max_speed, a.max_accel, a.start);
+          }
+        }
         if (flight_clearance(*flight, keep_out, 0.3, t_end) < kQuadRadius + 0.05)
           fail(a.path.origin,
                fmt::format("{}: the smooth flight through these waypoints passes within {:.2f} m of an "
@@ -255,6 +258,10 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
           const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2),
                        rng.uniform(a.altitude[0], zmax));
           if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
+          if (wp.size() >= 2) {  // no hairpins: turn by at most 120 degrees at a waypoint
+            const Vec3 d_in = wp.back() - wp[wp.size() - 2], d_out = p - wp.back();
+            if (d_in.dot(d_out) < -0.5 * d_in.norm() * d_out.norm()) continue;
+          }
           bool chord = true;  // the straight line there must be clear: the curve stays near it
           for (int k = 1; chord && !wp.empty() && k < 20; ++k)
             chord = clear_point(wp.back() + (p - wp.back()) * (k / 20.0));

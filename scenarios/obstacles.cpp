@@ -20,20 +20,33 @@ sim::Pose at_floor(const Vec2& c, double yaw, double z = 0.0) {
   return sim::make_pose(Vec3(c.x(), c.y(), z), 0, 0, yaw);
 }
 
+// Adds a box given in the obstacle's own frame (origin on the floor, yaw 0) to mesh and solids.
+void add_box(Obstacle& o, const Vec3& size, const Vec3& local_centre, double local_yaw = 0.0) {
+  const sim::Pose T =
+      at_floor(o.footprint.center, o.footprint.yaw) * sim::make_pose(local_centre, 0, 0, local_yaw);
+  o.mesh.append(sim::make_box(size), T);
+  o.solids.push_back({T.translation(), size / 2, o.footprint.yaw + local_yaw});
+}
+
 // Collapsible table: a thin top on four 15 mm legs, each pair of legs joined by a low crossbar.
 Obstacle table(const FixedObstacle& s, sim::Rng& rng) {
   const double len = s.size ? (*s.size)[0] : 1.8 * rng.uniform(0.97, 1.03);
   const double wid = s.size ? (*s.size)[1] : 0.75 * rng.uniform(0.97, 1.03);
   const double h = s.height.value_or(0.74 + rng.uniform(-0.01, 0.01));
   const double inset = 0.08;
-  sim::Mesh local = sim::make_table(Vec3(len, wid, 0.03), h, 0.015, inset);
-  for (int sx : {-1, 1})
-    local.append(sim::make_box(Vec3(0.02, wid - 2 * inset, 0.02)),
-                 sim::make_pose(Vec3(sx * (len / 2 - inset), 0, 0.15)));
   Obstacle o;
   o.footprint = {Vec2(s.at[0], s.at[1]), Vec2(len / 2, wid / 2), s.yaw_deg * sim::kDegToRad};
   o.height = h;
-  o.mesh.append(local, at_floor(o.footprint.center, o.footprint.yaw));
+  o.mesh.append(sim::make_table(Vec3(len, wid, 0.03), h, 0.015, inset),
+                at_floor(o.footprint.center, o.footprint.yaw));
+  const sim::Pose T = at_floor(o.footprint.center, o.footprint.yaw);
+  o.solids.push_back({T * Vec3(0, 0, h - 0.015), Vec3(len / 2, wid / 2, 0.015), o.footprint.yaw});  // top
+  for (int sx : {-1, 1}) {
+    for (int sy : {-1, 1})  // legs, as their bounding boxes
+      o.solids.push_back({T * Vec3(sx * (len / 2 - inset), sy * (wid / 2 - inset), (h - 0.03) / 2),
+                          Vec3(0.015, 0.015, (h - 0.03) / 2), o.footprint.yaw});
+    add_box(o, Vec3(0.02, wid - 2 * inset, 0.02), Vec3(sx * (len / 2 - inset), 0, 0.15));  // crossbar
+  }
   return o;
 }
 
@@ -43,20 +56,17 @@ Obstacle pillar(const FixedObstacle& s, sim::Rng& rng) {
   const double h = s.height.value_or(rng.uniform(1.0, 2.0));
   const double side = 0.6 * rng.uniform(0.97, 1.03);
   const int blocks = std::max(1, static_cast<int>(std::ceil(h / 0.3 - 1e-9)));
-  sim::Mesh local;
+  Obstacle o;
+  o.footprint = {Vec2(s.at[0], s.at[1]), Vec2(side / 2 + 0.02, side / 2 + 0.02), s.yaw_deg * sim::kDegToRad};
+  o.height = h;
   double z = 0;
   for (int b = 0; b < blocks; ++b) {
     const double bh = std::min(0.3, h - z);
     if (bh < 0.02) break;
     const Vec3 off(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), z + bh / 2);
-    local.append(sim::make_box(Vec3(side, side, bh - 0.002)),
-                 sim::make_pose(off, 0, 0, rng.uniform(-2, 2) * sim::kDegToRad));
+    add_box(o, Vec3(side, side, bh - 0.002), off, rng.uniform(-2, 2) * sim::kDegToRad);
     z += bh;
   }
-  Obstacle o;
-  o.footprint = {Vec2(s.at[0], s.at[1]), Vec2(side / 2 + 0.02, side / 2 + 0.02), s.yaw_deg * sim::kDegToRad};
-  o.height = h;
-  o.mesh.append(local, at_floor(o.footprint.center, o.footprint.yaw));
   return o;
 }
 
@@ -64,14 +74,11 @@ Obstacle pillar(const FixedObstacle& s, sim::Rng& rng) {
 Obstacle panel(const FixedObstacle& s, sim::Rng& rng) {
   const double w = s.width.value_or(1.2 * rng.uniform(0.95, 1.05));
   const double h = s.height.value_or(rng.uniform(1.3, 1.8));
-  sim::Mesh local;
-  local.append(sim::make_box(Vec3(w, 0.06, h - 0.05)), sim::make_pose(Vec3(0, 0, 0.05 + (h - 0.05) / 2)));
-  for (int sx : {-1, 1})
-    local.append(sim::make_box(Vec3(0.08, 0.35, 0.05)), sim::make_pose(Vec3(sx * (w / 2 - 0.1), 0, 0.025)));
   Obstacle o;
   o.footprint = {Vec2(s.at[0], s.at[1]), Vec2(w / 2, 0.175), s.yaw_deg * sim::kDegToRad};
   o.height = h;
-  o.mesh.append(local, at_floor(o.footprint.center, o.footprint.yaw));
+  add_box(o, Vec3(w, 0.06, h - 0.05), Vec3(0, 0, 0.05 + (h - 0.05) / 2));
+  for (int sx : {-1, 1}) add_box(o, Vec3(0.08, 0.35, 0.05), Vec3(sx * (w / 2 - 0.1), 0, 0.025));
   return o;
 }
 
@@ -81,8 +88,7 @@ Obstacle box(const FixedObstacle& s, sim::Rng& rng) {
   Obstacle o;
   o.footprint = {Vec2(s.at[0], s.at[1]), Vec2(size[0] / 2, size[1] / 2), s.yaw_deg * sim::kDegToRad};
   o.height = size[2];
-  o.mesh.append(sim::make_box(Vec3(size[0], size[1], size[2])),
-                at_floor(o.footprint.center, o.footprint.yaw, size[2] / 2));
+  add_box(o, Vec3(size[0], size[1], size[2]), Vec3(0, 0, size[2] / 2));
   return o;
 }
 
@@ -161,6 +167,13 @@ class WalkGrid {
 };
 
 }  // namespace
+
+bool Solid::contains(const sim::Vec3& p) const {
+  const sim::Vec3 d = p - center;
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  const sim::Vec3 q(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), d.z());
+  return (q.cwiseAbs().array() <= half.array()).all();
+}
 
 Obstacle make_obstacle(const FixedObstacle& spec, sim::Rng& rng, const std::string& name) {
   Obstacle o = spec.kind == "table"    ? table(spec, rng)

@@ -14,11 +14,21 @@ namespace storm::scenarios {
 using sim::Rect;
 using sim::Vec2;
 
+/// A solid box of an obstacle (world frame, turned by yaw about z): the exact volume a body must
+/// not enter. A table is its top, legs and crossbars, not its whole footprint.
+struct Solid {
+  sim::Vec3 center = sim::Vec3::Zero();
+  sim::Vec3 half = sim::Vec3::Zero();
+  double yaw = 0;
+  [[nodiscard]] bool contains(const sim::Vec3& p) const;
+};
+
 struct Obstacle {
   std::string name, kind;
   Rect footprint;     // on the floor
   double height = 0;  // m, top of the obstacle
   sim::Mesh mesh;     // world frame
+  std::vector<Solid> solids;
 };
 
 /// Builds one obstacle at (x, y, yaw) with the spec's overrides; sizes the spec leaves open vary

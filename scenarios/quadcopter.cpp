@@ -89,12 +89,17 @@ FlightPath time_flight(const std::vector<Vec3>& wp, double max_speed, double max
   const double a_lat = 0.7 * max_accel, a_long = 0.7 * max_accel;
   const size_t n = pts.size();
   std::vector<double> v(n, max_speed);
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Vec3 d1 = pts[i] - pts[i - 1], d2 = pts[i + 1] - pts[i];
+  // Curvature: the larger of the turns over +-2 cm and +-10 cm (single 1 cm samples are noisy,
+  // wide windows miss tight turns).
+  auto kappa_at = [&](size_t i, size_t w) {
+    const size_t a = i >= w ? i - w : 0, b = std::min(n - 1, i + w);
+    const Vec3 d1 = pts[i] - pts[a], d2 = pts[b] - pts[i];
     const double l1 = d1.norm(), l2 = d2.norm();
-    if (l1 < 1e-9 || l2 < 1e-9) continue;
-    const double turn = std::acos(std::clamp(d1.dot(d2) / (l1 * l2), -1.0, 1.0));
-    const double kappa = turn / (0.5 * (l1 + l2));
+    if (l1 < 1e-9 || l2 < 1e-9) return 0.0;
+    return std::acos(std::clamp(d1.dot(d2) / (l1 * l2), -1.0, 1.0)) / (0.5 * (l1 + l2));
+  };
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const double kappa = std::max(kappa_at(i, 2), kappa_at(i, 10));
     if (kappa > 1e-9) v[i] = std::min(v[i], std::sqrt(a_lat / kappa));
   }
   v.front() = v.back() = 0;

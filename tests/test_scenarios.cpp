@@ -1,0 +1,226 @@
+// Scenario files, procedural worlds, people, quadcopters and their ground truth.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "scenarios/quadcopter.hpp"
+#include "sim/simulator.hpp"
+
+using namespace storm;
+using scenarios::ScenarioError;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kScenarios = fs::path(STORM_SOURCE_DIR) / "scenarios";
+
+scenarios::ScenarioSpec parse(const std::string& yaml) {
+  return scenarios::parse_scenario(yaml, "test.yaml");
+}
+
+// Does the body's geometry at time t enter any obstacle's solid volume? `worst` tracks the
+// closest approach of any vertex to an obstacle's footprint (below the obstacle's top).
+bool body_hits_obstacle(const sim::Body& body, const std::vector<scenarios::Obstacle>& obstacles, double t,
+                        double& worst) {
+  for (const auto& part : body.parts) {
+    const sim::Pose T = part.trajectory->pose(t);
+    for (const auto& v : part.mesh.vertices) {
+      const sim::Vec3 w = T * v.cast<double>();
+      for (const auto& o : obstacles) {
+        if (w.z() > o.height) continue;
+        worst = std::min(worst, sim::distance(o.footprint, sim::Vec2(w.x(), w.y())));
+        for (const auto& solid : o.solids)
+          if (solid.contains(w)) {
+            UNSCOPED_INFO("part " << part.name << " vertex " << w.transpose() << " in " << o.name);
+            return true;
+          }
+      }
+    }
+  }
+  return false;
+}
+}  // namespace
+
+TEST_CASE("every file under scenarios/ loads and builds", "[scenarios]") {
+  size_t files = 0, suites = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kScenarios)) {
+    if (e.path().extension() != ".yaml") continue;
+    INFO(e.path().string());
+    ++files;
+    if (scenarios::is_suite_file(e.path().string())) {
+      const auto suite = scenarios::load_suite(e.path().string());
+      CHECK_FALSE(suite.jobs.empty());
+      for (const auto& job : suite.jobs) CHECK(fs::exists(job.scenario_path));
+      ++suites;
+    } else {
+      const auto built = scenarios::build_scenario(scenarios::load_scenario(e.path().string()));
+      CHECK(built.frames() > 0);
+      CHECK(built.world.bodies().size() == built.spec.actors.size());
+    }
+  }
+  CHECK(files >= 18);
+  CHECK(suites == 2);
+}
+
+TEST_CASE("procedural placement: deterministic per seed, overlap-free, for every count up to 31",
+          "[scenarios]") {
+  for (int count = 0; count <= 31; ++count) {
+    auto spec =
+        parse(fmt::format("name: p\nseed: 7\nobstacles:\n  random: {{count: {}, min_gap: 0.3}}\n", count));
+    const auto a = scenarios::place_obstacles(spec), b = scenarios::place_obstacles(spec);
+    INFO("count " << count);
+    REQUIRE(a.size() == static_cast<size_t>(count));
+    for (size_t i = 0; i < a.size(); ++i) {
+      CHECK((a[i].footprint.center - b[i].footprint.center).norm() == 0.0);
+      CHECK(a[i].footprint.yaw == b[i].footprint.yaw);
+      CHECK(sim::inside_room(a[i].footprint, 10, 10));
+      CHECK(sim::distance(a[i].footprint, sim::Vec2(0, 0)) >= 1.0);  // keep_clear around the sensor
+      for (size_t j = 0; j < i; ++j) CHECK(sim::distance(a[i].footprint, a[j].footprint) >= 0.3 - 1e-9);
+    }
+  }
+  // Another seed, another layout.
+  auto s1 = parse("name: p\nseed: 1\nobstacles: {random: {count: 10}}\n");
+  auto s2 = parse("name: p\nseed: 2\nobstacles: {random: {count: 10}}\n");
+  CHECK((scenarios::place_obstacles(s1)[0].footprint.center -
+         scenarios::place_obstacles(s2)[0].footprint.center)
+            .norm() > 0);
+}
+
+TEST_CASE("people never walk into obstacles, and do walk close to them", "[scenarios][human]") {
+  const auto built =
+      scenarios::build_scenario(scenarios::load_scenario((kScenarios / "paper/humans_31.yaml").string()));
+  REQUIRE(built.world.bodies().size() == 3);
+  for (uint32_t id = 1; id <= 3; ++id) {
+    const sim::Body& body = built.world.body(id);
+    double closest = 1e9, travelled = 0;
+    sim::Vec3 last = body.parts[0].trajectory->pose(std::max(0.0, body.appear)).translation();
+    for (double t = std::max(0.0, body.appear); t <= built.spec.duration; t += 0.2) {
+      INFO(body.name << " at t = " << t);
+      REQUIRE_FALSE(body_hits_obstacle(body, built.obstacles, t, closest));
+      const sim::Vec3 p = body.parts[0].trajectory->pose(t).translation();
+      travelled += (p - last).head<2>().norm();
+      last = p;
+    }
+    INFO(body.name);
+    CHECK(closest < 0.3);  // some part of the body passes within 0.3 m of an obstacle
+    CHECK(travelled > 0.8 * 1.1 * (built.spec.duration - 6.0));  // it keeps walking
+  }
+}
+
+TEST_CASE("a quadcopter's speed peaks within 5 % of max_speed, accelerations within max_accel",
+          "[scenarios][quad]") {
+  for (const char* file : {"paper/quad_00.yaml", "paper/quad_26.yaml", "stress/quad_fast_empty.yaml"}) {
+    const auto built = scenarios::build_scenario(scenarios::load_scenario((kScenarios / file).string()));
+    const auto& a = built.spec.actors.at(0);
+    const sim::Trajectory& tr = *built.world.body(1).parts[0].trajectory;
+    double peak = 0, peak_acc = 0;
+    const double h = 0.05;
+    for (double t = h; t + h <= built.spec.duration; t += 0.01) {
+      const sim::Vec3 p0 = tr.pose(t - h).translation(), p1 = tr.pose(t).translation(),
+                      p2 = tr.pose(t + h).translation();
+      peak = std::max(peak, (p2 - p0).norm() / (2 * h));
+      peak_acc = std::max(peak_acc, (p2 - 2 * p1 + p0).norm() / (h * h));
+      REQUIRE(p1.z() >= a.altitude[0] - 0.1);
+      REQUIRE(p1.z() <= a.altitude[1] + 0.1);
+    }
+    INFO(file);
+    CHECK(peak >= 0.95 * a.max_speed);
+    CHECK(peak <= 1.05 * a.max_speed);
+    CHECK(peak_acc <= 1.1 * a.max_accel);
+  }
+}
+
+TEST_CASE("ground truth: centre is the box centre, visibility the labelled returns, proximity to obstacles",
+          "[scenarios][truth]") {
+  const auto spec = scenarios::load_scenario((kScenarios / "stress/human_brushing_pillars.yaml").string());
+  auto built = scenarios::build_scenario(spec);
+  sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  double closest = 1e9;
+  for (uint64_t k = 0; k < 150; k += 3) {
+    const sim::Scan scan = simulator.scan(k);
+    REQUIRE(scan.truth.size() == 1);
+    const auto& t = scan.truth[0];
+    CHECK((t.center - t.box.center()).norm() < 1e-12);
+    CHECK((t.box.center() - built.world.body_bounds(t.id, scan.stamp).center()).norm() < 1e-12);
+    uint32_t labelled = 0;
+    for (const auto& p : scan.points) labelled += p.label == t.id;
+    CHECK(t.returns == labelled);
+    closest = std::min(closest, t.proximity);
+  }
+  CHECK(closest < 0.3);  // the walk brushes the pillars
+  CHECK(closest > 0.0);  // without touching them
+}
+
+TEST_CASE("an actor that starts later is absent before its start", "[scenarios][truth]") {
+  auto built =
+      scenarios::build_scenario(parse("name: late\nduration: 3\nactors:\n  - {kind: box, speed: 1.0, start: "
+                                      "1.0, path: {type: waypoints, points: [[-2, 2], [2, 2]]}}\n"));
+  sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  const auto early = simulator.scan(5), late = simulator.scan(15);
+  CHECK(early.truth.empty());
+  for (const auto& p : early.points) REQUIRE(p.label == 0);
+  REQUIRE(late.truth.size() == 1);
+  CHECK(late.truth[0].returns > 0);
+}
+
+TEST_CASE("bad scenario files: clear errors with file:line and what is allowed", "[scenarios][errors]") {
+  auto fails = [](const std::string& yaml, const std::string& needle) {
+    INFO(yaml);
+    CHECK_THROWS_WITH(scenarios::build_scenario(parse(yaml)), Catch::Contains(needle));
+  };
+  fails("name: a\nactors:\n  - kind: human\n    speeed: 1.2\n",
+        "test.yaml:4: unknown key 'speeed' in actors[0] (did you mean 'speed'?); allowed: kind, height");
+  fails("name: a\ndurration: 5\n",
+        "test.yaml:2: unknown key 'durration' in the scenario (did you mean 'duration'?)");
+  fails("name: a\nactors:\n  - {kind: human, speed: fast}\n",
+        "test.yaml:3: actors[0].speed = 'fast': expected a number");
+  fails("name: a\nactors:\n  - {kind: human, speed: 3.5}\n", "actors[0].speed = 3.5: allowed  0.5 .. 2 m/s");
+  fails("name: a\nroom:\n  size: [10, -2, 3]\n", "test.yaml:3: room.size[1] = -2: allowed  1 .. 100 m");
+  fails("name: a\nobstacles:\n  fixed:\n    - {kind: table, at: [4.8, 0]}\n",
+        "test.yaml:4: obstacles.fixed[0]: a table at [4.8, 0] does not fit inside the 10 x 10 m room");
+  fails("name: a\nobstacles:\n  random: {count: 150}\n", "test.yaml:3: obstacles.random.count = 150: only");
+  fails("name: a\nobstacles:\n  fixed:\n    - {kind: rock, at: [1, 1]}\n",
+        "obstacles.fixed[0].kind = 'rock': allowed table, pillar, panel, box");
+  fails("name: Bad Name\n", "name = 'Bad Name': allowed lower-case letters");
+  fails("description: x\n", "test.yaml:1: name is required");
+  fails("name: a\nactors:\n  - {kind: quadcopter, max_speed: 9}\n",
+        "actors[0].max_speed = 9: allowed  0.5 .. 6 m/s");
+  // A waypoint inside an obstacle, and one walled in by panels.
+  fails(
+      "name: a\nobstacles:\n  fixed:\n    - {kind: box, at: [3, 3], size: [1, 1, 1]}\nactors:\n"
+      "  - kind: human\n    path:\n      type: waypoints\n      points: [[-3, -3], [3, 3]]\n",
+      "test.yaml:9: actors[0] (human).path.points[1] [3.00, 3.00] is not free");
+  fails(
+      "name: a\nobstacles:\n  fixed:\n"
+      "    - {kind: box, at: [3.0, 1.6], size: [2.4, 0.2, 1.0]}\n    - {kind: box, at: [3.0, 4.4], size: "
+      "[2.4, 0.2, 1.0]}\n"
+      "    - {kind: box, at: [1.6, 3.0], size: [0.2, 2.4, 1.0]}\n    - {kind: box, at: [4.4, 3.0], size: "
+      "[0.2, 2.4, 1.0]}\n"
+      "actors:\n  - kind: human\n    path: {type: waypoints, points: [[-3, -3], [3, 3]]}\n",
+      "cannot be reached from [-3.00, -3.00] without passing through an obstacle");
+  CHECK_THROWS_WITH(scenarios::parse_scenario("name: a\nroom: [1, 2\n", "broken.yaml"),
+                    Catch::Contains("broken.yaml:") && Catch::Contains("YAML syntax error"));
+  CHECK_THROWS_WITH(scenarios::load_scenario("/nonexistent/x.yaml"),
+                    Catch::Contains("/nonexistent/x.yaml: cannot read"));
+}
+
+TEST_CASE("suite files: detectors, metrics and scenario paths are checked", "[scenarios][errors]") {
+  const std::string dir = (kScenarios / "suites").string() + "/x.yaml";
+  CHECK_NOTHROW(
+      scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/box_crossing.yaml\n    criteria:\n      - "
+                             "{detector: storm, metric: recall, dist: 0.5, min: 0.9}\n",
+                             dir));
+  CHECK_THROWS_WITH(scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/nope.yaml\n", dir),
+                    Catch::Contains("x.yaml:3: jobs[0].scenario = '../ci/nope.yaml': no such file"));
+  CHECK_THROWS_WITH(scenarios::parse_suite("name: s\ndetectors: [storm, yolo]\njobs: []\n", dir),
+                    Catch::Contains("detectors[1] = 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc"));
+  CHECK_THROWS_WITH(
+      scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/box_crossing.yaml\n    criteria:\n"
+                             "      - {detector: storm, metric: recall, min: 0.9}\n",
+                             dir),
+      Catch::Contains("x.yaml:5: jobs[0].criteria[0]: metric recall needs dist"));
+}
