@@ -139,15 +139,16 @@ double flight_clearance(const FlightPath& f, const std::vector<Obstacle>& obstac
 sim::Body make_quadcopter(const std::string& name, std::shared_ptr<const FlightPath> flight, double t_end) {
   // Frame with its origin at the centre of the bounding box (0.2 m tall: z from -0.1 to 0.1).
   sim::Mesh m;
-  m.append(sim::make_box(Vec3(0.16, 0.11, 0.07)), sim::make_pose(Vec3(0, 0, 0.02)));  // body + battery
-  m.append(sim::make_box(Vec3(0.10, 0.08, 0.03)), sim::make_pose(Vec3(0, 0, 0.07)));  // top plate, GPS
+  m.append(sim::make_box(Vec3(0.20, 0.14, 0.08)), sim::make_pose(Vec3(0, 0, 0.02)));   // plates + battery
+  m.append(sim::make_box(Vec3(0.12, 0.10, 0.03)), sim::make_pose(Vec3(0, 0, 0.075)));  // autopilot, GPS
   const double arm = 0.25;  // m, centre to motor: 0.5 m motor to motor
   for (int k = 0; k < 4; ++k) {
     const double a = M_PI / 4 + k * M_PI / 2;
     const Vec3 motor(arm * std::cos(a), arm * std::sin(a), 0.03);
-    m.append(sim::make_box(Vec3(arm, 0.022, 0.022)), sim::make_pose(0.5 * motor, 0, 0, a));     // arm
-    m.append(sim::make_cylinder(0.018, 0.035, 8), sim::make_pose(motor + Vec3(0, 0, 0.02)));    // motor
-    m.append(sim::make_cylinder(0.127, 0.006, 20), sim::make_pose(motor + Vec3(0, 0, 0.045)));  // rotor disc
+    m.append(sim::make_box(Vec3(arm, 0.03, 0.03)), sim::make_pose(0.5 * motor, 0, 0, a));     // arm
+    m.append(sim::make_cylinder(0.022, 0.04, 8), sim::make_pose(motor + Vec3(0, 0, 0.025)));  // motor
+    // A spinning propeller as the LiDAR sees it: a disc about 1.5 cm thick.
+    m.append(sim::make_cylinder(0.127, 0.015, 20), sim::make_pose(motor + Vec3(0, 0, 0.05)));
   }
   for (int side : {-1, 1}) {  // landing gear: two legs and a skid per side
     for (int fb : {-1, 1})

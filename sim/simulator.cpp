@@ -57,16 +57,17 @@ double Simulator::frame_stamp(uint64_t frame) const {
 void Simulator::check_covers(uint64_t frames) const {
   if (frames == 0) return;
   const double t_end = frame_stamp(frames - 1);
-  auto covers = [&](const Trajectory& tr, const std::string& who) {
-    if (!(tr.t_begin() <= 0.0 && tr.t_end() >= t_end))
+  auto covers = [&](const Trajectory& tr, double from, const std::string& who) {
+    if (!(tr.t_begin() <= from && tr.t_end() >= t_end))
       throw std::out_of_range(
-          fmt::format("{} (trajectory '{}') is defined over [{}, {}] s, but the "
-                      "simulation needs [0, {}] s",
-                      who, tr.name(), tr.t_begin(), tr.t_end(), t_end));
+          fmt::format("{} (trajectory '{}') is defined over [{:.6g}, {:.6g}] s, but the simulation needs "
+                      "[{:.6g}, {:.6g}] s",
+                      who, tr.name(), tr.t_begin(), tr.t_end(), from, t_end));
   };
-  covers(*rig_.platform, "the sensor");
-  for (const auto& b : world_.bodies())
-    for (const auto& p : b.parts) covers(*p.trajectory, fmt::format("body '{}' part '{}'", b.name, p.name));
+  covers(*rig_.platform, 0.0, "the sensor");
+  for (const auto& b : world_.bodies())  // a body is needed only from its appearance on
+    for (const auto& p : b.parts)
+      covers(*p.trajectory, std::max(0.0, b.appear), fmt::format("body '{}' part '{}'", b.name, p.name));
 }
 
 double Simulator::proximity(const Aabb& box) const {

@@ -160,6 +160,7 @@ TEST_CASE("an actor that starts later is absent before its start", "[scenarios][
       scenarios::build_scenario(parse("name: late\nduration: 3\nactors:\n  - {kind: box, speed: 1.0, start: "
                                       "1.0, path: {type: waypoints, points: [[-2, 2], [2, 2]]}}\n"));
   sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  CHECK_NOTHROW(simulator.check_covers(built.frames()));  // its trajectory starts at its start
   const auto early = simulator.scan(5), late = simulator.scan(15);
   CHECK(early.truth.empty());
   for (const auto& p : early.points) REQUIRE(p.label == 0);
@@ -223,4 +224,33 @@ TEST_CASE("suite files: detectors, metrics and scenario paths are checked", "[sc
                              "      - {detector: storm, metric: recall, min: 0.9}\n",
                              dir),
       Catch::Contains("x.yaml:5: jobs[0].criteria[0]: metric recall needs dist"));
+}
+
+TEST_CASE("a quadcopter 4 m away gives a sparse handful of returns per scan", "[scenarios][quad]") {
+  auto built =
+      scenarios::build_scenario(parse("name: q\nduration: 2\nburn_in: 0\nactors:\n  - {kind: quadcopter, "
+                                      "path: {type: waypoints, points: [[4, 0, 1.0], [4, 0.01, 1.0]]}}\n"));
+  sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  double total = 0;
+  for (uint64_t k = 5; k < 15; ++k) total += simulator.scan(k).truth.at(0).returns;
+  INFO("mean returns " << total / 10);
+  CHECK(total / 10 >= 10);  // measured 14.9: a 0.6 x 0.2 m silhouette of thin parts at ~1 point/deg^2
+  CHECK(total / 10 <= 80);
+}
+
+TEST_CASE("same scenario and seed, same bytes; another seed, another world", "[scenarios][determinism]") {
+  auto run = [](uint64_t seed) {
+    auto built = scenarios::build_scenario(
+        scenarios::load_scenario((kScenarios / "ci/human_04_short.yaml").string()), seed);
+    sim::Simulator simulator(built.world, built.rig, built.sim_config);
+    std::string bytes;
+    for (uint64_t k = 0; k < 20; k += 4) {
+      const auto s = simulator.scan(k);
+      for (const auto& p : s.points) bytes.append(reinterpret_cast<const char*>(&p.x), 12);
+      bytes += fmt::format("{:.9f}", s.truth.at(0).center.x());
+    }
+    return bytes;
+  };
+  CHECK(run(5) == run(5));
+  CHECK(run(5) != run(6));
 }
