@@ -143,7 +143,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
     humans.push_back(i);
   }
   if (!humans.empty()) {
-    const FreeSpace space(rx, ry, keep_out, max_half + 0.05);
+    const FreeSpace space(rx, ry, keep_out, max_half + 0.08);
     for (size_t h = 0; h < humans.size(); ++h) {
       const ActorSpec& a = spec.actors[humans[h]];
       const std::string who = fmt::format("actors[{}] (human)", humans[h]);
@@ -187,7 +187,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
     for (size_t h = 0; h < humans.size(); ++h) {
       sim::Body body = make_human(fmt::format("human-{}", humans[h]), shapes[h],
                                   std::make_shared<WalkPath>(paths[h]), t_end);
-      body.appear = spec.actors[humans[h]].start;
+      body.appear = paths[h].appear;
       b.world.add_body(std::move(body));
     }
   }

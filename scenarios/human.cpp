@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 namespace storm::scenarios {
 
@@ -27,6 +29,7 @@ struct Agent {
   double heading = 0;  // unwrapped
   Vec2 v_smooth = Vec2::Zero();
   double distance = 0;
+  bool backing = false;     // stepping back along the route to make room: keeps facing forward
   std::vector<double> arc;  // cumulative length at each route point
 };
 
@@ -47,7 +50,7 @@ std::pair<Vec2, Vec2> route_at(const Walker& w, const Agent& a, double s) {
 
 std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const FreeSpace& space,
                                        double t_end) {
-  constexpr double kDt = 0.05, kRange = 1.2, kPass = 0.3, kSmooth = 0.25;
+  constexpr double kDt = 0.05, kRange = 1.2, kPass = 0.3, kSmooth = 0.5, kApart = 0.45;
   std::vector<Agent> agents(walkers.size());
   std::vector<WalkPath> paths(walkers.size());
   for (size_t i = 0; i < walkers.size(); ++i) {
@@ -62,6 +65,7 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
     a.heading = std::atan2(d.y(), d.x());
     paths[i].dt = kDt;
   }
+  std::vector<char> present(walkers.size(), 0);
   const auto steps = static_cast<size_t>(std::ceil(t_end / kDt)) + 1;
   for (size_t k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * kDt;
@@ -73,37 +77,86 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
       const Walker& w = walkers[i];
       Agent& a = agents[i];
       next[i] = a.p;
-      if (t < w.start || a.arc.back() <= 0 || (!w.loop && a.s >= a.arc.back())) continue;
+      if (!present[i]) {  // appears at its start time, or once its starting point is clear
+        bool clear = t >= w.start;
+        for (size_t j = 0; clear && j < walkers.size(); ++j)
+          clear = j == i || !present[j] || (a.p - (j < i ? next[j] : agents[j].p)).norm() >= kApart;
+        if (!clear) continue;
+        present[i] = true;
+        paths[i].appear = t;
+      }
+      if (a.arc.back() <= 0 || (!w.loop && a.s >= a.arc.back())) continue;
       const Vec2 dir = route_at(w, a, a.s).second;
-      // The social rule: near a lower-numbered walker (which keeps right of way), step aside to
-      // the right of the route where the floor is free, and slow down while it is ahead.
+      // The social rule, decided in order of right of way (lower numbers first, against their
+      // already decided next positions): everybody steps up to 0.3 m to the right of the route
+      // when meeting somebody, so that two pass on the right; a walker slows and stops for a
+      // lower-numbered one ahead, backs off along its route when that one keeps coming, and
+      // never steps within kApart of it.
       double slow = 1.0;
-      bool meet = false;
-      for (size_t j = 0; j < i; ++j) {
-        if (t < walkers[j].start) continue;
-        const Vec2 d = agents[j].p - a.p;
+      bool meet = false, back_off = false;
+      for (size_t j = 0; j < walkers.size(); ++j) {
+        if (j == i || !present[j]) continue;
+        const Vec2 other = j < i ? next[j] : agents[j].p;
+        const Vec2 d = other - a.p;
         const double dist = d.norm();
         if (dist >= kRange) continue;
         meet = true;
-        if (dist > 1e-6 && (d / dist).dot(dir) > 0.5)
-          slow = std::min(slow, std::max(0.2, (dist - 0.5) / (kRange - 0.5)));
+        if (j > i || dist < 1e-6) continue;
+        if (dist < 0.7) back_off = true;  // too close to one with right of way: make room
+        if ((d / dist).dot(dir) < 0.3) continue;
+        slow = std::min(slow, std::clamp((dist - 0.7) / 0.5, 0.0, 1.0));
       }
-      const double s_next = a.s + w.speed * slow * kDt;
-      const auto [on_route, tangent] = route_at(w, a, s_next);
-      const Vec2 right(tangent.y(), -tangent.x());
+      auto place = [&](double s_at, double off) {
+        const auto [on_route, tangent] = route_at(w, a, s_at);
+        const Vec2 right(tangent.y(), -tangent.x());
+        while (off > 0 && !space.free(on_route + off * right)) off = std::max(0.0, off - 0.05);
+        return std::pair<Vec2, double>{on_route + off * right, off};
+      };
+      auto clear_of_others = [&](const Vec2& q) {  // against the decided steps of those with right of way
+        for (size_t j = 0; j < i; ++j)
+          if (j != i && present[j] && (q - (j < i ? next[j] : agents[j].p)).norm() < kApart &&
+              (q - (j < i ? next[j] : agents[j].p)).norm() < (a.p - (j < i ? next[j] : agents[j].p)).norm())
+            return false;
+        return true;
+      };
       const double want = meet ? kPass : 0.0;
-      double offset = a.offset + std::clamp(want - a.offset, -0.02, 0.02);  // ease sideways
-      while (offset > 0 && !space.free(on_route + offset * right)) offset = std::max(0.0, offset - 0.05);
-      a.s = s_next;
-      a.offset = offset;
-      next[i] = on_route + offset * right;
+      const double offset = a.offset + std::clamp(want - a.offset, -0.02, 0.02);  // ease sideways
+      // Making room: of a step forward and a step back along the route, the one that leaves the
+      // most room to those with right of way.
+      auto room = [&](const Vec2& q) {
+        double r = std::numeric_limits<double>::infinity();
+        for (size_t j = 0; j < i; ++j)
+          if (present[j]) r = std::min(r, (q - next[j]).norm());
+        return r;
+      };
+      const double step = w.speed * kDt;
+      double s_next = a.s + step * slow;
+      a.backing = false;
+      auto [q, off] = place(s_next, offset);
+      if (back_off) {
+        const double s_back = std::max(0.0, a.s - step), s_fwd = a.s + step;
+        const auto back = place(s_back, offset), fwd = place(s_fwd, offset);
+        const bool go_back = room(back.first) > room(fwd.first);
+        a.backing = go_back;
+        s_next = go_back ? s_back : s_fwd;
+        std::tie(q, off) = go_back ? back : fwd;
+      }
+      if (clear_of_others(q)) {
+        a.s = s_next;
+      } else {  // would bump into somebody: stay
+        q = a.p;
+        off = a.offset;
+      }
+      a.offset = off;
+      next[i] = q;
     }
     for (size_t i = 0; i < walkers.size(); ++i) {
       Agent& a = agents[i];
       const Vec2 step = next[i] - a.p;
       a.distance += step.norm();
       a.v_smooth = (1 - kSmooth) * a.v_smooth + kSmooth * step / kDt;
-      if (a.v_smooth.norm() > 0.1) {  // face the smoothed direction of travel, turning continuously
+      if (a.v_smooth.norm() > 0.1 &&
+          !a.backing) {  // face the smoothed direction of travel, turning continuously
         const double target = std::atan2(a.v_smooth.y(), a.v_smooth.x());
         a.heading += std::remainder(target - a.heading, 2 * M_PI) * 0.5;
       }
@@ -232,7 +285,7 @@ sim::Body make_human(const std::string& name, const HumanShape& shape, std::shar
     };
     add("upper-arm-" + s, sim::make_capsule(d.arm_r, d.upper_arm), shoulder);
     add("forearm-" + s, sim::make_capsule(0.85 * d.arm_r, d.forearm),
-        [shoulder, d](double t) { return shoulder(t) * shift(0, 0, -d.upper_arm) * rot_y(-0.3); });
+        [shoulder, d](double t) { return shoulder(t) * shift(0, 0, -d.upper_arm) * rot_y(-0.2); });
   }
   return body;
 }

@@ -21,6 +21,7 @@ struct WalkSample {
 
 struct WalkPath {
   double t0 = 0, dt = 0.05;
+  double appear = 0;  // s: the walker's start, or later if somebody stood on its starting point
   std::vector<WalkSample> samples;
   [[nodiscard]] WalkSample at(double t) const;  // linear interpolation, clamped to the ends
   [[nodiscard]] double t_end() const { return t0 + dt * static_cast<double>(samples.size() - 1); }

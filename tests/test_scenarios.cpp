@@ -254,3 +254,50 @@ TEST_CASE("same scenario and seed, same bytes; another seed, another world", "[s
   CHECK(run(5) == run(5));
   CHECK(run(5) != run(6));
 }
+
+TEST_CASE("people avoid each other: they pass, and rarely come within 0.4 m", "[scenarios][human]") {
+  for (const char* file : {"stress/three_crossing.yaml", "paper/humans_21.yaml"}) {
+    const auto built = scenarios::build_scenario(scenarios::load_scenario((kScenarios / file).string()));
+    const size_t n = built.world.bodies().size();
+    size_t close = 0, pairs = 0;
+    for (double t = 0; t <= built.spec.duration; t += 0.05)
+      for (uint32_t i = 1; i <= n; ++i)
+        for (uint32_t j = i + 1; j <= n; ++j) {
+          if (!built.world.body(i).present(t) || !built.world.body(j).present(t)) continue;
+          const sim::Vec3 a = built.world.body(i).parts[0].trajectory->pose(t).translation();
+          const sim::Vec3 b = built.world.body(j).parts[0].trajectory->pose(t).translation();
+          close += (a - b).head<2>().norm() < 0.4;
+          ++pairs;
+        }
+    INFO(file << ": " << close << " of " << pairs << " pair samples under 0.4 m");
+    CHECK(pairs > 0);
+    CHECK(static_cast<double>(close) < 0.03 * static_cast<double>(pairs));
+  }
+}
+
+TEST_CASE("gait: cadence and stride follow the walking speed", "[scenarios][human]") {
+  // Straight walks at two speeds: the thigh's swing crosses zero 2 * cadence / 2 times a second.
+  auto swings_per_second = [](double speed) {
+    auto built = scenarios::build_scenario(
+        parse(fmt::format("name: g\nduration: 6\nburn_in: 0\nactors:\n  - {{kind: human, speed: {}, path: "
+                          "{{type: waypoints, points: [[-4.5, 3], [4.5, 3]]}}}}\n",
+                          speed)));
+    const sim::Body& body = built.world.body(1);
+    const auto& torso = *body.parts[0].trajectory;
+    const auto& thigh = *body.parts[2].trajectory;  // thigh-left
+    int crossings = 0;
+    double last = 0;
+    for (double t = 1.0; t <= 5.0; t += 0.005) {
+      const sim::Vec3 leg = thigh.pose(t).linear() * sim::Vec3(0, 0, -1);  // along the thigh, down
+      const double fwd = leg.dot(torso.pose(t).linear() * sim::Vec3::UnitX());
+      if (t > 1.0 && (fwd > 0) != (last > 0)) ++crossings;
+      last = fwd;
+    }
+    return crossings / 4.0 / 2.0;  // strides per second
+  };
+  const double slow = swings_per_second(0.8), fast = swings_per_second(1.6);
+  // cadence 1.8 (v / 1.3)^0.5 steps/s = half as many strides
+  CHECK(slow == Approx(0.9 * std::sqrt(0.8 / 1.3)).margin(0.15));
+  CHECK(fast == Approx(0.9 * std::sqrt(1.6 / 1.3)).margin(0.15));
+  CHECK(fast > slow * 1.2);
+}
