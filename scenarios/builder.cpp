@@ -1,6 +1,7 @@
 #include "scenarios/builder.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -100,9 +101,20 @@ void check_free(const FreeSpace& space, const Vec2& p, const Origin& origin, con
                      what, p.x(), p.y(), space.clearance(), space.clearance_at(p)));
 }
 
+// An actor's waypoints on the floor, each checked free for it.
+std::pair<std::vector<Vec2>, std::vector<Origin>> floor_waypoints(const FreeSpace& space, const ActorSpec& a,
+                                                                  const std::string& who) {
+  std::vector<Vec2> points;
+  for (size_t k = 0; k < a.path.points.size(); ++k) {
+    points.emplace_back(a.path.points[k][0], a.path.points[k][1]);
+    check_free(space, points.back(), a.path.point_origins[k], fmt::format("{}.path.points[{}]", who, k));
+  }
+  return {points, a.path.point_origins};
+}
+
 }  // namespace
 
-double walking_clearance(double height, double build) { return human_half_width({height, build}) + 0.05; }
+double walking_clearance(double height, double build) { return human_half_width({height, build}) + 0.08; }
 
 uint64_t BuiltScenario::frames() const {
   return static_cast<uint64_t>(std::floor(spec.duration * sim_config.sensor.frame_rate + 1e-9));
@@ -143,7 +155,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
     humans.push_back(i);
   }
   if (!humans.empty()) {
-    const FreeSpace space(rx, ry, keep_out, max_half + 0.08);
+    const FreeSpace space(rx, ry, keep_out, max_half + 0.08);  // as walking_clearance()
     for (size_t h = 0; h < humans.size(); ++h) {
       const ActorSpec& a = spec.actors[humans[h]];
       const std::string who = fmt::format("actors[{}] (human)", humans[h]);
@@ -151,12 +163,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
       std::vector<Vec2> points;
       std::vector<Origin> origins;
       if (a.path.type == "waypoints") {
-        for (size_t k = 0; k < a.path.points.size(); ++k) {
-          points.emplace_back(a.path.points[k][0], a.path.points[k][1]);
-          check_free(space, points.back(), a.path.point_origins[k],
-                     fmt::format("{}.path.points[{}]", who, k));
-        }
-        origins = a.path.point_origins;
+        std::tie(points, origins) = floor_waypoints(space, a, who);
         if (a.path.loop) {
           points.push_back(points.front());
           origins.push_back(a.path.point_origins.front());
@@ -296,12 +303,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
       std::vector<Vec2> points;
       std::vector<Origin> origins;
       if (a.path.type == "waypoints") {
-        for (size_t k = 0; k < a.path.points.size(); ++k) {
-          points.emplace_back(a.path.points[k][0], a.path.points[k][1]);
-          check_free(space, points.back(), a.path.point_origins[k],
-                     fmt::format("{}.path.points[{}]", who, k));
-        }
-        origins = a.path.point_origins;
+        std::tie(points, origins) = floor_waypoints(space, a, who);
       } else {
         for (int k = 0; k <= a.path.goals; ++k) {
           const auto p = space.random_free(rng);

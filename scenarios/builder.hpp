@@ -24,7 +24,7 @@ struct BuiltScenario {
 /// `seed` replaces the scenario's seed (suites run one scenario under several seeds).
 BuiltScenario build_scenario(const ScenarioSpec& spec, std::optional<uint64_t> seed = std::nullopt);
 
-/// Clearance kept between a walking person's centre line and obstacles: its half width plus 5 cm.
+/// Clearance kept between a walking person's centre line and obstacles: its half width plus 8 cm.
 double walking_clearance(double height, double build);
 
 }  // namespace storm::scenarios
