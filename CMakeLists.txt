@@ -34,6 +34,7 @@ add_library(storm::warnings ALIAS storm_warnings)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
 
 add_subdirectory(sim)
+add_subdirectory(detector)
 add_subdirectory(scenarios)
 add_subdirectory(harness)
 

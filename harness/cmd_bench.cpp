@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
+#include "detector/motion_segmenter.hpp"
 #include "harness/cli.hpp"
+#include "harness/frame_from_scan.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -115,18 +117,85 @@ int bench_sim(int argc, char** argv) {
   return 0;
 }
 
+int bench_mos(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm bench mos",
+      "Time STORM's moving-object segmentation (temporal occupancy grid, 0.2 m voxels, 11 m\n"
+      "radius) on simulated scans, one thread; the scans are simulated first, untimed.\n\n"
+      "example:\n  storm bench mos --scenario scenarios/paper/humans_16.yaml --scans 200\n");
+  auto add = opts.add_options();
+  add("scenario", "scenario file (default: the bench room, 31 obstacles, 3 moving boxes)",
+      cxxopts::value<std::string>());
+  add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("100"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  add("h,help", "show this help");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  const int scans = r["scans"].as<int>();
+  if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
+  const int cpu = r["cpu"].as<int>();
+  if (cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (sched_setaffinity(0, sizeof(set), &set) != 0)
+      throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
+  }
+  constexpr int kWarmup = 10;
+  std::optional<sim::BuiltinScene> bench;
+  std::optional<scenarios::BuiltScenario> built;
+  sim::SimulatorConfig cfg;
+  std::string what = "the bench room (31 obstacles, 3 moving boxes)";
+  if (r.count("scenario")) {
+    built.emplace(scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>())));
+    cfg = built->sim_config;
+    what = "scenario " + built->spec.name;
+    if (built->frames() < static_cast<uint64_t>(scans + kWarmup))
+      throw UsageError(fmt::format("--scans {}: the scenario has only {} scans", scans, built->frames()));
+  } else {
+    bench.emplace(sim::make_bench_scene(31, 3, 1, (scans + kWarmup + 1) / 10.0));
+  }
+  sim::Simulator simulator(built ? built->world : bench->world, built ? built->rig : bench->rig, cfg);
+  std::vector<detector::Frame> frames;
+  for (int k = 0; k < scans + kWarmup; ++k)
+    frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
+  detector::MotionSegmenter mos;
+  std::vector<double> ms;
+  size_t dynamic = 0;
+  for (int k = 0; k < scans + kWarmup; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto res = mos.process(frames[static_cast<size_t>(k)]);
+    const double dt =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (k < kWarmup) continue;
+    ms.push_back(dt);
+    dynamic += static_cast<size_t>(std::count(res.dynamic.begin(), res.dynamic.end(), 1));
+  }
+  const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+  fmt::print("storm bench mos: {} scans of {}, one thread on core {}\n", scans, what, sched_getcpu());
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean, percentile(ms, 0.5),
+             percentile(ms, 0.95));
+  fmt::print("  dynamic points       {:.0f} per scan\n", static_cast<double>(dynamic) / scans);
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   const std::string what = argc >= 2 ? argv[1] : "";
   if (what == "sim") return bench_sim(argc - 1, argv + 1);
+  if (what == "mos") return bench_mos(argc - 1, argv + 1);
   if (what == "--help" || what == "-h" || what.empty()) {
     fmt::print(
-        "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n\n"
+        "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n"
+        "  mos    STORM's moving-object segmentation (occupancy grid), ms per scan\n\n"
         "example:\n  storm bench sim --scans 300\n");
     return what.empty() ? 2 : 0;
   }
-  throw UsageError(fmt::format("unknown bench target '{}': allowed sim", what));
+  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, mos", what));
 }
 
 }  // namespace storm::harness

@@ -7,10 +7,11 @@ add_executable(storm_tests
   test_cli.cpp
   test_mesh_trajectory.cpp
   test_mid360.cpp
+  test_motion_segmenter.cpp
   test_scenarios.cpp
   test_simulator.cpp
   test_writers.cpp)
-target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::harness Catch2::Catch2 storm::warnings)
+target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::harness Catch2::Catch2 storm::warnings)
 target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>" STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(storm_tests storm)
 catch_discover_tests(storm_tests)

@@ -1,0 +1,38 @@
+#pragma once
+// What every detector consumes: one LiDAR scan as a real Livox driver and odometry would give it.
+// No simulator types and no ground truth, so that recorded real scans go through the same API.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace storm::detector {
+
+using Vec3 = Eigen::Vector3d;
+using Pose = Eigen::Isometry3d;
+
+struct FramePoint {
+  float x, y, z;    // m, sensor frame at the point's own firing time
+  float intensity;  // 0..255
+  float t;          // s since the frame's first firing
+};
+
+/// The sensor's pose over the frame, for de-skewing: T_world_sensor sampled uniformly.
+struct PoseTrack {
+  double t0 = 0, dt = 0;  // absolute time of the first sample, spacing
+  std::vector<Pose> poses;
+  /// Pose at absolute time t (linear in translation, slerp in rotation; clamped to the track).
+  [[nodiscard]] Pose at(double t) const;
+};
+
+struct Frame {
+  double t_start = 0;  // s, first firing
+  double stamp = 0;    // s, last firing: detections are positions at this time
+  std::vector<FramePoint> points;
+  Pose T_world_sensor = Pose::Identity();  // at the stamp
+  PoseTrack sensor_poses;                  // over [t_start, stamp]; empty: T_world_sensor throughout
+  Vec3 v_body = Vec3::Zero();              // m/s, the sensor's velocity in its own frame
+};
+
+}  // namespace storm::detector

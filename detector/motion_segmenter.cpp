@@ -1,0 +1,147 @@
+#include "detector/motion_segmenter.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace storm::detector {
+
+void MosConfig::validate() const {
+  grid.validate();
+  if (!(tau_u > 0 && tau_u <= 60))
+    throw std::invalid_argument(fmt::format("mos.tau_u = {}: allowed (0, 60] s", tau_u));
+  if (!(tau_o > 0 && tau_o <= 60))
+    throw std::invalid_argument(fmt::format("mos.tau_o = {}: allowed (0, 60] s", tau_o));
+  if (!(free_margin >= 0 && free_margin <= 2))
+    throw std::invalid_argument(fmt::format("mos.free_margin = {}: allowed 0 .. 2 m", free_margin));
+  if (!(min_range >= 0 && max_range > min_range))
+    throw std::invalid_argument(
+        fmt::format("mos.min_range = {}, max_range = {}: need 0 <= min < max", min_range, max_range));
+}
+
+MotionSegmenter::MotionSegmenter(const MosConfig& config) : config_(config) { config_.validate(); }
+
+// Amanatides & Woo: every voxel the segment from -> to crosses, marked as seen free in this scan.
+void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark) {
+  OccupancyGrid& g = *grid_;
+  const double res = g.resolution();
+  const Eigen::Vector3d d = to - from;
+  const double len = d.norm();
+  if (len <= 0) return;
+  Eigen::Vector3i c = g.cell(from);
+  const Eigen::Vector3i end = g.cell(to);
+  Eigen::Vector3i step;
+  Eigen::Vector3d t_max, t_delta;
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
+    if (step[k] == 0) {
+      t_max[k] = t_delta[k] = std::numeric_limits<double>::infinity();
+    } else {
+      const double boundary = g.origin()[k] + (c[k] + (step[k] > 0 ? 1 : 0)) * res;
+      t_max[k] = (boundary - from[k]) / d[k];
+      t_delta[k] = res / std::abs(d[k]);
+    }
+  }
+  for (int guard = 0; guard < 4096; ++guard) {
+    if (g.inside(c)) {
+      Voxel& v = g.at(g.flat(c));
+      if (v.free_scan != mark) {
+        if (v.free_scan != mark && v.occ_scan != mark && v.block_scan != mark) touched_.push_back(g.flat(c));
+        v.free_scan = mark;
+      }
+    }
+    if (c == end) break;
+    int k = t_max.x() < t_max.y() ? (t_max.x() < t_max.z() ? 0 : 2) : (t_max.y() < t_max.z() ? 1 : 2);
+    if (t_max[k] > 1.0) break;  // past the segment's end
+    c[k] += step[k];
+    t_max[k] += t_delta[k];
+  }
+}
+
+MosResult MotionSegmenter::process(const Frame& frame) {
+  const size_t n = frame.points.size();
+  MosResult out;
+  out.dynamic.assign(n, 0);
+  out.used.assign(n, 0);
+  out.world.resize(n);
+  if (!grid_) grid_.emplace(config_.grid, frame.T_world_sensor.translation());
+  OccupancyGrid& g = *grid_;
+  const uint32_t mark = ++scan_;
+  touched_.clear();
+  std::vector<Eigen::Vector3d> origin(n);
+  // De-skew: each point through the sensor pose at its own firing time (the track's samples are
+  // a millisecond apart, so each point takes the nearest sample's pose; a still sensor skips it).
+  const auto& track = frame.sensor_poses;
+  bool moves = false;
+  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  for (size_t i = 0; i < n; ++i) {
+    const FramePoint& p = frame.points[i];
+    const Pose& T =
+        !moves || track.dt <= 0
+            ? (track.poses.empty() ? frame.T_world_sensor : track.poses.front())
+            : track.poses[std::min(track.poses.size() - 1,
+                                   static_cast<size_t>(std::max(
+                                       0.0, std::round((frame.t_start + p.t - track.t0) / track.dt))))];
+    const Eigen::Vector3d ps(p.x, p.y, p.z);
+    const double r = ps.norm();
+    out.world[i] = T * ps;
+    origin[i] = T.translation();
+    if (!std::isfinite(r) || r < config_.min_range || r > config_.max_range) continue;
+    const auto idx = g.index(out.world[i]);
+    if (!idx) continue;
+    out.used[i] = 1;
+    // Dynamic: occupied now, in a voxel that was free space until this scan.
+    out.dynamic[i] = g.at(*idx).free;
+  }
+  // This scan's occupied voxels, and the neighbours they keep from becoming free.
+  const Eigen::Vector3i dims = g.dims();
+  for (size_t i = 0; i < n; ++i) {
+    if (!out.used[i]) continue;
+    const Eigen::Vector3i c = g.cell(out.world[i]);
+    Voxel& v = g.at(g.flat(c));
+    if (v.occ_scan != mark && v.free_scan != mark && v.block_scan != mark) touched_.push_back(g.flat(c));
+    v.occ_scan = mark;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+          if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
+          Voxel& u = g.at(g.flat(q));
+          if (u.occ_scan != mark && u.free_scan != mark && u.block_scan != mark)
+            touched_.push_back(g.flat(q));
+          u.block_scan = mark;
+        }
+  }
+  // Free space: every ray, from the sensor to free_margin before its point.
+  for (size_t i = 0; i < n; ++i) {
+    if (!out.used[i]) continue;
+    const Eigen::Vector3d d = out.world[i] - origin[i];
+    const double len = d.norm();
+    if (len <= config_.free_margin) continue;
+    traverse_free(origin[i], origin[i] + d * ((len - config_.free_margin) / len), mark);
+  }
+  // The update of a = {o, t_o, t_u, f} for every voxel this scan observed.
+  const auto now = static_cast<float>(frame.stamp);
+  for (const size_t idx : touched_) {
+    Voxel& v = g.at(idx);
+    if (v.occ_scan == mark) {
+      if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
+      v.occupied = 1;
+      v.free_since = -1.f;
+      if (now - v.occupied_since >= config_.tau_o) v.free = 0;
+    } else if (v.block_scan == mark) {
+      v.free_since = -1.f;  // a neighbour is occupied: not free space (yet)
+      v.occupied = 0;
+    } else if (v.free_scan == mark) {
+      if (v.occupied || v.free_since < 0) v.free_since = now;
+      v.occupied = 0;
+      v.occupied_since = -1.f;
+      if (now - v.free_since >= config_.tau_u) v.free = 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace storm::detector

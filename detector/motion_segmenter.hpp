@@ -1,0 +1,43 @@
+#pragma once
+// STORM's moving-object segmentation (paper, Sec. III-A.1): free space from every ray, and a point
+// is dynamic when it falls into a voxel that has been free space (f = 1) while it is occupied.
+#include <optional>
+#include <vector>
+
+#include "detector/frame.hpp"
+#include "detector/occupancy_grid.hpp"
+
+namespace storm::detector {
+
+struct MosConfig {
+  GridConfig grid;
+  double tau_u = 1.0;        // s unoccupied (and no neighbour occupied) before a voxel is free space
+  double tau_o = 0.5;        // s occupied before a free voxel stops being free (something parked)
+  double free_margin = 0.3;  // m before each point where the ray stops marking free (range noise)
+  double min_range = 0.3;    // m: nearer points are the sensor's own platform
+  double max_range = 11.0;   // m: farther points are ignored (the grid's reach)
+  void validate() const;
+};
+
+struct MosResult {
+  std::vector<uint8_t> dynamic;        // per frame point: 1 dynamic, 0 static or ignored
+  std::vector<Eigen::Vector3d> world;  // per frame point: de-skewed, world frame
+  std::vector<uint8_t> used;           // per frame point: within range and grid
+};
+
+class MotionSegmenter {
+ public:
+  explicit MotionSegmenter(const MosConfig& config = {});
+  /// Classifies the frame's points, then updates the grid with the frame (Alg. of Sec. III-A.1).
+  MosResult process(const Frame& frame);
+  [[nodiscard]] const OccupancyGrid* grid() const { return grid_ ? &*grid_ : nullptr; }
+
+ private:
+  void traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark);
+  MosConfig config_;
+  std::optional<OccupancyGrid> grid_;
+  uint32_t scan_ = 0;
+  std::vector<size_t> touched_;
+};
+
+}  // namespace storm::detector
