@@ -24,18 +24,24 @@ void MosConfig::validate() const {
 MotionSegmenter::MotionSegmenter(const MosConfig& config) : config_(config) { config_.validate(); }
 
 // Amanatides & Woo: every voxel the segment from -> to crosses, marked as seen free in this scan.
+// Walks the flat index directly; stops where the segment leaves the grid.
 void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark) {
-  OccupancyGrid& g = *grid_;
+  const OccupancyGrid& g = *grid_;
   const double res = g.resolution();
   const Eigen::Vector3d d = to - from;
-  const double len = d.norm();
-  if (len <= 0) return;
   Eigen::Vector3i c = g.cell(from);
+  if (!g.inside(c)) return;
   const Eigen::Vector3i end = g.cell(to);
-  Eigen::Vector3i step;
-  Eigen::Vector3d t_max, t_delta;
+  const Eigen::Vector3i dims = g.dims();
+  const long stride[3] = {1, dims.x(), static_cast<long>(dims.x()) * dims.y()};
+  int step[3];
+  long dflat[3];
+  double t_max[3], t_delta[3];
+  int left[3];  // steps left along each axis before reaching the end cell
   for (int k = 0; k < 3; ++k) {
     step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
+    dflat[k] = step[k] * stride[k];
+    left[k] = std::abs(end[k] - c[k]);
     if (step[k] == 0) {
       t_max[k] = t_delta[k] = std::numeric_limits<double>::infinity();
     } else {
@@ -44,18 +50,19 @@ void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Ve
       t_delta[k] = res / std::abs(d[k]);
     }
   }
+  auto i = static_cast<long>(g.flat(c));
   for (int guard = 0; guard < 4096; ++guard) {
-    if (g.inside(c)) {
-      Voxel& v = g.at(g.flat(c));
-      if (v.free_scan != mark) {
-        if (v.free_scan != mark && v.occ_scan != mark && v.block_scan != mark) touched_.push_back(g.flat(c));
-        v.free_scan = mark;
-      }
+    const auto u = static_cast<size_t>(i);
+    if (free_mark_[u] != mark) {
+      free_mark_[u] = mark;
+      touch(u, mark);
     }
-    if (c == end) break;
-    int k = t_max.x() < t_max.y() ? (t_max.x() < t_max.z() ? 0 : 2) : (t_max.y() < t_max.z() ? 1 : 2);
-    if (t_max[k] > 1.0) break;  // past the segment's end
+    const int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[k] > 1.0 || left[k] == 0) break;  // past the segment's end
     c[k] += step[k];
+    if (c[k] < 0 || c[k] >= dims[k]) break;  // left the grid
+    --left[k];
+    i += dflat[k];
     t_max[k] += t_delta[k];
   }
 }
@@ -66,7 +73,14 @@ MosResult MotionSegmenter::process(const Frame& frame) {
   out.dynamic.assign(n, 0);
   out.used.assign(n, 0);
   out.world.resize(n);
-  if (!grid_) grid_.emplace(config_.grid, frame.T_world_sensor.translation());
+  if (!grid_) {
+    grid_.emplace(config_.grid, frame.T_world_sensor.translation());
+    const size_t cells = static_cast<size_t>(grid_->dims().prod());
+    free_mark_.assign(cells, 0);
+    occ_mark_.assign(cells, 0);
+    block_mark_.assign(cells, 0);
+    touch_mark_.assign(cells, 0);
+  }
   OccupancyGrid& g = *grid_;
   const uint32_t mark = ++scan_;
   touched_.clear();
@@ -100,18 +114,18 @@ MosResult MotionSegmenter::process(const Frame& frame) {
   for (size_t i = 0; i < n; ++i) {
     if (!out.used[i]) continue;
     const Eigen::Vector3i c = g.cell(out.world[i]);
-    Voxel& v = g.at(g.flat(c));
-    if (v.occ_scan != mark && v.free_scan != mark && v.block_scan != mark) touched_.push_back(g.flat(c));
-    v.occ_scan = mark;
+    const size_t ci = g.flat(c);
+    if (occ_mark_[ci] == mark) continue;  // neighbours already blocked by an earlier point
+    occ_mark_[ci] = mark;
+    touch(ci, mark);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
           if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
-          Voxel& u = g.at(g.flat(q));
-          if (u.occ_scan != mark && u.free_scan != mark && u.block_scan != mark)
-            touched_.push_back(g.flat(q));
-          u.block_scan = mark;
+          const size_t qi = g.flat(q);
+          block_mark_[qi] = mark;
+          touch(qi, mark);
         }
   }
   // Free space: every ray, from the sensor to free_margin before its point.
@@ -126,15 +140,15 @@ MosResult MotionSegmenter::process(const Frame& frame) {
   const auto now = static_cast<float>(frame.stamp);
   for (const size_t idx : touched_) {
     Voxel& v = g.at(idx);
-    if (v.occ_scan == mark) {
+    if (occ_mark_[idx] == mark) {
       if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
       v.occupied = 1;
       v.free_since = -1.f;
       if (now - v.occupied_since >= config_.tau_o) v.free = 0;
-    } else if (v.block_scan == mark) {
+    } else if (block_mark_[idx] == mark) {
       v.free_since = -1.f;  // a neighbour is occupied: not free space (yet)
       v.occupied = 0;
-    } else if (v.free_scan == mark) {
+    } else if (free_mark_[idx] == mark) {
       if (v.occupied || v.free_since < 0) v.free_since = now;
       v.occupied = 0;
       v.occupied_since = -1.f;

@@ -37,7 +37,16 @@ class MotionSegmenter {
   MosConfig config_;
   std::optional<OccupancyGrid> grid_;
   uint32_t scan_ = 0;
-  std::vector<size_t> touched_;
+  // What this scan saw of each voxel, as the scan number that last did (kept apart from the
+  // voxel states so that the ray walk touches 4 bytes a voxel).
+  std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_;
+  std::vector<size_t> touched_;  // voxels this scan observed, each once
+  void touch(size_t i, uint32_t mark) {
+    if (touch_mark_[i] != mark) {
+      touch_mark_[i] = mark;
+      touched_.push_back(i);
+    }
+  }
 };
 
 }  // namespace storm::detector

@@ -26,9 +26,6 @@ struct Voxel {
   float free_since = -1.f;      // t of the first scan of the current free streak (< 0: none)
   uint8_t occupied = 0;         // o: occupied in the latest scan that observed it
   uint8_t free = 0;             // f: free space (unoccupied for at least tau_u)
-  uint32_t occ_scan = 0;        // scan number (+1) that last saw a point in the voxel
-  uint32_t free_scan = 0;       // scan number (+1) that last saw a ray pass through it
-  uint32_t block_scan = 0;      // scan number (+1) that last saw a point in a neighbour
 };
 
 class OccupancyGrid {
