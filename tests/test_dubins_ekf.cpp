@@ -1,0 +1,105 @@
+// The Dubins-plane EKF: Jacobians, convergence on known motions, numerical safety.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "detector/dubins_ekf.hpp"
+#include "sim/rng.hpp"
+
+using namespace storm;
+using Ekf = detector::DubinsEkf;
+
+TEST_CASE("EKF: the analytic Jacobian equals the numerical one, also at v = 0 and steep climbs", "[ekf]") {
+  sim::Rng rng(3, 4);
+  for (int trial = 0; trial < 200; ++trial) {
+    Ekf::State x;
+    x << rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 3), rng.uniform(-M_PI, M_PI),
+        rng.uniform(-1.5, 1.5), trial % 10 == 0 ? 0.0 : rng.uniform(0, 6);
+    const double dt = rng.uniform(0.01, 0.3);
+    const Ekf::Cov F = Ekf::jacobian(x, dt);
+    Ekf::Cov N;
+    for (int k = 0; k < 6; ++k) {
+      Ekf::State a = x, b = x;
+      a[k] -= 1e-6;
+      b[k] += 1e-6;
+      N.col(k) = (Ekf::f(b, dt) - Ekf::f(a, dt)) / 2e-6;
+    }
+    INFO("state " << x.transpose() << " dt " << dt);
+    REQUIRE((F - N).cwiseAbs().maxCoeff() < 1e-7);
+  }
+}
+
+namespace {
+// Tuned to the tests' 3 cm measurement noise and targets that hardly manoeuvre.
+detector::EkfConfig gentle() {
+  detector::EkfConfig c;
+  c.sigma_meas = 0.03;
+  c.sigma_accel = 0.3;
+  c.sigma_turn = 0.2;
+  c.sigma_climb = 0.1;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("EKF: a target at constant velocity is tracked within the measurement noise", "[ekf]") {
+  Ekf ekf(gentle());
+  sim::Rng rng(1, 1);
+  const Eigen::Vector3d v(1.5, -0.8, 0.2), p0(-2, 1, 1);
+  ekf.init(p0);
+  for (int k = 1; k <= 40; ++k) {
+    ekf.predict(0.1);
+    const Eigen::Vector3d truth = p0 + v * (0.1 * k);
+    ekf.update(truth + 0.03 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+  }
+  const Eigen::Vector3d truth = p0 + v * 4.0;
+  CHECK((ekf.position() - truth).norm() < 0.06);
+  CHECK((ekf.velocity() - v).norm() < 0.15);
+  // ... and consistently with its own covariance (3 sigma on the speed).
+  CHECK(std::abs(ekf.state()[Ekf::V] - v.norm()) < 3 * std::sqrt(ekf.covariance()(Ekf::V, Ekf::V)));
+}
+
+TEST_CASE("EKF: a turning target (2 m/s, 1 rad/s) stays within 0.15 m", "[ekf]") {
+  Ekf ekf;
+  sim::Rng rng(2, 2);
+  auto at = [](double t) {
+    return Eigen::Vector3d(2 * std::sin(t), 2 - 2 * std::cos(t), 1.0);
+  };  // radius 2 m
+  ekf.init(at(0));
+  double worst = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    ekf.predict(0.1);
+    ekf.update(at(t) + 0.03 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+    if (k > 10) worst = std::max(worst, (ekf.position() - at(t)).norm());
+  }
+  CHECK(worst < 0.15);
+  CHECK(ekf.state()[Ekf::V] == Approx(2.0).margin(0.3));
+}
+
+TEST_CASE("EKF: numerically safe at rest, coasting and climbing straight up", "[ekf]") {
+  Ekf ekf(gentle());
+  sim::Rng rng(5, 5);
+  ekf.init(Eigen::Vector3d(1, 1, 1));
+  for (int k = 0; k < 200; ++k) {  // at rest: the heading is unobservable
+    ekf.predict(0.1);
+    ekf.update(Eigen::Vector3d(1, 1, 1) + 0.03 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+  }
+  CHECK(ekf.state().allFinite());
+  CHECK(ekf.covariance().allFinite());
+  CHECK(ekf.state()[Ekf::V] < 0.2);
+  for (int k = 0; k < 50; ++k) ekf.predict(0.1);  // coasting without measurements
+  CHECK(ekf.covariance().allFinite());
+  CHECK(ekf.covariance().eigenvalues().real().minCoeff() > 0);
+  Ekf up;
+  up.init(Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 40; ++k) {  // straight up at 1 m/s: phi -> pi/2
+    up.predict(0.1);
+    up.update(Eigen::Vector3d(0, 0, 0.1 * k) +
+              0.01 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+  }
+  CHECK(up.state().allFinite());
+  CHECK(up.velocity().z() == Approx(1.0).margin(0.15));
+  CHECK(std::abs(up.state()[Ekf::PHI]) <= M_PI / 2);
+}
