@@ -1,5 +1,6 @@
 add_library(storm_detector STATIC
   frame.cpp
+  clustering.cpp
   dubins_ekf.cpp
   motion_segmenter.cpp
   occupancy_grid.cpp)

@@ -6,6 +6,7 @@ add_executable(storm_tests
   sim_helpers.cpp
   test_cli.cpp
   test_mesh_trajectory.cpp
+  test_clustering.cpp
   test_dubins_ekf.cpp
   test_mid360.cpp
   test_motion_segmenter.cpp

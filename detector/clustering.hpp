@@ -1,0 +1,39 @@
+#pragma once
+// From dynamic points to 3D detections (paper, Sec. III-A.1-2): voxel-connectivity clustering of
+// the dynamic points, then two filters against LiDAR noise: a cluster-density heuristic (the
+// paper's choice over point counts: the noise that large static surfaces leave is sparse) and a
+// nearest-neighbour check against the scan's static points. Each surviving cluster is one
+// detection: its centroid and bounding box.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace storm::detector {
+
+struct ClusterConfig {
+  double voxel = 0.2;  // m: points in the same or touching voxels (26-neighbours) join
+  int min_points = 3;
+  double min_density = 30.0;  // points per m^3 of the bounding box (each side at least one voxel)
+  double nn_radius = 0.2;     // m: a point this close to a static point counts as "touching"
+  double max_touching = 0.6;  // a cluster with a larger share of touching points is dropped
+  bool nn_check = true;
+  void validate() const;
+};
+
+struct Detection {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
+  int points = 0;
+};
+
+struct ClusterStats {
+  int clusters = 0, too_small = 0, too_sparse = 0, touching_static = 0;
+};
+
+/// Clusters `dynamic` (world frame) into detections, using `statics` for the nearest-neighbour
+/// check. Deterministic: clusters come out in order of their lowest voxel key.
+std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dynamic,
+                                          const std::vector<Eigen::Vector3d>& statics,
+                                          const ClusterConfig& config, ClusterStats* stats = nullptr);
+
+}  // namespace storm::detector
