@@ -3,7 +3,9 @@ add_library(storm_detector STATIC
   clustering.cpp
   dubins_ekf.cpp
   motion_segmenter.cpp
-  occupancy_grid.cpp)
+  occupancy_grid.cpp
+  storm_ng.cpp
+  tracker.cpp)
 add_library(storm::detector ALIAS storm_detector)
 target_include_directories(storm_detector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(storm_detector PUBLIC Eigen3::Eigen PRIVATE fmt::fmt storm::warnings)

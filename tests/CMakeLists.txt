@@ -6,11 +6,13 @@ add_executable(storm_tests
   sim_helpers.cpp
   test_cli.cpp
   test_mesh_trajectory.cpp
+  test_scoring.cpp
   test_clustering.cpp
   test_dubins_ekf.cpp
   test_mid360.cpp
   test_motion_segmenter.cpp
   test_scenarios.cpp
+  test_storm_ng.cpp
   test_simulator.cpp
   test_writers.cpp)
 target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::harness Catch2::Catch2 storm::warnings)

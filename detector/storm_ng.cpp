@@ -1,0 +1,32 @@
+#include "detector/storm_ng.hpp"
+
+#include <chrono>
+
+namespace storm::detector {
+
+StormNg::StormNg(const StormNgConfig& config) : config_(config), mos_(config.mos), tracker_(config.tracker) {
+  config_.cluster.validate();
+}
+
+std::vector<Track> StormNg::process(const Frame& frame) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  const auto t0 = Clock::now();
+  const MosResult mos = mos_.process(frame);  // de-skews as it goes (pre-processing inside)
+  const auto t1 = Clock::now();
+  std::vector<Eigen::Vector3d> dynamic, statics;
+  for (size_t i = 0; i < mos.world.size(); ++i) {
+    if (!mos.used[i]) continue;
+    (mos.dynamic[i] ? dynamic : statics).push_back(mos.world[i]);
+  }
+  const auto detections = cluster_detections(dynamic, statics, config_.cluster);
+  const auto t2 = Clock::now();
+  auto tracks = tracker_.step(frame.stamp, detections);
+  const auto t3 = Clock::now();
+  times_ = {0.0, ms(t0, t1), ms(t1, t2), ms(t2, t3)};
+  return tracks;
+}
+
+}  // namespace storm::detector

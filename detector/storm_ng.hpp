@@ -1,0 +1,40 @@
+#pragma once
+// STORM NG: the OGM pipeline alone (MOS -> clustering -> Algorithm 1 with 3D detections only),
+// the paper's "STORM without GridNet" and the base the full STORM adds GridNet's 2D cells to.
+#include <string>
+#include <vector>
+
+#include "detector/clustering.hpp"
+#include "detector/frame.hpp"
+#include "detector/motion_segmenter.hpp"
+#include "detector/tracker.hpp"
+
+namespace storm::detector {
+
+struct StormNgConfig {
+  MosConfig mos;
+  ClusterConfig cluster;
+  TrackerConfig tracker;
+};
+
+/// Per-stage wall time of the last frame, ms (the paper's Table III rows).
+struct StageTimes {
+  double preprocess = 0, mos = 0, clustering = 0, fusion = 0;
+  [[nodiscard]] double total() const { return preprocess + mos + clustering + fusion; }
+};
+
+class StormNg {
+ public:
+  explicit StormNg(const StormNgConfig& config = {});
+  std::vector<Track> process(const Frame& frame);
+  [[nodiscard]] const StageTimes& last_times() const { return times_; }
+  [[nodiscard]] static std::string name() { return "storm-ng"; }
+
+ private:
+  StormNgConfig config_;
+  MotionSegmenter mos_;
+  Tracker tracker_;
+  StageTimes times_;
+};
+
+}  // namespace storm::detector

@@ -1,0 +1,51 @@
+// STORM NG end to end on rendered scenes: the moving box is detected and tracked, the room is not.
+#include <catch2/catch.hpp>
+
+#include "detector/storm_ng.hpp"
+#include "harness/frame_from_scan.hpp"
+#include "harness/scoring.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "sim/builtin_scenes.hpp"
+
+using namespace storm;
+
+namespace {
+harness::Metrics run(sim::World& world, const sim::SensorRig& rig, const sim::SimulatorConfig& cfg,
+                     uint64_t frames, double burn_in, double dist) {
+  sim::Simulator simulator(world, rig, cfg);
+  detector::StormNg det;
+  harness::Counts counts;
+  for (uint64_t k = 0; k < frames; ++k) {
+    const sim::Scan scan = simulator.scan(k);
+    const auto tracks = det.process(harness::frame_from_scan(scan));
+    if (scan.stamp < burn_in) continue;
+    std::vector<Eigen::Vector3d> truth, dets;
+    for (const auto& t : scan.truth) truth.push_back(t.center);
+    for (const auto& t : tracks) dets.push_back(t.position);
+    counts += harness::match_frame(truth, dets, dist);
+  }
+  return harness::metrics(counts);
+}
+}  // namespace
+
+TEST_CASE("STORM NG: the demo's moving box is tracked after burn-in", "[storm-ng]") {
+  auto scene = sim::make_demo_scene(8.0);
+  const auto m = run(scene.world, scene.rig, sim::SimulatorConfig{}, 75, 2.0, 0.5);
+  INFO("precision " << m.precision << " recall " << m.recall << " pos_err " << m.pos_err << " tp " << m.tp
+                    << " fp " << m.fp << " fn " << m.fn);
+  CHECK(m.recall > 0.9);
+  CHECK(m.precision > 0.9);
+  CHECK(m.pos_err < 0.3);  // the centroid of the visible faces lies up to half the 0.5 m box from its centre
+}
+
+TEST_CASE("STORM NG: a person walking among 4 obstacles", "[storm-ng]") {
+  auto built = scenarios::build_scenario(
+      scenarios::load_scenario(std::string(STORM_SOURCE_DIR) + "/scenarios/ci/human_04_short.yaml"));
+  const auto m = run(built.world, built.rig, built.sim_config, built.frames(), built.spec.burn_in, 0.5);
+  INFO("precision " << m.precision << " recall " << m.recall << " pos_err " << m.pos_err << " tp " << m.tp
+                    << " fp " << m.fp << " fn " << m.fn);
+  CHECK(m.recall > 0.85);  // measured 0.95 (paper, STORM NG at 4 obstacles: 0.91)
+  CHECK(m.precision > 0.95);
+  CHECK(m.pos_err < 0.2);
+}
