@@ -67,9 +67,9 @@ void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Ve
   }
 }
 
-MosResult MotionSegmenter::process(const Frame& frame) {
+const MosResult& MotionSegmenter::process(const Frame& frame) {
   const size_t n = frame.points.size();
-  MosResult out;
+  MosResult& out = result_;
   out.dynamic.assign(n, 0);
   out.used.assign(n, 0);
   out.world.resize(n);
@@ -84,7 +84,8 @@ MosResult MotionSegmenter::process(const Frame& frame) {
   OccupancyGrid& g = *grid_;
   const uint32_t mark = ++scan_;
   touched_.clear();
-  std::vector<Eigen::Vector3d> origin(n);
+  std::vector<Eigen::Vector3d>& origin = origin_;
+  origin.resize(n);
   // De-skew: each point through the sensor pose at its own firing time (the track's samples are
   // a millisecond apart, so each point takes the nearest sample's pose; a still sensor skips it).
   const auto& track = frame.sensor_poses;

@@ -28,8 +28,9 @@ struct MosResult {
 class MotionSegmenter {
  public:
   explicit MotionSegmenter(const MosConfig& config = {});
-  /// Classifies the frame's points, then updates the grid with the frame (Alg. of Sec. III-A.1).
-  MosResult process(const Frame& frame);
+  /// Classifies the frame's points, then updates the grid with the frame (Sec. III-A.1). The
+  /// result lives in the segmenter (its buffers are reused) until the next call.
+  const MosResult& process(const Frame& frame);
   [[nodiscard]] const OccupancyGrid* grid() const { return grid_ ? &*grid_ : nullptr; }
 
  private:
@@ -41,6 +42,8 @@ class MotionSegmenter {
   // voxel states so that the ray walk touches 4 bytes a voxel).
   std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_;
   std::vector<size_t> touched_;  // voxels this scan observed, each once
+  MosResult result_;
+  std::vector<Eigen::Vector3d> origin_;  // per point: the sensor's position at its firing time
   void touch(size_t i, uint32_t mark) {
     if (touch_mark_[i] != mark) {
       touch_mark_[i] = mark;

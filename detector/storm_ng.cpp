@@ -14,9 +14,12 @@ std::vector<Track> StormNg::process(const Frame& frame) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
   const auto t0 = Clock::now();
-  const MosResult mos = mos_.process(frame);  // de-skews as it goes (pre-processing inside)
+  const MosResult& mos = mos_.process(frame);  // de-skews as it goes (pre-processing inside)
   const auto t1 = Clock::now();
-  std::vector<Eigen::Vector3d> dynamic, statics;
+  std::vector<Eigen::Vector3d>& dynamic = dynamic_;
+  std::vector<Eigen::Vector3d>& statics = statics_;
+  dynamic.clear();
+  statics.clear();
   for (size_t i = 0; i < mos.world.size(); ++i) {
     if (!mos.used[i]) continue;
     (mos.dynamic[i] ? dynamic : statics).push_back(mos.world[i]);

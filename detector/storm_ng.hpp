@@ -35,6 +35,7 @@ class StormNg {
   MotionSegmenter mos_;
   Tracker tracker_;
   StageTimes times_;
+  std::vector<Eigen::Vector3d> dynamic_, statics_;  // reused across frames
 };
 
 }  // namespace storm::detector

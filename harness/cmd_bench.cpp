@@ -167,7 +167,7 @@ int bench_mos(int argc, char** argv) {
   size_t dynamic = 0;
   for (int k = 0; k < scans + kWarmup; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto res = mos.process(frames[static_cast<size_t>(k)]);
+    const auto& res = mos.process(frames[static_cast<size_t>(k)]);
     const double dt =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (k < kWarmup) continue;

@@ -2,12 +2,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
+#include "detector/storm_ng.hpp"
 #include "harness/cli.hpp"
+#include "harness/frame_from_scan.hpp"
+#include "harness/scoring.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -150,25 +154,82 @@ int cmd_simulate(int argc, char** argv) {
 }
 
 int cmd_demo(int argc, char** argv) {
-  cxxopts::Options opts("storm demo",
-                        "Simulate the built-in demo room (a closed room, a table, a pillar, boxes and one\n"
-                        "moving box) and print a per-scan summary.\n\nexample:\n  storm demo --seconds 5\n");
+  cxxopts::Options opts(
+      "storm demo",
+      "The built-in demo: simulate the demo room (a closed room, a table, a pillar, boxes and\n"
+      "one moving box), run STORM NG on every scan, and score it against the exact ground truth\n"
+      "in the layout of the paper's Table I.\n\nexample:\n  storm demo --seconds 5\n");
   opts.add_options()("seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
       "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
-      "out", "also write the scans to this folder", cxxopts::value<std::string>())("h,help",
-                                                                                   "show this help");
+      "burn-in", "s at the start left out of the scores", cxxopts::value<double>()->default_value("2"))(
+      "quiet", "no per-scan lines")("h,help", "show this help");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());
     return 0;
   }
-  SimulateOptions o;
-  o.seconds = r["seconds"].as<double>();
-  o.seed = r["seed"].as<uint64_t>();
-  if (r.count("out")) o.out = r["out"].as<std::string>();
-  frames_for(o.seconds, 10.0);
-  auto scene = sim::make_demo_scene(o.seconds + 0.2);
-  return simulate_scene(scene.name, scene.world, scene.rig, sim::SimulatorConfig{}, o);
+  const double seconds = r["seconds"].as<double>(), burn_in = r["burn-in"].as<double>();
+  const uint64_t frames = frames_for(seconds, 10.0);
+  if (!(burn_in >= 0 && burn_in < seconds))
+    throw UsageError(fmt::format("--burn-in {}: allowed 0 <= burn-in < --seconds ({})", burn_in, seconds));
+  auto scene = sim::make_demo_scene(seconds + 0.2);
+  sim::SimulatorConfig cfg;
+  cfg.seed = r["seed"].as<uint64_t>();
+  sim::Simulator simulator(scene.world, scene.rig, cfg);
+  simulator.check_covers(frames);
+  detector::StormNg detector;
+  constexpr double kDist[3] = {0.75, 0.5, 0.25};
+  Counts counts[3];
+  double sim_ms = 0, det_ms = 0;
+  size_t scored = 0;
+  const bool quiet = r.count("quiet") > 0;
+  if (!quiet)
+    fmt::print("{:>5} {:>9} {:>7} {:>8} {:>6} {:>7} {:>8}  {}\n", "frame", "stamp[s]", "points", "on-mover",
+               "tracks", "sim ms", "det ms", "nearest track to the mover");
+  for (uint64_t k = 0; k < frames; ++k) {
+    auto t0 = std::chrono::steady_clock::now();
+    const sim::Scan scan = simulator.scan(k);
+    auto t1 = std::chrono::steady_clock::now();
+    const auto tracks = detector.process(frame_from_scan(scan));
+    auto t2 = std::chrono::steady_clock::now();
+    const double s_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double d_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    sim_ms += s_ms;
+    det_ms += d_ms;
+    std::vector<Eigen::Vector3d> truth, dets;
+    for (const auto& t : scan.truth) truth.push_back(t.center);
+    for (const auto& t : tracks) dets.push_back(t.position);
+    if (scan.stamp >= burn_in) {
+      ++scored;
+      for (int d = 0; d < 3; ++d) counts[d] += match_frame(truth, dets, kDist[d]);
+    }
+    if (!quiet) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& p : dets) nearest = std::min(nearest, (p - truth.front()).norm());
+      fmt::print("{:>5} {:>9.6f} {:>7} {:>8} {:>6} {:>7.2f} {:>8.2f}  {}{}\n", k, scan.stamp,
+                 scan.points.size(), scan.truth.front().returns, tracks.size(), s_ms, d_ms,
+                 std::isfinite(nearest) ? fmt::format("{:.2f} m", nearest) : std::string("-"),
+                 scan.stamp < burn_in ? "  (burn-in)" : "");
+    }
+  }
+  fmt::print(
+      "\ndemo: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms, STORM NG "
+      "{:.2f} "
+      "ms per scan\n\n",
+      frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames),
+      det_ms / static_cast<double>(frames));
+  fmt::print("{:<10}", "");
+  for (double d : kDist) fmt::print(" | {:^31}", fmt::format("DistThresh = {:.2f} m", d));
+  fmt::print("\n{:<10}", "Method");
+  for (int d = 0; d < 3; ++d) fmt::print(" | {:>9} {:>6} {:>5} {:>8}", "Precision", "Recall", "F1", "PosErr");
+  fmt::print("\n{:<10}", "storm-ng");
+  for (const auto& c : counts) {
+    const Metrics m = metrics(c);
+    fmt::print(" | {:>9.2f} {:>6.2f} {:>5.2f} {:>8.2f}", m.precision, m.recall, m.f1, m.pos_err);
+  }
+  fmt::print("\n(TP/FP/FN at 0.5 m: {}/{}/{}; the other detectors arrive with later work)\n", counts[1].tp,
+             counts[1].fp, counts[1].fn);
+  return 0;
 }
 
 }  // namespace storm::harness

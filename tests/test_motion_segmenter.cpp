@@ -20,7 +20,7 @@ Counts run(sim::World& world, const sim::SensorRig& rig, uint64_t frames, uint64
   Counts c;
   for (uint64_t k = 0; k < frames; ++k) {
     const sim::Scan scan = simulator.scan(k);
-    const auto r = mos.process(harness::frame_from_scan(scan));
+    const auto& r = mos.process(harness::frame_from_scan(scan));
     if (k < first) continue;
     for (size_t i = 0; i < scan.points.size(); ++i) {
       if (!r.used[i]) continue;
