@@ -20,11 +20,16 @@ std::pair<int, std::string> shell(const std::string& args) {
 }
 }  // namespace
 
-TEST_CASE("storm demo prints one summary line per scan", "[cli]") {
-  const auto [rc, out] = shell("demo --seconds 1");
+TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
+  const auto [rc, out] = shell("demo --seconds 3");
   CHECK(rc == 0);
-  CHECK(out.find("frame  stamp[s]  points") != std::string::npos);
-  CHECK(out.find("demo: 10 scans (1.0 s simulated)") != std::string::npos);
+  CHECK(out.find("frame  stamp[s]  points on-mover tracks") != std::string::npos);
+  CHECK(out.find("demo: 30 scans (3.0 s), 10 scored after 2.0 s of burn-in") != std::string::npos);
+  CHECK(out.find("| Precision Recall    F1   PosErr |") != std::string::npos);
+  CHECK(out.find("storm-ng   |      1.00   1.00  1.00") != std::string::npos);  // the box is found
+  const auto [rc2, out2] = shell("demo --seconds 1");  // shorter than the burn-in
+  CHECK(rc2 == 2);
+  CHECK(out2.find("--burn-in 2: allowed 0 <= burn-in < --seconds (1)") != std::string::npos);
 }
 
 TEST_CASE("errors name the bad value and point to --help", "[cli][errors]") {
