@@ -80,6 +80,7 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     occ_mark_.assign(cells, 0);
     block_mark_.assign(cells, 0);
     touch_mark_.assign(cells, 0);
+    ray_mark_.assign(cells, 0);
   }
   OccupancyGrid& g = *grid_;
   const uint32_t mark = ++scan_;
@@ -129,9 +130,13 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
           touch(qi, mark);
         }
   }
-  // Free space: every ray, from the sensor to free_margin before its point.
+  // Free space: from the sensor to free_margin before each point; one ray per end voxel (the
+  // rays into one 0.2 m voxel cross nearly the same voxels: casting each cost 2-3x the time).
   for (size_t i = 0; i < n; ++i) {
     if (!out.used[i]) continue;
+    const size_t end = g.flat(g.cell(out.world[i]));
+    if (ray_mark_[end] == mark) continue;
+    ray_mark_[end] = mark;
     const Eigen::Vector3d d = out.world[i] - origin[i];
     const double len = d.norm();
     if (len <= config_.free_margin) continue;

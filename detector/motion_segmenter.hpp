@@ -40,7 +40,7 @@ class MotionSegmenter {
   uint32_t scan_ = 0;
   // What this scan saw of each voxel, as the scan number that last did (kept apart from the
   // voxel states so that the ray walk touches 4 bytes a voxel).
-  std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_;
+  std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_, ray_mark_;
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
   std::vector<Eigen::Vector3d> origin_;  // per point: the sensor's position at its firing time

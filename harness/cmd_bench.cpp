@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
-#include "detector/motion_segmenter.hpp"
+#include "detector/storm_ng.hpp"
 #include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "scenarios/builder.hpp"
@@ -120,8 +120,8 @@ int bench_sim(int argc, char** argv) {
 int bench_mos(int argc, char** argv) {
   cxxopts::Options opts(
       "storm bench mos",
-      "Time STORM's moving-object segmentation (temporal occupancy grid, 0.2 m voxels, 11 m\n"
-      "radius) on simulated scans, one thread; the scans are simulated first, untimed.\n\n"
+      "Time STORM NG's stages: moving-object segmentation (temporal occupancy grid, 0.2 m voxels,\n"
+      "11 m radius), clustering and tracking, on simulated scans, one thread (scans simulated first).\n\n"
       "example:\n  storm bench mos --scenario scenarios/paper/humans_16.yaml --scans 200\n");
   auto add = opts.add_options();
   add("scenario", "scenario file (default: the bench room, 31 obstacles, 3 moving boxes)",
@@ -162,23 +162,36 @@ int bench_mos(int argc, char** argv) {
   std::vector<detector::Frame> frames;
   for (int k = 0; k < scans + kWarmup; ++k)
     frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
-  detector::MotionSegmenter mos;
-  std::vector<double> ms;
-  size_t dynamic = 0;
+  // STORM NG on the scans: the MOS alone is its first stage; Table III's rows per scan.
+  detector::StormNg detector;
+  std::vector<double> total, mos, clustering, fusion;
+  size_t tracks = 0;
   for (int k = 0; k < scans + kWarmup; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto& res = mos.process(frames[static_cast<size_t>(k)]);
+    tracks += detector.process(frames[static_cast<size_t>(k)]).size();
     const double dt =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (k < kWarmup) continue;
-    ms.push_back(dt);
-    dynamic += static_cast<size_t>(std::count(res.dynamic.begin(), res.dynamic.end(), 1));
+    if (k < kWarmup) {
+      tracks = 0;
+      continue;
+    }
+    total.push_back(dt);
+    mos.push_back(detector.last_times().mos);
+    clustering.push_back(detector.last_times().clustering);
+    fusion.push_back(detector.last_times().fusion);
   }
-  const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
-  fmt::print("storm bench mos: {} scans of {}, one thread on core {}\n", scans, what, sched_getcpu());
-  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean, percentile(ms, 0.5),
-             percentile(ms, 0.95));
-  fmt::print("  dynamic points       {:.0f} per scan\n", static_cast<double>(dynamic) / scans);
+  auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  };
+  fmt::print("storm bench mos: STORM NG on {} scans of {}, one thread on core {}\n", scans, what,
+             sched_getcpu());
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
+             percentile(total, 0.5), percentile(total, 0.95));
+  fmt::print(
+      "    MOS (de-skew, occupancy grid)   {:.3f}\n    clustering + filters            {:.3f}\n"
+      "    tracking (Algorithm 1, EKF)     {:.3f}\n",
+      mean(mos), mean(clustering), mean(fusion));
+  fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
   return 0;
 }
 
