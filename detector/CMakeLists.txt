@@ -1,6 +1,7 @@
 add_library(storm_detector STATIC
   frame.cpp
   clustering.cpp
+  detector.cpp
   dubins_ekf.cpp
   motion_segmenter.cpp
   occupancy_grid.cpp

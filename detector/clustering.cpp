@@ -52,21 +52,17 @@ struct UnionFind {
 
 }  // namespace
 
-std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dynamic,
-                                          const std::vector<Eigen::Vector3d>& statics,
-                                          const ClusterConfig& config, ClusterStats* stats) {
-  config.validate();
-  ClusterStats st;
+std::vector<std::vector<size_t>> cluster_indices(const std::vector<Eigen::Vector3d>& points, double voxel) {
   // Occupied voxels, in key order so that the result does not depend on the points' order.
-  std::vector<std::pair<Key, size_t>> keyed(dynamic.size());
-  for (size_t i = 0; i < dynamic.size(); ++i) keyed[i] = {key_of(cell_of(dynamic[i], config.voxel)), i};
+  std::vector<std::pair<Key, size_t>> keyed(points.size());
+  for (size_t i = 0; i < points.size(); ++i) keyed[i] = {key_of(cell_of(points[i], voxel)), i};
   std::sort(keyed.begin(), keyed.end());
   std::unordered_map<Key, int> voxel_id;
   std::vector<Eigen::Vector3i> voxel_cell;
-  std::vector<int> point_voxel(dynamic.size());
+  std::vector<int> point_voxel(points.size());
   for (const auto& [k, i] : keyed) {
     auto [it, fresh] = voxel_id.emplace(k, static_cast<int>(voxel_cell.size()));
-    if (fresh) voxel_cell.push_back(cell_of(dynamic[i], config.voxel));
+    if (fresh) voxel_cell.push_back(cell_of(points[i], voxel));
     point_voxel[i] = it->second;
   }
   UnionFind uf(voxel_cell.size());
@@ -86,6 +82,15 @@ std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dy
     if (fresh) clusters.emplace_back();
     clusters[it->second].push_back(i);
   }
+  return clusters;
+}
+
+std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dynamic,
+                                          const std::vector<Eigen::Vector3d>& statics,
+                                          const ClusterConfig& config, ClusterStats* stats) {
+  config.validate();
+  ClusterStats st;
+  const auto clusters = cluster_indices(dynamic, config.voxel);
   // Static points near any cluster, for the nearest-neighbour check.
   std::unordered_map<Key, std::vector<Eigen::Vector3d>> static_cells;
   if (config.nn_check && !clusters.empty()) {

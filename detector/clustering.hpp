@@ -30,6 +30,10 @@ struct ClusterStats {
   int clusters = 0, too_small = 0, too_sparse = 0, touching_static = 0;
 };
 
+/// Voxel-connectivity clusters of `points` (26-neighbours at `voxel`), as lists of point
+/// indices, in order of their lowest voxel key (deterministic, independent of point order).
+std::vector<std::vector<size_t>> cluster_indices(const std::vector<Eigen::Vector3d>& points, double voxel);
+
 /// Clusters `dynamic` (world frame) into detections, using `statics` for the nearest-neighbour
 /// check. Deterministic: clusters come out in order of their lowest voxel key.
 std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dynamic,

@@ -1,14 +1,16 @@
 // storm simulate / storm demo: run the simulator over a scene and write or summarise its scans.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
-#include "detector/storm_ng.hpp"
+#include "detector/detector.hpp"
 #include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "harness/scoring.hpp"
@@ -177,58 +179,83 @@ int cmd_demo(int argc, char** argv) {
   cfg.seed = r["seed"].as<uint64_t>();
   sim::Simulator simulator(scene.world, scene.rig, cfg);
   simulator.check_covers(frames);
-  detector::StormNg detector;
+  std::vector<std::unique_ptr<detector::Detector>> detectors;
+  for (const auto& name : detector::available_detectors()) detectors.push_back(detector::make_detector(name));
   constexpr double kDist[3] = {0.75, 0.5, 0.25};
-  Counts counts[3];
-  double sim_ms = 0, det_ms = 0;
+  std::vector<std::array<Counts, 3>> counts(detectors.size());
+  std::vector<double> det_ms(detectors.size(), 0.0);
+  double sim_ms = 0;
   size_t scored = 0;
   const bool quiet = r.count("quiet") > 0;
-  if (!quiet)
-    fmt::print("{:>5} {:>9} {:>7} {:>8} {:>6} {:>7} {:>8}  {}\n", "frame", "stamp[s]", "points", "on-mover",
-               "tracks", "sim ms", "det ms", "nearest track to the mover");
+  if (!quiet) {
+    fmt::print("{:>5} {:>9} {:>7} {:>8} {:>7}", "frame", "stamp[s]", "points", "on-mover", "sim ms");
+    for (const auto& d : detectors) fmt::print(" {:>16}", d->name() + " tracks/ms");
+    fmt::print("\n");
+  }
   for (uint64_t k = 0; k < frames; ++k) {
-    auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
     const sim::Scan scan = simulator.scan(k);
-    auto t1 = std::chrono::steady_clock::now();
-    const auto tracks = detector.process(frame_from_scan(scan));
-    auto t2 = std::chrono::steady_clock::now();
-    const double s_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    const double d_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    const double s_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     sim_ms += s_ms;
-    det_ms += d_ms;
-    std::vector<Eigen::Vector3d> truth, dets;
+    const detector::Frame frame = frame_from_scan(scan);  // the same scan for every detector
+    std::vector<Eigen::Vector3d> truth;
     for (const auto& t : scan.truth) truth.push_back(t.center);
-    for (const auto& t : tracks) dets.push_back(t.position);
-    if (scan.stamp >= burn_in) {
-      ++scored;
-      for (int d = 0; d < 3; ++d) counts[d] += match_frame(truth, dets, kDist[d]);
+    if (!quiet)
+      fmt::print("{:>5} {:>9.6f} {:>7} {:>8} {:>7.2f}", k, scan.stamp, scan.points.size(),
+                 scan.truth.front().returns, s_ms);
+    for (size_t d = 0; d < detectors.size(); ++d) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const auto tracks = detectors[d]->process(frame);
+      const double d_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+      det_ms[d] += d_ms;
+      std::vector<Eigen::Vector3d> dets;
+      for (const auto& t : tracks) dets.push_back(t.position);
+      if (scan.stamp >= burn_in)
+        for (int j = 0; j < 3; ++j) counts[d][static_cast<size_t>(j)] += match_frame(truth, dets, kDist[j]);
+      if (!quiet) fmt::print(" {:>9} {:>6.2f}", tracks.size(), d_ms);
     }
-    if (!quiet) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& p : dets) nearest = std::min(nearest, (p - truth.front()).norm());
-      fmt::print("{:>5} {:>9.6f} {:>7} {:>8} {:>6} {:>7.2f} {:>8.2f}  {}{}\n", k, scan.stamp,
-                 scan.points.size(), scan.truth.front().returns, tracks.size(), s_ms, d_ms,
-                 std::isfinite(nearest) ? fmt::format("{:.2f} m", nearest) : std::string("-"),
-                 scan.stamp < burn_in ? "  (burn-in)" : "");
-    }
+    if (!quiet) fmt::print("{}\n", scan.stamp < burn_in ? "  (burn-in)" : "");
+    scored += scan.stamp >= burn_in;
   }
   fmt::print(
-      "\ndemo: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms, STORM NG "
-      "{:.2f} "
-      "ms per scan\n\n",
-      frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames),
-      det_ms / static_cast<double>(frames));
-  fmt::print("{:<10}", "");
-  for (double d : kDist) fmt::print(" | {:^31}", fmt::format("DistThresh = {:.2f} m", d));
+      "\ndemo: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms per scan",
+      frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames));
+  for (size_t d = 0; d < detectors.size(); ++d)
+    fmt::print(", {} {:.2f} ms", detectors[d]->name(), det_ms[d] / static_cast<double>(frames));
+  fmt::print("\n\n{:<10}", "");
+  for (double d : kDist) fmt::print(" | {:^35}", fmt::format("DistThresh = {:.2f} m", d));
   fmt::print("\n{:<10}", "Method");
-  for (int d = 0; d < 3; ++d) fmt::print(" | {:>9} {:>6} {:>5} {:>8}", "Precision", "Recall", "F1", "PosErr");
-  fmt::print("\n{:<10}", "storm-ng");
-  for (const auto& c : counts) {
-    const Metrics m = metrics(c);
-    fmt::print(" | {:>9.2f} {:>6.2f} {:>5.2f} {:>8.2f}", m.precision, m.recall, m.f1, m.pos_err);
+  for (int d = 0; d < 3; ++d)
+    fmt::print(" | {:>10} {:>7} {:>6} {:>8}", "Precision", "Recall", "F1", "PosErr");
+  fmt::print("\n");
+  // Best per column marked with '*' (highest, or lowest for the position error).
+  std::vector<std::array<Metrics, 3>> m(detectors.size());
+  for (size_t d = 0; d < detectors.size(); ++d)
+    for (size_t j = 0; j < 3; ++j) m[d][j] = metrics(counts[d][j]);
+  auto value = [&](size_t d, size_t j, int col) {
+    return col == 0 ? m[d][j].precision : col == 1 ? m[d][j].recall : col == 2 ? m[d][j].f1 : m[d][j].pos_err;
+  };
+  for (size_t d = 0; d < detectors.size(); ++d) {
+    fmt::print("{:<10}", detectors[d]->name());
+    for (size_t j = 0; j < 3; ++j) {
+      fmt::print(" |");
+      for (int col = 0; col < 4; ++col) {
+        bool best = true;
+        for (size_t e = 0; e < detectors.size(); ++e) {
+          const bool other_better = col == 3 ? (m[e][j].tp > 0 && value(e, j, col) < value(d, j, col))
+                                             : value(e, j, col) > value(d, j, col);
+          best = best && !other_better;
+        }
+        if (col == 3 && m[d][j].tp == 0) best = false;
+        const int width = col == 0 ? 10 : col == 1 ? 7 : col == 2 ? 6 : 8;
+        fmt::print(" {:>{}}", fmt::format("{:.2f}{}", value(d, j, col), best ? "*" : " "), width);
+      }
+    }
+    fmt::print("\n");
   }
-  fmt::print("\n(TP/FP/FN at 0.5 m: {}/{}/{}; the other detectors arrive with later work)\n", counts[1].tp,
-             counts[1].fp, counts[1].fn);
+  fmt::print("(* best in its column; the full STORM, with GridNet, arrives with later work)\n");
   return 0;
 }
 

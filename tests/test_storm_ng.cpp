@@ -1,7 +1,7 @@
 // STORM NG end to end on rendered scenes: the moving box is detected and tracked, the room is not.
 #include <catch2/catch.hpp>
 
-#include "detector/storm_ng.hpp"
+#include "detector/detector.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "harness/scoring.hpp"
 #include "scenarios/builder.hpp"
@@ -12,9 +12,11 @@ using namespace storm;
 
 namespace {
 harness::Metrics run(sim::World& world, const sim::SensorRig& rig, const sim::SimulatorConfig& cfg,
-                     uint64_t frames, double burn_in, double dist) {
+                     uint64_t frames, double burn_in, double dist, const std::string& name = "storm-ng") {
   sim::Simulator simulator(world, rig, cfg);
-  detector::StormNg det;
+  auto detector = detector::make_detector(name);
+  auto& det = *detector;
+  REQUIRE(det.name() == name);
   harness::Counts counts;
   for (uint64_t k = 0; k < frames; ++k) {
     const sim::Scan scan = simulator.scan(k);
@@ -48,4 +50,16 @@ TEST_CASE("STORM NG: a person walking among 4 obstacles", "[storm-ng]") {
   CHECK(m.recall > 0.85);  // measured 0.95 (paper, STORM NG at 4 obstacles: 0.91)
   CHECK(m.precision > 0.95);
   CHECK(m.pos_err < 0.2);
+}
+
+TEST_CASE("the baselines: Dynablox-style and LV-DOT-style find the demo's box too", "[storm-ng][baselines]") {
+  for (const char* name : {"dynablox", "lvdot-nc"}) {
+    auto scene = sim::make_demo_scene(8.0);
+    const auto m = run(scene.world, scene.rig, sim::SimulatorConfig{}, 75, 2.0, 0.5, name);
+    INFO(name << ": precision " << m.precision << " recall " << m.recall);
+    CHECK(m.recall > 0.9);
+    CHECK(m.precision > 0.9);
+  }
+  CHECK_THROWS_WITH(detector::make_detector("storm"), Catch::Contains("needs GridNet"));
+  CHECK_THROWS_WITH(detector::make_detector("yolo"), Catch::Contains("allowed storm-ng, dynablox, lvdot-nc"));
 }
