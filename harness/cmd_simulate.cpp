@@ -159,25 +159,49 @@ int cmd_demo(int argc, char** argv) {
   cxxopts::Options opts(
       "storm demo",
       "The built-in demo: simulate the demo room (a closed room, a table, a pillar, boxes and\n"
-      "one moving box), run STORM NG on every scan, and score it against the exact ground truth\n"
-      "in the layout of the paper's Table I.\n\nexample:\n  storm demo --seconds 5\n");
-  opts.add_options()("seconds", "simulated time, s", cxxopts::value<double>()->default_value("5"))(
-      "seed", "seed of all randomness", cxxopts::value<uint64_t>()->default_value("1"))(
-      "burn-in", "s at the start left out of the scores", cxxopts::value<double>()->default_value("2"))(
-      "quiet", "no per-scan lines")("h,help", "show this help");
+      "one moving box) or a scenario file, feed the identical scans to every available detector,\n"
+      "and score them against the exact ground truth in the layout of the paper's Table I.\n\n"
+      "examples:\n  storm demo --seconds 5\n  storm demo --scenario scenarios/paper/humans_16.yaml --seconds "
+      "30 --quiet\n");
+  auto add = opts.add_options();
+  add("scenario", "a scenario file instead of the demo room", cxxopts::value<std::string>());
+  add("seconds", "simulated time, s (default: 5, or the scenario's duration)", cxxopts::value<double>());
+  add("seed", "seed of all randomness (default: 1, or the scenario's)", cxxopts::value<uint64_t>());
+  add("burn-in", "s at the start left out of the scores (default: 2, or the scenario's)",
+      cxxopts::value<double>());
+  add("quiet", "no per-scan lines");
+  add("h,help", "show this help");
   const auto r = opts.parse(argc, argv);
   if (r.count("help")) {
     fmt::print("{}\n", opts.help());
     return 0;
   }
-  const double seconds = r["seconds"].as<double>(), burn_in = r["burn-in"].as<double>();
+  std::optional<sim::BuiltinScene> demo;
+  std::optional<scenarios::BuiltScenario> built;
+  sim::SimulatorConfig cfg;
+  double seconds = 5.0, burn_in = 2.0;
+  std::string title = "demo";
+  std::optional<uint64_t> seed;
+  if (r.count("seed")) seed = r["seed"].as<uint64_t>();
+  if (r.count("scenario")) {
+    built.emplace(scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>()), seed));
+    cfg = built->sim_config;
+    seconds = built->spec.duration;
+    burn_in = built->spec.burn_in;
+    title = built->spec.name;
+  } else {
+    cfg.seed = seed.value_or(1);
+  }
+  if (r.count("seconds")) seconds = r["seconds"].as<double>();
+  if (r.count("burn-in")) burn_in = r["burn-in"].as<double>();
   const uint64_t frames = frames_for(seconds, 10.0);
+  if (built && seconds > built->spec.duration + 1e-9)
+    throw UsageError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", seconds,
+                                 built->spec.duration));
   if (!(burn_in >= 0 && burn_in < seconds))
     throw UsageError(fmt::format("--burn-in {}: allowed 0 <= burn-in < --seconds ({})", burn_in, seconds));
-  auto scene = sim::make_demo_scene(seconds + 0.2);
-  sim::SimulatorConfig cfg;
-  cfg.seed = r["seed"].as<uint64_t>();
-  sim::Simulator simulator(scene.world, scene.rig, cfg);
+  if (!built) demo.emplace(sim::make_demo_scene(seconds + 0.2));
+  sim::Simulator simulator(built ? built->world : demo->world, built ? built->rig : demo->rig, cfg);
   simulator.check_covers(frames);
   std::vector<std::unique_ptr<detector::Detector>> detectors;
   for (const auto& name : detector::available_detectors()) detectors.push_back(detector::make_detector(name));
@@ -188,7 +212,7 @@ int cmd_demo(int argc, char** argv) {
   size_t scored = 0;
   const bool quiet = r.count("quiet") > 0;
   if (!quiet) {
-    fmt::print("{:>5} {:>9} {:>7} {:>8} {:>7}", "frame", "stamp[s]", "points", "on-mover", "sim ms");
+    fmt::print("{:>5} {:>9} {:>7} {:>9} {:>7}", "frame", "stamp[s]", "points", "on-actors", "sim ms");
     for (const auto& d : detectors) fmt::print(" {:>16}", d->name() + " tracks/ms");
     fmt::print("\n");
   }

@@ -23,7 +23,7 @@ std::pair<int, std::string> shell(const std::string& args) {
 TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
   const auto [rc, out] = shell("demo --seconds 3");
   CHECK(rc == 0);
-  CHECK(out.find("frame  stamp[s]  points on-mover  sim ms storm-ng tracks/ms") != std::string::npos);
+  CHECK(out.find("frame  stamp[s]  points on-actors  sim ms storm-ng tracks/ms") != std::string::npos);
   CHECK(out.find("demo: 30 scans (3.0 s), 10 scored after 2.0 s of burn-in") != std::string::npos);
   CHECK(out.find("|  Precision  Recall     F1   PosErr |") != std::string::npos);
   CHECK(out.find("storm-ng   |      1.00*   1.00*  1.00*") != std::string::npos);  // the box is found
