@@ -20,6 +20,16 @@ namespace storm::harness {
 
 namespace {
 
+// --cpu N: benchmarks on one named core (this VM's cores differ in speed); -1 leaves it open.
+void pin_to_core(int cpu) {
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0)
+    throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
+}
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
@@ -46,14 +56,7 @@ int bench_sim(int argc, char** argv) {
   }
   const int scans = r["scans"].as<int>();
   if (scans < 1 || scans > 100000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 100000", scans));
-  const int cpu = r["cpu"].as<int>();
-  if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    if (sched_setaffinity(0, sizeof(set), &set) != 0)
-      throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
-  }
+  pin_to_core(r["cpu"].as<int>());
   constexpr int kWarmup = 10;
   const double duration = (scans + kWarmup + 1) / 10.0;
   // The built-in bench room, or a scenario file's world.
@@ -136,14 +139,7 @@ int bench_mos(int argc, char** argv) {
   }
   const int scans = r["scans"].as<int>();
   if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
-  const int cpu = r["cpu"].as<int>();
-  if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
-    if (sched_setaffinity(0, sizeof(set), &set) != 0)
-      throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
-  }
+  pin_to_core(r["cpu"].as<int>());
   constexpr int kWarmup = 10;
   std::optional<sim::BuiltinScene> bench;
   std::optional<scenarios::BuiltScenario> built;
