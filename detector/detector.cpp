@@ -29,6 +29,7 @@ class StormNgDetector final : public Detector {
   std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
   [[nodiscard]] std::string name() const override { return "storm-ng"; }
   [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
+  [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
 
  private:
   StormNg impl_;
@@ -46,6 +47,7 @@ class DynabloxDetector final : public Detector {
     const auto t0 = Clock::now();
     const MosResult& r = mos_.process(f);
     const auto t1 = Clock::now();
+    if (mos_.last_rejected()) return {};
     dynamic_.clear();
     statics_.clear();
     for (size_t i = 0; i < r.world.size(); ++i)
@@ -55,6 +57,7 @@ class DynabloxDetector final : public Detector {
     return out;
   }
   [[nodiscard]] std::string name() const override { return "dynablox"; }
+  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
   [[nodiscard]] const StageTimes& last_times() const override { return times_; }
 
  private:
@@ -80,6 +83,7 @@ class LvdotNcDetector final : public Detector {
     const auto t0 = Clock::now();
     const MosResult& r = mos_.process(f);
     const auto t1 = Clock::now();
+    if (mos_.last_rejected()) return {};
     std::vector<Eigen::Vector3d> above;
     std::vector<uint8_t> moving;
     for (size_t i = 0; i < r.world.size(); ++i)
@@ -107,6 +111,7 @@ class LvdotNcDetector final : public Detector {
     return out;
   }
   [[nodiscard]] std::string name() const override { return "lvdot-nc"; }
+  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
   [[nodiscard]] const StageTimes& last_times() const override { return times_; }
 
  private:

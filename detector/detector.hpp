@@ -20,6 +20,8 @@ class Detector {
   virtual std::vector<Track> process(const Frame& frame) = 0;
   [[nodiscard]] virtual std::string name() const = 0;
   [[nodiscard]] virtual const StageTimes& last_times() const = 0;
+  /// Bad input met so far (frames skipped, points dropped), never a crash.
+  [[nodiscard]] virtual const InputWarnings& warnings() const = 0;
 };
 
 /// Throws std::invalid_argument naming the allowed names.

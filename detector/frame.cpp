@@ -1,6 +1,9 @@
 #include "detector/frame.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
 
 namespace storm::detector {
 
@@ -15,6 +18,28 @@ Pose PoseTrack::at(double t) const {
   p.linear() = qa.slerp(w, qb).toRotationMatrix();
   p.translation() = (1 - w) * poses[j].translation() + w * poses[j + 1].translation();
   return p;
+}
+
+namespace {
+bool rigid(const Pose& T) {
+  return T.matrix().allFinite() &&
+         (T.linear() * T.linear().transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+         T.linear().determinant() > 0;
+}
+}  // namespace
+
+std::string frame_problem(const Frame& f, double last_stamp) {
+  if (!std::isfinite(f.stamp) || !std::isfinite(f.t_start))
+    return fmt::format("frame stamp {} or start {} is not finite", f.stamp, f.t_start);
+  if (!(f.stamp > last_stamp))
+    return fmt::format("frame stamp {:.6f} s is not after the previous frame's {:.6f} s", f.stamp,
+                       last_stamp);
+  if (!rigid(f.T_world_sensor))
+    return fmt::format("frame at {:.6f} s: T_world_sensor is not a rigid transform", f.stamp);
+  for (const auto& T : f.sensor_poses.poses)
+    if (!rigid(T))
+      return fmt::format("frame at {:.6f} s: a pose of its track is not a rigid transform", f.stamp);
+  return {};
 }
 
 }  // namespace storm::detector

@@ -2,6 +2,7 @@
 // What every detector consumes: one LiDAR scan as a real Livox driver and odometry would give it.
 // No simulator types and no ground truth, so that recorded real scans go through the same API.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,5 +35,17 @@ struct Frame {
   PoseTrack sensor_poses;                  // over [t_start, stamp]; empty: T_world_sensor throughout
   Vec3 v_body = Vec3::Zero();              // m/s, the sensor's velocity in its own frame
 };
+
+/// Input problems a detector met and survived: rejected frames are skipped whole (the state stays
+/// as it was), dropped points are left out of the frame they came in.
+struct InputWarnings {
+  size_t rejected_frames = 0;
+  size_t dropped_points = 0;  // NaN or infinite coordinates
+  std::string last;           // the latest reason, for the log
+};
+
+/// Why a frame cannot be used (empty when it can): a stamp not after `last_stamp`, a non-finite
+/// stamp, or a sensor pose that is not a rigid transform.
+std::string frame_problem(const Frame& frame, double last_stamp);
 
 }  // namespace storm::detector

@@ -1,5 +1,7 @@
 #include "detector/motion_segmenter.hpp"
 
+#include "detector/voxel_walk.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -23,48 +25,13 @@ void MosConfig::validate() const {
 
 MotionSegmenter::MotionSegmenter(const MosConfig& config) : config_(config) { config_.validate(); }
 
-// Amanatides & Woo: every voxel the segment from -> to crosses, marked as seen free in this scan.
-// Walks the flat index directly; stops where the segment leaves the grid.
 void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark) {
-  const OccupancyGrid& g = *grid_;
-  const double res = g.resolution();
-  const Eigen::Vector3d d = to - from;
-  Eigen::Vector3i c = g.cell(from);
-  if (!g.inside(c)) return;
-  const Eigen::Vector3i end = g.cell(to);
-  const Eigen::Vector3i dims = g.dims();
-  const long stride[3] = {1, dims.x(), static_cast<long>(dims.x()) * dims.y()};
-  int step[3];
-  long dflat[3];
-  double t_max[3], t_delta[3];
-  int left[3];  // steps left along each axis before reaching the end cell
-  for (int k = 0; k < 3; ++k) {
-    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
-    dflat[k] = step[k] * stride[k];
-    left[k] = std::abs(end[k] - c[k]);
-    if (step[k] == 0) {
-      t_max[k] = t_delta[k] = std::numeric_limits<double>::infinity();
-    } else {
-      const double boundary = g.origin()[k] + (c[k] + (step[k] > 0 ? 1 : 0)) * res;
-      t_max[k] = (boundary - from[k]) / d[k];
-      t_delta[k] = res / std::abs(d[k]);
-    }
-  }
-  auto i = static_cast<long>(g.flat(c));
-  for (int guard = 0; guard < 4096; ++guard) {
-    const auto u = static_cast<size_t>(i);
+  walk_voxels(*grid_, from, to, [&](size_t u) {
     if (free_mark_[u] != mark) {
       free_mark_[u] = mark;
       touch(u, mark);
     }
-    const int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[k] > 1.0 || left[k] == 0) break;  // past the segment's end
-    c[k] += step[k];
-    if (c[k] < 0 || c[k] >= dims[k]) break;  // left the grid
-    --left[k];
-    i += dflat[k];
-    t_max[k] += t_delta[k];
-  }
+  });
 }
 
 const MosResult& MotionSegmenter::process(const Frame& frame) {
@@ -73,6 +40,14 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   out.dynamic.assign(n, 0);
   out.used.assign(n, 0);
   out.world.resize(n);
+  if (std::string why = frame_problem(frame, last_stamp_); !why.empty()) {
+    ++warnings_.rejected_frames;
+    warnings_.last = std::move(why);
+    last_rejected_ = true;
+    return out;  // nothing used, the grid as it was
+  }
+  last_rejected_ = false;
+  last_stamp_ = frame.stamp;
   if (!grid_) {
     grid_.emplace(config_.grid, frame.T_world_sensor.translation());
     const size_t cells = static_cast<size_t>(grid_->dims().prod());
@@ -104,7 +79,11 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     const double r = ps.norm();
     out.world[i] = T * ps;
     origin[i] = T.translation();
-    if (!std::isfinite(r) || r < config_.min_range || r > config_.max_range) continue;
+    if (!std::isfinite(r) || !std::isfinite(p.t)) {
+      ++warnings_.dropped_points;
+      continue;
+    }
+    if (r < config_.min_range || r > config_.max_range) continue;
     const auto idx = g.index(out.world[i]);
     if (!idx) continue;
     out.used[i] = 1;

@@ -1,6 +1,7 @@
 #pragma once
 // STORM's moving-object segmentation (paper, Sec. III-A.1): free space from every ray, and a point
 // is dynamic when it falls into a voxel that has been free space (f = 1) while it is occupied.
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,11 @@ class MotionSegmenter {
   /// result lives in the segmenter (its buffers are reused) until the next call.
   const MosResult& process(const Frame& frame);
   [[nodiscard]] const OccupancyGrid* grid() const { return grid_ ? &*grid_ : nullptr; }
+  /// Frames rejected (the result then marks no point used and the grid is untouched) and points
+  /// dropped for non-finite coordinates.
+  [[nodiscard]] const InputWarnings& warnings() const { return warnings_; }
+  /// Whether the last process() call rejected its frame.
+  [[nodiscard]] bool last_rejected() const { return last_rejected_; }
 
  private:
   void traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark);
@@ -43,6 +49,9 @@ class MotionSegmenter {
   std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_, ray_mark_;
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
+  InputWarnings warnings_;
+  bool last_rejected_ = false;
+  double last_stamp_ = -std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector3d> origin_;  // per point: the sensor's position at its firing time
   void touch(size_t i, uint32_t mark) {
     if (touch_mark_[i] != mark) {

@@ -16,6 +16,7 @@ std::vector<Track> StormNg::process(const Frame& frame) {
   const auto t0 = Clock::now();
   const MosResult& mos = mos_.process(frame);  // de-skews as it goes (pre-processing inside)
   const auto t1 = Clock::now();
+  if (mos_.last_rejected()) return {};  // a bad frame: skipped, the tracks as they were
   std::vector<Eigen::Vector3d>& dynamic = dynamic_;
   std::vector<Eigen::Vector3d>& statics = statics_;
   dynamic.clear();

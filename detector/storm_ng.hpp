@@ -28,6 +28,7 @@ class StormNg {
   explicit StormNg(const StormNgConfig& config = {});
   std::vector<Track> process(const Frame& frame);
   [[nodiscard]] const StageTimes& last_times() const { return times_; }
+  [[nodiscard]] const InputWarnings& warnings() const { return mos_.warnings(); }
   [[nodiscard]] static std::string name() { return "storm-ng"; }
 
  private:

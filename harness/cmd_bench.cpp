@@ -122,10 +122,10 @@ int bench_sim(int argc, char** argv) {
 
 int bench_mos(int argc, char** argv) {
   cxxopts::Options opts(
-      "storm bench mos",
+      "storm bench detector",
       "Time STORM NG's stages: moving-object segmentation (temporal occupancy grid, 0.2 m voxels,\n"
       "11 m radius), clustering and tracking, on simulated scans, one thread (scans simulated first).\n\n"
-      "example:\n  storm bench mos --scenario scenarios/paper/humans_16.yaml --scans 200\n");
+      "example:\n  storm bench detector --scenario scenarios/paper/humans_16.yaml --scans 200\n");
   auto add = opts.add_options();
   add("scenario", "scenario file (default: the bench room, 31 obstacles, 3 moving boxes)",
       cxxopts::value<std::string>());
@@ -179,7 +179,7 @@ int bench_mos(int argc, char** argv) {
   auto mean = [](const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
   };
-  fmt::print("storm bench mos: STORM NG on {} scans of {}, one thread on core {}\n", scans, what,
+  fmt::print("storm bench detector: STORM NG on {} scans of {}, one thread on core {}\n", scans, what,
              sched_getcpu());
   fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
              percentile(total, 0.5), percentile(total, 0.95));
@@ -196,15 +196,15 @@ int bench_mos(int argc, char** argv) {
 int cmd_bench(int argc, char** argv) {
   const std::string what = argc >= 2 ? argv[1] : "";
   if (what == "sim") return bench_sim(argc - 1, argv + 1);
-  if (what == "mos") return bench_mos(argc - 1, argv + 1);
+  if (what == "detector" || what == "mos") return bench_mos(argc - 1, argv + 1);
   if (what == "--help" || what == "-h" || what.empty()) {
     fmt::print(
         "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n"
-        "  mos    STORM's moving-object segmentation (occupancy grid), ms per scan\n\n"
+        "  detector  STORM NG's stages (MOS, clustering, tracking), ms per scan (alias: mos)\n\n"
         "example:\n  storm bench sim --scans 300\n");
     return what.empty() ? 2 : 0;
   }
-  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, mos", what));
+  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector", what));
 }
 
 }  // namespace storm::harness

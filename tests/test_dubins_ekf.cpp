@@ -103,3 +103,53 @@ TEST_CASE("EKF: numerically safe at rest, coasting and climbing straight up", "[
   CHECK(up.velocity().z() == Approx(1.0).margin(0.15));
   CHECK(std::abs(up.state()[Ekf::PHI]) <= M_PI / 2);
 }
+
+#include "detector/tracker.hpp"
+
+TEST_CASE("tracker: Algorithm 1 on hand-built cases", "[tracker]") {
+  detector::TrackerConfig cfg;
+  cfg.confirm_hits = 1;
+  auto det = [](double x, double y, double z) {
+    detector::Detection d;
+    d.centroid = Eigen::Vector3d(x, y, z);
+    d.min = d.centroid - Eigen::Vector3d::Constant(0.2);
+    d.max = d.centroid + Eigen::Vector3d::Constant(0.2);
+    d.points = 50;
+    return d;
+  };
+  detector::Tracker tr(cfg);
+  auto t0 = tr.step(0.0, {det(0, 0, 1), det(3, 0, 1)});
+  REQUIRE(t0.size() == 2);
+  const uint32_t a = t0[0].id, b = t0[1].id;
+  CHECK(a != b);
+  // Greedy by distance to each estimate's last position: each detection keeps its track.
+  auto t1 = tr.step(0.1, {det(3.1, 0, 1), det(0.1, 0, 1)});
+  REQUIRE(t1.size() == 2);
+  CHECK(t1[0].id == b);
+  CHECK(t1[1].id == a);
+  // A detection beyond the gate (0.75 m) starts a new track instead of stealing one.
+  auto t2 = tr.step(0.2, {det(0.2, 0, 1), det(5.0, 3.0, 1)});
+  REQUIRE(t2.size() == 2);
+  CHECK(t2[0].id == a);
+  CHECK(t2[1].id != a);
+  CHECK(t2[1].id != b);
+  // Two detections near one estimate: the first in order takes it (Algorithm 1's loop order).
+  detector::Tracker one(cfg);
+  one.step(0.0, {det(0, 0, 1)});
+  auto t3 = one.step(0.1, {det(0.3, 0, 1), det(0.1, 0, 1)});
+  REQUIRE(t3.size() == 2);
+  CHECK(t3[0].id == 1);
+  // 2D recovery: an estimate without a 3D detection takes the 2D cell with its own previous z.
+  detector::Tracker rec(cfg);
+  rec.step(0.0, {det(1, 1, 1.5)});
+  auto t4 = rec.step(0.1, {}, {Eigen::Vector2d(1.05, 1.0)});
+  REQUIRE(t4.size() == 1);
+  CHECK(t4[0].source == detector::Source::recovered_2d);
+  CHECK(t4[0].position.z() == Approx(1.5).margin(0.05));
+  CHECK(t4[0].position.x() > 1.0);
+  // An unmeasured track coasts, then dies after max_coast.
+  CHECK(rec.step(0.3, {}).empty());
+  CHECK(rec.live_tracks() == 1);
+  rec.step(0.8, {});
+  CHECK(rec.live_tracks() == 0);
+}

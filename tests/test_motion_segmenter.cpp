@@ -1,9 +1,15 @@
 // STORM's temporal-occupancy MOS on scans of tiny analytic scenes rendered by sim/.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <limits>
+
+#include "detector/detector.hpp"
 #include "detector/motion_segmenter.hpp"
+#include "detector/voxel_walk.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "sim/builtin_scenes.hpp"
+#include "sim/rng.hpp"
 #include "sim_helpers.hpp"
 
 using namespace storm;
@@ -72,4 +78,70 @@ TEST_CASE("MOS: bad configuration names the field", "[mos][errors]") {
   cfg.grid.resolution = 5;
   CHECK_THROWS_WITH(detector::MotionSegmenter(cfg),
                     Catch::Contains("grid.resolution = 5: allowed 0.02 .. 2 m"));
+}
+
+TEST_CASE("voxel walk: exactly the voxels a fine brute-force sampler finds", "[mos]") {
+  detector::GridConfig gc;
+  gc.radius = 3.0;
+  const detector::OccupancyGrid grid(gc, Eigen::Vector3d::Zero());
+  sim::Rng rng(9, 9);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d a(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-0.8, 3.5));
+    const Eigen::Vector3d b(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-0.8, 3.5));
+    std::vector<size_t> walked;
+    detector::walk_voxels(grid, a, b, [&](size_t i) { walked.push_back(i); });
+    std::vector<size_t> sampled;  // every voxel the segment passes, sampled every 0.1 mm
+    const int n = static_cast<int>((b - a).norm() / 1e-4) + 1;
+    for (int k = 0; k <= n; ++k) {
+      const auto idx = grid.index(a + (b - a) * (double(k) / n));
+      if (idx && (sampled.empty() || sampled.back() != *idx)) sampled.push_back(*idx);
+    }
+    std::vector<size_t> w = walked, s = sampled;
+    std::sort(w.begin(), w.end());
+    std::sort(s.begin(), s.end());
+    // Samples can miss a voxel the segment only grazes (a corner within 0.1 mm): every sampled
+    // voxel is walked, in order, and the walk adds at most such grazed ones.
+    INFO("trial " << trial);
+    REQUIRE(std::includes(w.begin(), w.end(), s.begin(), s.end()));
+    REQUIRE(walked.size() <= sampled.size() + 2);
+    REQUIRE(walked.front() == sampled.front());
+    REQUIRE(walked.back() == sampled.back());
+  }
+}
+
+TEST_CASE("bad input: NaN points, empty scans, stale stamps, bent poses are survived and counted",
+          "[mos][errors]") {
+  auto scene = sim::make_demo_scene(6.0);
+  sim::Simulator simulator(scene.world, scene.rig, sim::SimulatorConfig{});
+  for (const std::string name : {"storm-ng", "dynablox", "lvdot-nc"}) {
+    auto det = detector::make_detector(name);
+    INFO(name);
+    for (uint64_t k = 0; k < 30; ++k) det->process(harness::frame_from_scan(simulator.scan(k)));
+    detector::Frame good = harness::frame_from_scan(simulator.scan(30));
+    detector::Frame nan = good;
+    nan.points[5].x = std::nanf("");
+    nan.points[7].z = std::numeric_limits<float>::infinity();
+    CHECK_NOTHROW(det->process(nan));
+    CHECK(det->warnings().dropped_points == 2);
+    detector::Frame stale = good;  // the same stamp again
+    CHECK(det->process(stale).empty());
+    CHECK(det->warnings().rejected_frames == 1);
+    CHECK(det->warnings().last.find("is not after the previous frame") != std::string::npos);
+    detector::Frame bent = harness::frame_from_scan(simulator.scan(31));
+    bent.T_world_sensor.linear() *= 1.1;
+    bent.sensor_poses.poses.clear();
+    CHECK(det->process(bent).empty());
+    CHECK(det->warnings().rejected_frames == 2);
+    detector::Frame empty = harness::frame_from_scan(simulator.scan(32));
+    empty.points.clear();
+    CHECK_NOTHROW(det->process(empty));
+    detector::Frame far = harness::frame_from_scan(simulator.scan(33));
+    far.points[0] = {500.f, 0.f, 0.f, 10.f, 0.f};  // beyond range: ignored
+    CHECK_NOTHROW(det->process(far));
+    // The state stayed valid: the box is still found in the next frames.
+    size_t found = 0;
+    for (uint64_t k = 34; k < 45; ++k)
+      found += !det->process(harness::frame_from_scan(simulator.scan(k))).empty();
+    CHECK(found >= 9);
+  }
 }

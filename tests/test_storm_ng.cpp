@@ -63,3 +63,15 @@ TEST_CASE("the baselines: Dynablox-style and LV-DOT-style find the demo's box to
   CHECK_THROWS_WITH(detector::make_detector("storm"), Catch::Contains("needs GridNet"));
   CHECK_THROWS_WITH(detector::make_detector("yolo"), Catch::Contains("allowed storm-ng, dynablox, lvdot-nc"));
 }
+
+TEST_CASE("STORM NG: a person walking through an empty room, recall >= 0.95 at 0.5 m", "[storm-ng]") {
+  auto built = scenarios::build_scenario(
+      scenarios::parse_scenario("name: walk\nseed: 4\nduration: 20\nburn_in: 2\n"
+                                "actors:\n  - {kind: human, path: {type: waypoints, points: [[-4, 2], [4, "
+                                "2], [4, -2], [-4, -2]], loop: true}}\n",
+                                "walk.yaml"));
+  const auto m = run(built.world, built.rig, built.sim_config, built.frames(), built.spec.burn_in, 0.5);
+  INFO("precision " << m.precision << " recall " << m.recall << " pos_err " << m.pos_err);
+  CHECK(m.recall >= 0.95);
+  CHECK(m.precision >= 0.95);
+}
