@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -17,13 +18,6 @@ double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-std::vector<Track> as_tracks(const std::vector<Detection>& dets) {
-  std::vector<Track> out;
-  for (const auto& d : dets)
-    out.push_back({0, d.centroid, Eigen::Vector3d::Zero(), d.min, d.max, Source::detection_3d});
-  return out;
-}
-
 class StormNgDetector final : public Detector {
  public:
   std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
@@ -35,11 +29,14 @@ class StormNgDetector final : public Detector {
   StormNg impl_;
 };
 
-// Dynablox's rules: free-space MOS, clusters kept by a minimum point count (its noise filter),
-// each cluster reported as a detection (no tracking).
+// Dynablox's rules (Schmid et al. 2023), re-implemented on our grid: a voxel becomes ever-free
+// after 5 frames (0.5 s) unoccupied with no occupied neighbour, and loses the status with its
+// neighbours after 150 occupied frames (15 s); clusters are seeded by the points in ever-free
+// voxels and grown one voxel into the occupied voxels around them; clusters need >= 20 points and
+// at most 2.5 m of extent; tracking is greedy nearest neighbour within 1 m, without a filter.
 class DynabloxDetector final : public Detector {
  public:
-  DynabloxDetector() {
+  DynabloxDetector() : mos_(mos_config()) {
     cluster_.min_points = 20;
     cluster_.min_density = 0;
   }
@@ -48,12 +45,32 @@ class DynabloxDetector final : public Detector {
     const MosResult& r = mos_.process(f);
     const auto t1 = Clock::now();
     if (mos_.last_rejected()) return {};
+    const OccupancyGrid& g = *mos_.grid();
+    // Seeds, and the voxels one step around them.
+    grown_.clear();
+    for (size_t i = 0; i < r.world.size(); ++i)
+      if (r.used[i] && r.dynamic[i]) {
+        const Eigen::Vector3i c = g.cell(r.world[i]);
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+              if (g.inside(q)) grown_.insert(g.flat(q));
+            }
+      }
     dynamic_.clear();
     statics_.clear();
-    for (size_t i = 0; i < r.world.size(); ++i)
-      if (r.used[i]) (r.dynamic[i] ? dynamic_ : statics_).push_back(r.world[i]);
-    auto out = as_tracks(cluster_detections(dynamic_, statics_, cluster_));
-    times_ = {0.0, ms(t0, t1), ms(t1, Clock::now()), 0.0};
+    for (size_t i = 0; i < r.world.size(); ++i) {
+      if (!r.used[i]) continue;
+      const bool in = r.dynamic[i] || grown_.count(g.flat(g.cell(r.world[i])));
+      (in ? dynamic_ : statics_).push_back(r.world[i]);
+    }
+    std::vector<Detection> dets;
+    for (const auto& d : cluster_detections(dynamic_, statics_, cluster_))
+      if ((d.max - d.min).maxCoeff() <= kMaxExtent) dets.push_back(d);
+    const auto t2 = Clock::now();
+    auto out = track(f.stamp, dets);
+    times_ = {0.0, ms(t0, t1), ms(t1, t2), ms(t2, Clock::now())};
     return out;
   }
   [[nodiscard]] std::string name() const override { return "dynablox"; }
@@ -61,9 +78,47 @@ class DynabloxDetector final : public Detector {
   [[nodiscard]] const StageTimes& last_times() const override { return times_; }
 
  private:
+  static constexpr double kMaxExtent = 2.5;  // m
+  static constexpr double kGate = 1.0;       // m
+  static MosConfig mos_config() {
+    MosConfig c;
+    c.tau_u = 0.5;
+    c.tau_o = 15.0;
+    c.static_spreads = true;
+    return c;
+  }
+  // Greedy nearest-neighbour association within the gate; positions are the detections'.
+  std::vector<Track> track(double stamp, const std::vector<Detection>& dets) {
+    std::vector<Track> out;
+    std::vector<bool> taken(last_.size(), false);
+    for (const auto& d : dets) {
+      size_t best = last_.size();
+      double best_d = kGate;
+      for (size_t k = 0; k < last_.size(); ++k) {
+        const double dist = (last_[k].position - d.centroid).norm();
+        if (!taken[k] && dist < best_d) best_d = dist, best = k;
+      }
+      Track t{0, d.centroid, Eigen::Vector3d::Zero(), d.min, d.max, Source::detection_3d};
+      if (best < last_.size()) {
+        taken[best] = true;
+        t.id = last_[best].id;
+        if (stamp > last_stamp_) t.velocity = (d.centroid - last_[best].position) / (stamp - last_stamp_);
+      } else {
+        t.id = next_id_++;
+      }
+      out.push_back(t);
+    }
+    last_ = out;
+    last_stamp_ = stamp;
+    return out;
+  }
   MotionSegmenter mos_;
   ClusterConfig cluster_;
   std::vector<Eigen::Vector3d> dynamic_, statics_;
+  std::unordered_set<size_t> grown_;
+  std::vector<Track> last_;
+  double last_stamp_ = 0;
+  uint32_t next_id_ = 1;
   StageTimes times_;
 };
 

@@ -129,7 +129,10 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
       if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
       v.occupied = 1;
       v.free_since = -1.f;
-      if (now - v.occupied_since >= config_.tau_o) v.free = 0;
+      if (now - v.occupied_since >= config_.tau_o && v.free) {
+        v.free = 0;
+        if (config_.static_spreads) unfree_.push_back(idx);
+      }
     } else if (block_mark_[idx] == mark) {
       v.free_since = -1.f;  // a neighbour is occupied: not free space (yet)
       v.occupied = 0;
@@ -140,6 +143,19 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
       if (now - v.free_since >= config_.tau_u) v.free = 1;
     }
   }
+  // Dynablox: a voxel that stopped being free space takes its neighbours along.
+  for (const size_t idx : unfree_) {
+    const auto nx = static_cast<size_t>(dims.x()), ny = static_cast<size_t>(dims.y());
+    const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
+                            static_cast<int>(idx / (nx * ny)));
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+          if (g.inside(q)) g.at(g.flat(q)).free = 0;
+        }
+  }
+  unfree_.clear();
   return out;
 }
 

@@ -12,11 +12,12 @@ namespace storm::detector {
 
 struct MosConfig {
   GridConfig grid;
-  double tau_u = 1.0;        // s unoccupied (and no neighbour occupied) before a voxel is free space
-  double tau_o = 0.5;        // s occupied before a free voxel stops being free (something parked)
-  double free_margin = 0.3;  // m before each point where the ray stops marking free (range noise)
-  double min_range = 0.3;    // m: nearer points are the sensor's own platform
-  double max_range = 11.0;   // m: farther points are ignored (the grid's reach)
+  double tau_u = 1.0;           // s unoccupied (and no neighbour occupied) before a voxel is free space
+  double tau_o = 0.5;           // s occupied before a free voxel stops being free (something parked)
+  double free_margin = 0.3;     // m before each point where the ray stops marking free (range noise)
+  double min_range = 0.3;       // m: nearer points are the sensor's own platform
+  double max_range = 11.0;      // m: farther points are ignored (the grid's reach)
+  bool static_spreads = false;  // a voxel that stops being free takes its 26 neighbours along (Dynablox)
   void validate() const;
 };
 
@@ -49,6 +50,7 @@ class MotionSegmenter {
   std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_, ray_mark_;
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
+  std::vector<size_t> unfree_;  // voxels that stopped being free this scan
   InputWarnings warnings_;
   bool last_rejected_ = false;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
