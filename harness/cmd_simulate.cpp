@@ -244,8 +244,8 @@ int cmd_demo(int argc, char** argv) {
     scored += scan.stamp >= burn_in;
   }
   fmt::print(
-      "\ndemo: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms per scan",
-      frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames));
+      "\n{}: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms per scan",
+      title, frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames));
   for (size_t d = 0; d < detectors.size(); ++d)
     fmt::print(", {} {:.2f} ms", detectors[d]->name(), det_ms[d] / static_cast<double>(frames));
   fmt::print("\n\n{:<10}", "");
