@@ -45,26 +45,7 @@ class DynabloxDetector final : public Detector {
     const MosResult& r = mos_.process(f);
     const auto t1 = Clock::now();
     if (mos_.last_rejected()) return {};
-    const OccupancyGrid& g = *mos_.grid();
-    // Seeds, and the voxels one step around them.
-    grown_.clear();
-    for (size_t i = 0; i < r.world.size(); ++i)
-      if (r.used[i] && r.dynamic[i]) {
-        const Eigen::Vector3i c = g.cell(r.world[i]);
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-              if (g.inside(q)) grown_.insert(g.flat(q));
-            }
-      }
-    dynamic_.clear();
-    statics_.clear();
-    for (size_t i = 0; i < r.world.size(); ++i) {
-      if (!r.used[i]) continue;
-      const bool in = r.dynamic[i] || grown_.count(g.flat(g.cell(r.world[i])));
-      (in ? dynamic_ : statics_).push_back(r.world[i]);
-    }
+    split_points(r, *mos_.grid(), true, dynamic_, statics_);  // seeds grown one voxel
     std::vector<Detection> dets;
     for (const auto& d : cluster_detections(dynamic_, statics_, cluster_))
       if ((d.max - d.min).maxCoeff() <= kMaxExtent) dets.push_back(d);
@@ -115,7 +96,6 @@ class DynabloxDetector final : public Detector {
   MotionSegmenter mos_;
   ClusterConfig cluster_;
   std::vector<Eigen::Vector3d> dynamic_, statics_;
-  std::unordered_set<size_t> grown_;
   std::vector<Track> last_;
   double last_stamp_ = 0;
   uint32_t next_id_ = 1;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -157,6 +158,29 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   }
   unfree_.clear();
   return out;
+}
+
+void split_points(const MosResult& r, const OccupancyGrid& g, bool grow,
+                  std::vector<Eigen::Vector3d>& dynamic, std::vector<Eigen::Vector3d>& statics) {
+  dynamic.clear();
+  statics.clear();
+  std::unordered_set<size_t> grown;
+  if (grow)
+    for (size_t i = 0; i < r.world.size(); ++i) {
+      if (!r.used[i] || !r.dynamic[i]) continue;
+      const Eigen::Vector3i c = g.cell(r.world[i]);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+            if (g.inside(q)) grown.insert(g.flat(q));
+          }
+    }
+  for (size_t i = 0; i < r.world.size(); ++i) {
+    if (!r.used[i]) continue;
+    const bool in = r.dynamic[i] || (grow && grown.count(g.flat(g.cell(r.world[i]))));
+    (in ? dynamic : statics).push_back(r.world[i]);
+  }
 }
 
 }  // namespace storm::detector

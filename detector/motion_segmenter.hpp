@@ -27,6 +27,13 @@ struct MosResult {
   std::vector<uint8_t> used;           // per frame point: within range and grid
 };
 
+/// Splits a MOS result's used points into dynamic and static, world frame. With `grow`, points in
+/// voxels touching a dynamic point's voxel count as dynamic too (Dynablox's one-voxel cluster
+/// growth: it reaches the parts of an object that the neighbour rule keeps from being free, such
+/// as legs near the floor).
+void split_points(const MosResult& result, const OccupancyGrid& grid, bool grow,
+                  std::vector<Eigen::Vector3d>& dynamic, std::vector<Eigen::Vector3d>& statics);
+
 class MotionSegmenter {
  public:
   explicit MotionSegmenter(const MosConfig& config = {});

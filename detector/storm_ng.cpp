@@ -19,12 +19,7 @@ std::vector<Track> StormNg::process(const Frame& frame) {
   if (mos_.last_rejected()) return {};  // a bad frame: skipped, the tracks as they were
   std::vector<Eigen::Vector3d>& dynamic = dynamic_;
   std::vector<Eigen::Vector3d>& statics = statics_;
-  dynamic.clear();
-  statics.clear();
-  for (size_t i = 0; i < mos.world.size(); ++i) {
-    if (!mos.used[i]) continue;
-    (mos.dynamic[i] ? dynamic : statics).push_back(mos.world[i]);
-  }
+  split_points(mos, *mos_.grid(), config_.grow, dynamic, statics);
   const auto detections = cluster_detections(dynamic, statics, config_.cluster);
   const auto t2 = Clock::now();
   auto tracks = tracker_.step(frame.stamp, detections);

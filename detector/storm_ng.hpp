@@ -13,6 +13,7 @@ namespace storm::detector {
 
 struct StormNgConfig {
   MosConfig mos;
+  bool grow = true;  // clusters grown one voxel past the dynamic points (as Dynablox's)
   ClusterConfig cluster;
   TrackerConfig tracker;
 };
