@@ -20,6 +20,7 @@ double ms(Clock::time_point a, Clock::time_point b) {
 
 class StormNgDetector final : public Detector {
  public:
+  explicit StormNgDetector(const DetectorConfig& c) : impl_(c) {}
   std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
   [[nodiscard]] std::string name() const override { return "storm-ng"; }
   [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
@@ -36,9 +37,9 @@ class StormNgDetector final : public Detector {
 // at most 2.5 m of extent; tracking is greedy nearest neighbour within 1 m, without a filter.
 class DynabloxDetector final : public Detector {
  public:
-  DynabloxDetector() : mos_(mos_config()) {
-    cluster_.min_points = 20;
-    cluster_.min_density = 0;
+  explicit DynabloxDetector(const DetectorConfig& c)
+      : mos_(c.mos), cluster_(c.cluster), gate_(c.tracker.gate) {
+    cluster_.validate();
   }
   std::vector<Track> process(const Frame& f) override {
     const auto t0 = Clock::now();
@@ -60,21 +61,13 @@ class DynabloxDetector final : public Detector {
 
  private:
   static constexpr double kMaxExtent = 2.5;  // m
-  static constexpr double kGate = 1.0;       // m
-  static MosConfig mos_config() {
-    MosConfig c;
-    c.tau_u = 0.5;
-    c.tau_o = 15.0;
-    c.static_spreads = true;
-    return c;
-  }
   // Greedy nearest-neighbour association within the gate; positions are the detections'.
   std::vector<Track> track(double stamp, const std::vector<Detection>& dets) {
     std::vector<Track> out;
     std::vector<bool> taken(last_.size(), false);
     for (const auto& d : dets) {
       size_t best = last_.size();
-      double best_d = kGate;
+      double best_d = gate_;
       for (size_t k = 0; k < last_.size(); ++k) {
         const double dist = (last_[k].position - d.centroid).norm();
         if (!taken[k] && dist < best_d) best_d = dist, best = k;
@@ -95,6 +88,7 @@ class DynabloxDetector final : public Detector {
   }
   MotionSegmenter mos_;
   ClusterConfig cluster_;
+  double gate_;
   std::vector<Eigen::Vector3d> dynamic_, statics_;
   std::vector<Track> last_;
   double last_stamp_ = 0;
@@ -108,11 +102,8 @@ class DynabloxDetector final : public Detector {
 // describes for cluster-first methods.
 class LvdotNcDetector final : public Detector {
  public:
-  LvdotNcDetector() {
-    cluster_.min_points = 10;
-    cluster_.min_density = 0;
-    cluster_.nn_check = false;
-    cluster_.voxel = 0.25;
+  explicit LvdotNcDetector(const DetectorConfig& c) : mos_(c.mos), cluster_(c.cluster) {
+    cluster_.validate();
   }
   std::vector<Track> process(const Frame& f) override {
     const auto t0 = Clock::now();
@@ -163,15 +154,41 @@ const std::vector<std::string>& available_detectors() {
   return names;
 }
 
-std::unique_ptr<Detector> make_detector(const std::string& name) {
-  if (name == "storm-ng") return std::make_unique<StormNgDetector>();
-  if (name == "dynablox") return std::make_unique<DynabloxDetector>();
-  if (name == "lvdot-nc") return std::make_unique<LvdotNcDetector>();
+DetectorConfig default_config(const std::string& name) {
+  DetectorConfig c;
+  if (name == "storm-ng") return c;
+  if (name == "dynablox") {  // 5 frames to become ever-free, 150 to lose it, >= 20 points, 1 m gate
+    c.mos.tau_u = 0.5;
+    c.mos.tau_o = 15.0;
+    c.mos.static_spreads = true;
+    c.cluster.min_points = 20;
+    c.cluster.min_density = 0;
+    c.tracker.gate = 1.0;
+    return c;
+  }
+  if (name == "lvdot-nc") {  // clusters of every point above the floor
+    c.cluster.min_points = 10;
+    c.cluster.min_density = 0;
+    c.cluster.nn_check = false;
+    c.cluster.voxel = 0.25;
+    return c;
+  }
   if (name == "storm")
     throw std::invalid_argument(
         "detector 'storm' needs GridNet (models/), which is not built yet; allowed now: "
         "storm-ng, dynablox, lvdot-nc");
   throw std::invalid_argument(fmt::format("detector '{}': allowed storm-ng, dynablox, lvdot-nc", name));
+}
+
+std::unique_ptr<Detector> make_detector(const std::string& name) {
+  return make_detector(name, default_config(name));
+}
+
+std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorConfig& config) {
+  default_config(name);  // rejects unknown names
+  if (name == "storm-ng") return std::make_unique<StormNgDetector>(config);
+  if (name == "dynablox") return std::make_unique<DynabloxDetector>(config);
+  return std::make_unique<LvdotNcDetector>(config);
 }
 
 }  // namespace storm::detector

@@ -24,8 +24,15 @@ class Detector {
   [[nodiscard]] virtual const InputWarnings& warnings() const = 0;
 };
 
-/// Throws std::invalid_argument naming the allowed names.
+/// Every variant is configured by the same structs (MOS, clustering, tracking); each name has its
+/// own defaults, which a YAML file may override (harness/detector_config.hpp).
+using DetectorConfig = StormNgConfig;
+/// The defaults of a variant. Throws std::invalid_argument naming the allowed names.
+DetectorConfig default_config(const std::string& name);
+
+/// Throws std::invalid_argument naming the allowed names, or on a bad configuration.
 std::unique_ptr<Detector> make_detector(const std::string& name);
+std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorConfig& config);
 /// The names make_detector knows now.
 const std::vector<std::string>& available_detectors();
 

@@ -3,11 +3,12 @@ add_library(storm_harness STATIC
   cmd_scenario.cpp
   cmd_simulate.cpp
   cli.cpp
+  detector_config.cpp
   frame_from_scan.cpp
   scoring.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector cxxopts::cxxopts fmt::fmt PRIVATE storm::warnings)
+target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector cxxopts::cxxopts fmt::fmt PRIVATE yaml-cpp storm::warnings)
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::harness storm::warnings)

@@ -12,6 +12,7 @@
 
 #include "detector/detector.hpp"
 #include "harness/cli.hpp"
+#include "harness/detector_config.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "harness/scoring.hpp"
 #include "scenarios/builder.hpp"
@@ -169,6 +170,8 @@ int cmd_demo(int argc, char** argv) {
   add("seed", "seed of all randomness (default: 1, or the scenario's)", cxxopts::value<uint64_t>());
   add("burn-in", "s at the start left out of the scores (default: 2, or the scenario's)",
       cxxopts::value<double>());
+  add("detector-config", "YAML overrides of the detectors' configurations (see detector/README.md)",
+      cxxopts::value<std::string>());
   add("quiet", "no per-scan lines");
   add("h,help", "show this help");
   const auto r = opts.parse(argc, argv);
@@ -204,7 +207,11 @@ int cmd_demo(int argc, char** argv) {
   sim::Simulator simulator(built ? built->world : demo->world, built ? built->rig : demo->rig, cfg);
   simulator.check_covers(frames);
   std::vector<std::unique_ptr<detector::Detector>> detectors;
-  for (const auto& name : detector::available_detectors()) detectors.push_back(detector::make_detector(name));
+  for (const auto& name : detector::available_detectors())
+    detectors.push_back(r.count("detector-config")
+                            ? detector::make_detector(
+                                  name, load_detector_config(r["detector-config"].as<std::string>(), name))
+                            : detector::make_detector(name));
   constexpr double kDist[3] = {0.75, 0.5, 0.25};
   std::vector<std::array<Counts, 3>> counts(detectors.size());
   std::vector<double> det_ms(detectors.size(), 0.0);
@@ -243,9 +250,9 @@ int cmd_demo(int argc, char** argv) {
     if (!quiet) fmt::print("{}\n", scan.stamp < burn_in ? "  (burn-in)" : "");
     scored += scan.stamp >= burn_in;
   }
-  fmt::print(
-      "\n{}: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms per scan",
-      title, frames, static_cast<double>(frames) / 10.0, scored, burn_in, sim_ms / static_cast<double>(frames));
+  fmt::print("\n{}: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; simulation {:.2f} ms per scan",
+             title, frames, static_cast<double>(frames) / 10.0, scored, burn_in,
+             sim_ms / static_cast<double>(frames));
   for (size_t d = 0; d < detectors.size(); ++d)
     fmt::print(", {} {:.2f} ms", detectors[d]->name(), det_ms[d] / static_cast<double>(frames));
   fmt::print("\n\n{:<10}", "");

@@ -55,9 +55,10 @@ class Reader {
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string hint;
+      std::string hint;  // the closest allowed key, if within two edits
+      size_t best = 3;
       for (const auto& a : allowed)
-        if (edit_distance(key, a) <= 2) hint = fmt::format(" (did you mean '{}'?)", a);
+        if (const size_t d = edit_distance(key, a); d < best) best = d, hint = fmt::format(" (did you mean '{}'?)", a);
       fail_at(it->first,
               fmt::format("unknown key '{}' in {}{}; allowed: {}", key, where, hint, join(allowed)));
     }

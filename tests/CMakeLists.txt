@@ -8,6 +8,7 @@ add_executable(storm_tests
   test_mesh_trajectory.cpp
   test_scoring.cpp
   test_clustering.cpp
+  test_detector_config.cpp
   test_dubins_ekf.cpp
   test_mid360.cpp
   test_motion_segmenter.cpp

@@ -1,0 +1,95 @@
+#include "harness/detector_config.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "scenarios/loader.hpp"
+#include "scenarios/yaml_reader.hpp"
+
+namespace storm::harness {
+
+using scenarios::detail::Reader;
+
+detector::DetectorConfig parse_detector_config(const std::string& yaml, const std::string& file,
+                                               const std::string& name) {
+  detector::DetectorConfig c = detector::default_config(name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    scenarios::fail({file, e.mark.line + 1}, "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) return c;
+  const Reader r(file);
+  std::vector<std::string> names = detector::available_detectors();
+  names.push_back("storm");
+  r.only_keys(root, names, "the detector configuration");
+  const YAML::Node sec = Reader::get(root, name);
+  if (!sec) return c;
+  const std::string w = name;
+  r.only_keys(sec, {"mos", "cluster", "tracker", "grow"}, w);
+  if (const auto m = Reader::get(sec, "mos")) {
+    const std::string p = w + ".mos";
+    r.only_keys(m,
+                {"tau_u", "tau_o", "free_margin", "min_range", "max_range", "resolution", "radius", "z_min",
+                 "z_max", "static_spreads"},
+                p);
+    auto& o = c.mos;
+    o.tau_u = r.number(m, "tau_u", p + ".tau_u", o.tau_u, 0.0, 60.0, "s", true);
+    o.tau_o = r.number(m, "tau_o", p + ".tau_o", o.tau_o, 0.0, 60.0, "s", true);
+    o.free_margin = r.number(m, "free_margin", p + ".free_margin", o.free_margin, 0.0, 2.0, "m");
+    o.min_range = r.number(m, "min_range", p + ".min_range", o.min_range, 0.0, 100.0, "m");
+    o.max_range = r.number(m, "max_range", p + ".max_range", o.max_range, 0.0, 100.0, "m", true);
+    o.grid.resolution = r.number(m, "resolution", p + ".resolution", o.grid.resolution, 0.02, 2.0, "m");
+    o.grid.radius = r.number(m, "radius", p + ".radius", o.grid.radius, 0.0, 100.0, "m", true);
+    o.grid.z_min = r.number(m, "z_min", p + ".z_min", o.grid.z_min, -100.0, 100.0, "m");
+    o.grid.z_max = r.number(m, "z_max", p + ".z_max", o.grid.z_max, -100.0, 100.0, "m");
+    if (const auto b = Reader::get(m, "static_spreads"))
+      o.static_spreads = r.boolean(b, p + ".static_spreads");
+    o.validate();
+  }
+  if (const auto m = Reader::get(sec, "cluster")) {
+    const std::string p = w + ".cluster";
+    r.only_keys(m, {"voxel", "min_points", "min_density", "nn_radius", "max_touching", "nn_check"}, p);
+    auto& o = c.cluster;
+    o.voxel = r.number(m, "voxel", p + ".voxel", o.voxel, 0.02, 2.0, "m");
+    if (const auto n = Reader::get(m, "min_points"))
+      o.min_points = static_cast<int>(r.integer(n, p + ".min_points", 1, 100000));
+    o.min_density = r.number(m, "min_density", p + ".min_density", o.min_density, 0.0, 1e6, "points/m^3");
+    o.nn_radius = r.number(m, "nn_radius", p + ".nn_radius", o.nn_radius, 0.0, 2.0, "m", true);
+    o.max_touching = r.number(m, "max_touching", p + ".max_touching", o.max_touching, 0.0, 1.0, "");
+    if (const auto b = Reader::get(m, "nn_check")) o.nn_check = r.boolean(b, p + ".nn_check");
+    o.validate();
+  }
+  if (const auto m = Reader::get(sec, "tracker")) {
+    const std::string p = w + ".tracker";
+    r.only_keys(
+        m, {"gate", "confirm_hits", "max_coast", "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
+        p);
+    auto& o = c.tracker;
+    o.gate = r.number(m, "gate", p + ".gate", o.gate, 0.0, 5.0, "m", true);
+    if (const auto n = Reader::get(m, "confirm_hits"))
+      o.confirm_hits = static_cast<int>(r.integer(n, p + ".confirm_hits", 1, 100));
+    o.max_coast = r.number(m, "max_coast", p + ".max_coast", o.max_coast, 0.0, 10.0, "s");
+    o.ekf.sigma_meas = r.number(m, "sigma_meas", p + ".sigma_meas", o.ekf.sigma_meas, 0.0, 100.0, "m", true);
+    o.ekf.sigma_accel =
+        r.number(m, "sigma_accel", p + ".sigma_accel", o.ekf.sigma_accel, 0.0, 100.0, "m/s^2", true);
+    o.ekf.sigma_turn =
+        r.number(m, "sigma_turn", p + ".sigma_turn", o.ekf.sigma_turn, 0.0, 100.0, "rad/s", true);
+    o.ekf.sigma_climb =
+        r.number(m, "sigma_climb", p + ".sigma_climb", o.ekf.sigma_climb, 0.0, 100.0, "rad/s", true);
+    o.validate();
+  }
+  if (const auto b = Reader::get(sec, "grow")) c.grow = r.boolean(b, w + ".grow");
+  return c;
+}
+
+detector::DetectorConfig load_detector_config(const std::string& file, const std::string& name) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw scenarios::ScenarioError(file + ": cannot read the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_detector_config(ss.str(), file, name);
+}
+
+}  // namespace storm::harness
