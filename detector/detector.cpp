@@ -30,34 +30,49 @@ class StormNgDetector final : public Detector {
   StormNg impl_;
 };
 
+// The baselines' common part: the free-space MOS, their clustering settings and timing.
+class MosBaseline : public Detector {
+ public:
+  explicit MosBaseline(const DetectorConfig& c) : mos_(c.mos), cluster_(c.cluster) { cluster_.validate(); }
+  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
+  [[nodiscard]] const StageTimes& last_times() const override { return times_; }
+
+ protected:
+  /// The frame through the MOS, timed into times_.mos; nullptr when the frame was rejected.
+  const MosResult* segment(const Frame& f) {
+    const auto t0 = Clock::now();
+    const MosResult& r = mos_.process(f);
+    times_ = {0.0, ms(t0, Clock::now()), 0.0, 0.0};
+    return mos_.last_rejected() ? nullptr : &r;
+  }
+  MotionSegmenter mos_;
+  ClusterConfig cluster_;
+  StageTimes times_;
+};
+
 // Dynablox's rules (Schmid et al. 2023), re-implemented on our grid: a voxel becomes ever-free
 // after 5 frames (0.5 s) unoccupied with no occupied neighbour, and loses the status with its
 // neighbours after 150 occupied frames (15 s); clusters are seeded by the points in ever-free
 // voxels and grown one voxel into the occupied voxels around them; clusters need >= 20 points and
 // at most 2.5 m of extent; tracking is greedy nearest neighbour within 1 m, without a filter.
-class DynabloxDetector final : public Detector {
+class DynabloxDetector final : public MosBaseline {
  public:
-  explicit DynabloxDetector(const DetectorConfig& c)
-      : mos_(c.mos), cluster_(c.cluster), gate_(c.tracker.gate) {
-    cluster_.validate();
-  }
+  explicit DynabloxDetector(const DetectorConfig& c) : MosBaseline(c), gate_(c.tracker.gate) {}
   std::vector<Track> process(const Frame& f) override {
-    const auto t0 = Clock::now();
-    const MosResult& r = mos_.process(f);
+    const MosResult* r = segment(f);
+    if (!r) return {};
     const auto t1 = Clock::now();
-    if (mos_.last_rejected()) return {};
-    split_points(r, *mos_.grid(), true, dynamic_, statics_);  // seeds grown one voxel
+    split_points(*r, *mos_.grid(), true, dynamic_, statics_);  // seeds grown one voxel
     std::vector<Detection> dets;
     for (const auto& d : cluster_detections(dynamic_, statics_, cluster_))
       if ((d.max - d.min).maxCoeff() <= kMaxExtent) dets.push_back(d);
     const auto t2 = Clock::now();
     auto out = track(f.stamp, dets);
-    times_ = {0.0, ms(t0, t1), ms(t1, t2), ms(t2, Clock::now())};
+    times_.clustering = ms(t1, t2);
+    times_.fusion = ms(t2, Clock::now());
     return out;
   }
   [[nodiscard]] std::string name() const override { return "dynablox"; }
-  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
-  [[nodiscard]] const StageTimes& last_times() const override { return times_; }
 
  private:
   static constexpr double kMaxExtent = 2.5;  // m
@@ -86,30 +101,25 @@ class DynabloxDetector final : public Detector {
     last_stamp_ = stamp;
     return out;
   }
-  MotionSegmenter mos_;
-  ClusterConfig cluster_;
   double gate_;
   std::vector<Eigen::Vector3d> dynamic_, statics_;
   std::vector<Track> last_;
   double last_stamp_ = 0;
   uint32_t next_id_ = 1;
-  StageTimes times_;
 };
 
 // LV-DOT without its camera: cluster every point above the floor, then classify whole clusters
 // as dynamic when most of their points are (by the same free-space MOS). An object touching an
 // obstacle merges with it and the merged cluster is mostly static: the failure mode the paper
 // describes for cluster-first methods.
-class LvdotNcDetector final : public Detector {
+class LvdotNcDetector final : public MosBaseline {
  public:
-  explicit LvdotNcDetector(const DetectorConfig& c) : mos_(c.mos), cluster_(c.cluster) {
-    cluster_.validate();
-  }
+  explicit LvdotNcDetector(const DetectorConfig& c) : MosBaseline(c) {}
   std::vector<Track> process(const Frame& f) override {
-    const auto t0 = Clock::now();
-    const MosResult& r = mos_.process(f);
+    const MosResult* rp = segment(f);
+    if (!rp) return {};
+    const MosResult& r = *rp;
     const auto t1 = Clock::now();
-    if (mos_.last_rejected()) return {};
     std::vector<Eigen::Vector3d> above;
     std::vector<uint8_t> moving;
     for (size_t i = 0; i < r.world.size(); ++i)
@@ -133,18 +143,13 @@ class LvdotNcDetector final : public Detector {
       }
       out.push_back(t);
     }
-    times_ = {0.0, ms(t0, t1), ms(t1, Clock::now()), 0.0};
+    times_.clustering = ms(t1, Clock::now());
     return out;
   }
   [[nodiscard]] std::string name() const override { return "lvdot-nc"; }
-  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
-  [[nodiscard]] const StageTimes& last_times() const override { return times_; }
 
  private:
   static constexpr double kFloor = 0.15;  // m above the world's z = 0 (the floor)
-  MotionSegmenter mos_;
-  ClusterConfig cluster_;
-  StageTimes times_;
 };
 
 }  // namespace

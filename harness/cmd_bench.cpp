@@ -30,6 +30,33 @@ void pin_to_core(int cpu) {
     throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
 }
 
+// The world a benchmark runs in: a scenario file's, or the built-in bench room with `obstacles`
+// and `movers`, covering `frames` scans.
+struct BenchWorld {
+  std::optional<sim::BuiltinScene> bench;
+  std::optional<scenarios::BuiltScenario> built;
+  sim::SimulatorConfig cfg;
+  std::string what;
+  BenchWorld(const std::optional<std::string>& scenario, int obstacles, int movers, uint64_t seed,
+             int frames) {
+    cfg.seed = seed;
+    if (scenario) {
+      built.emplace(scenarios::build_scenario(scenarios::load_scenario(*scenario), seed));
+      if (built->frames() < static_cast<uint64_t>(frames))
+        throw UsageError(fmt::format("--scans: the scenario has only {} scans, {} needed with the warm-up",
+                                     built->frames(), frames));
+      cfg = built->sim_config;
+      what = fmt::format("scenario {} ({} obstacles, {} actors)", built->spec.name, built->obstacles.size(),
+                         built->world.bodies().size());
+    } else {
+      bench.emplace(sim::make_bench_scene(obstacles, movers, seed, (frames + 1) / 10.0));
+      what = fmt::format("{} obstacles, {} moving boxes", obstacles, movers);
+    }
+  }
+  sim::World& world() { return built ? built->world : bench->world; }
+  const sim::SensorRig& rig() const { return built ? built->rig : bench->rig; }
+};
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
@@ -58,30 +85,13 @@ int bench_sim(int argc, char** argv) {
   if (scans < 1 || scans > 100000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 100000", scans));
   pin_to_core(r["cpu"].as<int>());
   constexpr int kWarmup = 10;
-  const double duration = (scans + kWarmup + 1) / 10.0;
-  // The built-in bench room, or a scenario file's world.
-  std::optional<sim::BuiltinScene> bench;
-  std::optional<scenarios::BuiltScenario> built;
-  sim::SimulatorConfig cfg;
-  cfg.seed = r["seed"].as<uint64_t>();
-  std::string what;
-  if (r.count("scenario")) {
-    built.emplace(
-        scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>()), cfg.seed));
-    if (built->frames() < static_cast<uint64_t>(scans + kWarmup))
-      throw UsageError(fmt::format("--scans {}: the scenario has only {} scans after {} warm-up scans", scans,
-                                   built->frames() - std::min<uint64_t>(built->frames(), kWarmup), kWarmup));
-    cfg = built->sim_config;
-    what = fmt::format("scenario {} ({} obstacles, {} actors)", built->spec.name, built->obstacles.size(),
-                       built->world.bodies().size());
-  } else {
-    bench.emplace(sim::make_bench_scene(r["obstacles"].as<int>(), r["movers"].as<int>(),
-                                        r["seed"].as<uint64_t>(), duration));
-    what = fmt::format("{} obstacles, {} moving boxes", r["obstacles"].as<int>(), r["movers"].as<int>());
-  }
-  sim::World& world = built ? built->world : bench->world;
-  const sim::SensorRig& rig = built ? built->rig : bench->rig;
-  sim::Simulator simulator(world, rig, cfg);
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, r["obstacles"].as<int>(), r["movers"].as<int>(), r["seed"].as<uint64_t>(),
+                scans + kWarmup);
+  const sim::SimulatorConfig& cfg = bw.cfg;
+  const std::string& what = bw.what;
+  sim::Simulator simulator(bw.world(), bw.rig(), cfg);
   std::vector<double> total, prepare, motion, cast, points;
   size_t n_points = 0;
   for (int k = 0; k < scans + kWarmup; ++k) {
@@ -141,20 +151,11 @@ int bench_mos(int argc, char** argv) {
   if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
   pin_to_core(r["cpu"].as<int>());
   constexpr int kWarmup = 10;
-  std::optional<sim::BuiltinScene> bench;
-  std::optional<scenarios::BuiltScenario> built;
-  sim::SimulatorConfig cfg;
-  std::string what = "the bench room (31 obstacles, 3 moving boxes)";
-  if (r.count("scenario")) {
-    built.emplace(scenarios::build_scenario(scenarios::load_scenario(r["scenario"].as<std::string>())));
-    cfg = built->sim_config;
-    what = "scenario " + built->spec.name;
-    if (built->frames() < static_cast<uint64_t>(scans + kWarmup))
-      throw UsageError(fmt::format("--scans {}: the scenario has only {} scans", scans, built->frames()));
-  } else {
-    bench.emplace(sim::make_bench_scene(31, 3, 1, (scans + kWarmup + 1) / 10.0));
-  }
-  sim::Simulator simulator(built ? built->world : bench->world, built ? built->rig : bench->rig, cfg);
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, 31, 3, 1, scans + kWarmup);
+  const std::string& what = bw.what;
+  sim::Simulator simulator(bw.world(), bw.rig(), bw.cfg);
   std::vector<detector::Frame> frames;
   for (int k = 0; k < scans + kWarmup; ++k)
     frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
