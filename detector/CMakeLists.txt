@@ -3,6 +3,7 @@ add_library(storm_detector STATIC
   clustering.cpp
   detector.cpp
   dubins_ekf.cpp
+  lvdot_nc.cpp
   motion_segmenter.cpp
   occupancy_grid.cpp
   storm_ng.cpp

@@ -108,48 +108,18 @@ class DynabloxDetector final : public MosBaseline {
   uint32_t next_id_ = 1;
 };
 
-// LV-DOT without its camera: cluster every point above the floor, then classify whole clusters
-// as dynamic when most of their points are (by the same free-space MOS). An object touching an
-// obstacle merges with it and the merged cluster is mostly static: the failure mode the paper
-// describes for cluster-first methods.
-class LvdotNcDetector final : public MosBaseline {
+// LV-DOT without its camera (detector/lvdot_nc.hpp): DBSCAN first, then motion against the
+// cluster five frames earlier, a planar Kalman filter and a person-size gate.
+class LvdotNcDetector final : public Detector {
  public:
-  explicit LvdotNcDetector(const DetectorConfig& c) : MosBaseline(c) {}
-  std::vector<Track> process(const Frame& f) override {
-    const MosResult* rp = segment(f);
-    if (!rp) return {};
-    const MosResult& r = *rp;
-    const auto t1 = Clock::now();
-    std::vector<Eigen::Vector3d> above;
-    std::vector<uint8_t> moving;
-    for (size_t i = 0; i < r.world.size(); ++i)
-      if (r.used[i] && r.world[i].z() > kFloor) {
-        above.push_back(r.world[i]);
-        moving.push_back(r.dynamic[i]);
-      }
-    std::vector<Track> out;
-    for (const auto& c : cluster_indices(above, cluster_.voxel)) {
-      if (static_cast<int>(c.size()) < cluster_.min_points) continue;
-      size_t dyn = 0;
-      for (const size_t i : c) dyn += moving[i];
-      if (static_cast<double>(dyn) < 0.5 * static_cast<double>(c.size())) continue;
-      Track t;
-      t.box_min = Eigen::Vector3d::Constant(1e300);
-      t.box_max = -t.box_min;
-      for (const size_t i : c) {
-        t.position += above[i] / static_cast<double>(c.size());
-        t.box_min = t.box_min.cwiseMin(above[i]);
-        t.box_max = t.box_max.cwiseMax(above[i]);
-      }
-      out.push_back(t);
-    }
-    times_.clustering = ms(t1, Clock::now());
-    return out;
-  }
+  explicit LvdotNcDetector(const DetectorConfig& c) : impl_(c.lvdot) {}
+  std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
   [[nodiscard]] std::string name() const override { return "lvdot-nc"; }
+  [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
+  [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
 
  private:
-  static constexpr double kFloor = 0.15;  // m above the world's z = 0 (the floor)
+  LvdotNc impl_;
 };
 
 }  // namespace
@@ -171,13 +141,7 @@ DetectorConfig default_config(const std::string& name) {
     c.tracker.gate = 1.0;
     return c;
   }
-  if (name == "lvdot-nc") {  // clusters of every point above the floor
-    c.cluster.min_points = 10;
-    c.cluster.min_density = 0;
-    c.cluster.nn_check = false;
-    c.cluster.voxel = 0.25;
-    return c;
-  }
+  if (name == "lvdot-nc") return c;  // its own section, `lvdot`
   if (name == "storm")
     throw std::invalid_argument(
         "detector 'storm' needs GridNet (models/), which is not built yet; allowed now: "

@@ -2,13 +2,14 @@
 // The detector variants behind one interface (ARCHITECTURE.md): `storm-ng` (the OGM pipeline with
 // tracking), `dynablox` (our re-implementation of Dynablox's rules: the same free-space MOS, then
 // clusters filtered by point count, reported as they are, untracked), `lvdot-nc` (LiDAR-only,
-// LV-DOT-style: cluster all points above the floor first, then call a whole cluster dynamic by its
-// share of moving points). `storm` (with GridNet) arrives with the GridNet work.
+// LV-DOT-style: DBSCAN clusters first, each called dynamic by its motion against five frames
+// earlier, planar Kalman filter, person-size gate). `storm` (with GridNet) arrives with the GridNet work.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "detector/frame.hpp"
+#include "detector/lvdot_nc.hpp"
 #include "detector/storm_ng.hpp"
 
 namespace storm::detector {
@@ -26,7 +27,9 @@ class Detector {
 
 /// Every variant is configured by the same structs (MOS, clustering, tracking); each name has its
 /// own defaults, which a YAML file may override (harness/detector_config.hpp).
-using DetectorConfig = StormNgConfig;
+struct DetectorConfig : StormNgConfig {
+  LvdotConfig lvdot;  // lvdot-nc only: it has no occupancy grid
+};
 /// The defaults of a variant. Throws std::invalid_argument naming the allowed names.
 DetectorConfig default_config(const std::string& name);
 

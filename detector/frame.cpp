@@ -28,6 +28,26 @@ bool rigid(const Pose& T) {
 }
 }  // namespace
 
+void deskew(const Frame& frame, std::vector<Vec3>& world, std::vector<Vec3>* origin) {
+  const size_t n = frame.points.size();
+  world.resize(n);
+  if (origin) origin->resize(n);
+  const auto& track = frame.sensor_poses;
+  bool moves = false;
+  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  for (size_t i = 0; i < n; ++i) {
+    const FramePoint& p = frame.points[i];
+    const Pose& T =
+        !moves || track.dt <= 0
+            ? (track.poses.empty() ? frame.T_world_sensor : track.poses.front())
+            : track.poses[std::min(track.poses.size() - 1,
+                                   static_cast<size_t>(std::max(
+                                       0.0, std::round((frame.t_start + p.t - track.t0) / track.dt))))];
+    world[i] = T * Vec3(p.x, p.y, p.z);
+    if (origin) (*origin)[i] = T.translation();
+  }
+}
+
 std::string frame_problem(const Frame& f, double last_stamp) {
   if (!std::isfinite(f.stamp) || !std::isfinite(f.t_start))
     return fmt::format("frame stamp {} or start {} is not finite", f.stamp, f.t_start);

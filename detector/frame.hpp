@@ -44,6 +44,11 @@ struct InputWarnings {
   std::string last;           // the latest reason, for the log
 };
 
+/// De-skews a frame: each point into the world frame through the sensor pose at its own firing
+/// time (the nearest sample of the track, which is a millisecond apart; a still sensor or an empty
+/// track uses T_world_sensor throughout). `origin` (optional) gets the sensor position per point.
+void deskew(const Frame& frame, std::vector<Vec3>& world, std::vector<Vec3>* origin = nullptr);
+
 /// Why a frame cannot be used (empty when it can): a stamp not after `last_stamp`, a non-finite
 /// stamp, or a sensor pose that is not a rigid transform.
 std::string frame_problem(const Frame& frame, double last_stamp);

@@ -63,23 +63,10 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   touched_.clear();
   std::vector<Eigen::Vector3d>& origin = origin_;
   origin.resize(n);
-  // De-skew: each point through the sensor pose at its own firing time (the track's samples are
-  // a millisecond apart, so each point takes the nearest sample's pose; a still sensor skips it).
-  const auto& track = frame.sensor_poses;
-  bool moves = false;
-  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  deskew(frame, out.world, &origin);
   for (size_t i = 0; i < n; ++i) {
     const FramePoint& p = frame.points[i];
-    const Pose& T =
-        !moves || track.dt <= 0
-            ? (track.poses.empty() ? frame.T_world_sensor : track.poses.front())
-            : track.poses[std::min(track.poses.size() - 1,
-                                   static_cast<size_t>(std::max(
-                                       0.0, std::round((frame.t_start + p.t - track.t0) / track.dt))))];
-    const Eigen::Vector3d ps(p.x, p.y, p.z);
-    const double r = ps.norm();
-    out.world[i] = T * ps;
-    origin[i] = T.translation();
+    const double r = Eigen::Vector3d(p.x, p.y, p.z).norm();
     if (!std::isfinite(r) || !std::isfinite(p.t)) {
       ++warnings_.dropped_points;
       continue;

@@ -1,14 +1,19 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  cmd_run.cpp
   cmd_scenario.cpp
   cmd_simulate.cpp
   cli.cpp
   detector_config.cpp
   frame_from_scan.cpp
+  progress.cpp
+  results.cpp
+  run.cpp
+  source.cpp
   scoring.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector cxxopts::cxxopts fmt::fmt PRIVATE yaml-cpp storm::warnings)
+target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector cxxopts::cxxopts fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp storm::warnings)
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::harness storm::warnings)

@@ -6,13 +6,18 @@
 #include <cstdio>
 #include <cstring>
 
+#include "harness/source.hpp"
+#include "scenarios/loader.hpp"
 #include "storm_version.hpp"
 
 namespace storm::harness {
 
 const std::vector<Verb>& verbs() {
   static const std::vector<Verb> v = {
-      {"demo", "simulate the built-in demo room and print a per-scan summary", cmd_demo},
+      {"demo", "the built-in demo: every detector on the demo room, scored, Table I layout", cmd_demo},
+      {"run", "simulate a scenario, run detectors on identical scans, score them (results.json)", cmd_run},
+      {"replay", "run detectors on a recorded sequence (KITTI-style or PCD); score it if it has truth",
+       cmd_replay},
       {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
        cmd_simulate},
       {"scenario", "check scenario and suite files, draw a scenario's top view", cmd_scenario},
@@ -30,7 +35,9 @@ void print_help() {
   for (const auto& v : verbs()) fmt::print("  {:<10} {}\n", v.name, v.summary);
   fmt::print(
       "\nexamples:\n"
-      "  storm demo                                   # the demo room, 5 s, per-scan summary\n"
+      "  storm demo                                   # the demo room, 5 s, every detector scored\n"
+      "  storm run scenarios/paper/humans_16.yaml --out out/h16\n"
+      "  storm replay out/h16-scans --detector storm-ng\n"
       "  storm simulate --demo --seconds 5 --out out/demo\n"
       "  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
       "  storm scenario check scenarios/paper/*.yaml\n"
@@ -61,6 +68,12 @@ int run_cli(int argc, char** argv) {
       return 2;
     } catch (const cxxopts::exceptions::exception& e) {
       fmt::print(stderr, "storm {}: {}\n(see storm {} --help)\n", v.name, e.what(), v.name);
+      return 2;
+    } catch (const InputError& e) {
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
+    } catch (const scenarios::ScenarioError& e) {
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
       return 2;
     } catch (const std::exception& e) {
       fmt::print(stderr, "storm {}: error: {}\n", v.name, e.what());

@@ -24,6 +24,8 @@ const std::vector<Verb>& verbs();
 int run_cli(int argc, char** argv);
 
 int cmd_demo(int argc, char** argv);
+int cmd_run(int argc, char** argv);
+int cmd_replay(int argc, char** argv);
 int cmd_simulate(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_scenario(int argc, char** argv);

@@ -27,6 +27,47 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
   const YAML::Node sec = Reader::get(root, name);
   if (!sec) return c;
   const std::string w = name;
+  if (name == "lvdot-nc") {
+    r.only_keys(sec, {"lvdot"}, w);
+    if (const auto m = Reader::get(sec, "lvdot")) {
+      const std::string p = w + ".lvdot";
+      r.only_keys(m,
+                  {"z_floor", "z_ceiling", "max_range", "downsample", "eps", "min_neighbours", "min_points",
+                   "history", "point_speed", "moving_share", "consecutive", "gate", "max_extent_xy",
+                   "max_height", "sigma_meas", "sigma_jerk", "max_coast"},
+                  p);
+      auto& o = c.lvdot;
+      const auto num = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo) {
+        v = r.number(m, key, p + "." + key, v, lo, hi, unit, open_lo);
+      };
+      const auto integer = [&](const char* key, int& v, int64_t lo, int64_t hi) {
+        if (const auto n = Reader::get(m, key)) v = static_cast<int>(r.integer(n, p + "." + key, lo, hi));
+      };
+      num("z_floor", o.z_floor, -100.0, 100.0, "m", false);
+      num("z_ceiling", o.z_ceiling, -100.0, 100.0, "m", false);
+      num("max_range", o.max_range, 0.0, 100.0, "m", true);
+      num("downsample", o.downsample, 0.01, 1.0, "m", false);
+      num("eps", o.eps, 0.0, 2.0, "m", true);
+      integer("min_neighbours", o.min_neighbours, 1, 1000);
+      integer("min_points", o.min_points, 1, 100000);
+      integer("history", o.history, 1, 50);
+      num("point_speed", o.point_speed, 0.0, 100.0, "m/s", true);
+      num("moving_share", o.moving_share, 0.0, 1.0, "", true);
+      integer("consecutive", o.consecutive, 1, 50);
+      num("gate", o.gate, 0.0, 5.0, "m", true);
+      num("max_extent_xy", o.max_extent_xy, 0.0, 100.0, "m", true);
+      num("max_height", o.max_height, 0.0, 100.0, "m", true);
+      num("sigma_meas", o.sigma_meas, 0.0, 100.0, "m", true);
+      num("sigma_jerk", o.sigma_jerk, 0.0, 1000.0, "m/s^3", true);
+      num("max_coast", o.max_coast, 0.0, 10.0, "s", false);
+      try {
+        o.validate();
+      } catch (const std::invalid_argument& e) {
+        r.fail_at(m, e.what());
+      }
+    }
+    return c;
+  }
   r.only_keys(sec, {"mos", "cluster", "tracker", "grow"}, w);
   if (const auto m = Reader::get(sec, "mos")) {
     const std::string p = w + ".mos";

@@ -13,8 +13,8 @@ Counts& Counts::operator+=(const Counts& o) {
   return *this;
 }
 
-Counts match_frame(const std::vector<Eigen::Vector3d>& truth, const std::vector<Eigen::Vector3d>& dets,
-                   double dist) {
+std::vector<Match> match_pairs(const std::vector<Eigen::Vector3d>& truth,
+                               const std::vector<Eigen::Vector3d>& dets, double dist) {
   std::vector<std::tuple<double, size_t, size_t>> pairs;
   for (size_t i = 0; i < truth.size(); ++i)
     for (size_t j = 0; j < dets.size(); ++j) {
@@ -23,12 +23,21 @@ Counts match_frame(const std::vector<Eigen::Vector3d>& truth, const std::vector<
     }
   std::sort(pairs.begin(), pairs.end());
   std::vector<bool> t_used(truth.size(), false), d_used(dets.size(), false);
-  Counts c;
+  std::vector<Match> out;
   for (const auto& [d, i, j] : pairs) {
     if (t_used[i] || d_used[j]) continue;
     t_used[i] = d_used[j] = true;
+    out.push_back({i, j, d});
+  }
+  return out;
+}
+
+Counts match_frame(const std::vector<Eigen::Vector3d>& truth, const std::vector<Eigen::Vector3d>& dets,
+                   double dist) {
+  Counts c;
+  for (const auto& m : match_pairs(truth, dets, dist)) {
     ++c.tp;
-    c.err_sum += d;
+    c.err_sum += m.distance;
   }
   c.fn = truth.size() - c.tp;
   c.fp = dets.size() - c.tp;

@@ -21,6 +21,15 @@ struct Metrics {
   size_t tp = 0, fp = 0, fn = 0;
 };
 
+struct Match {
+  size_t truth, detection;
+  double distance;
+};
+/// The one-to-one matching of one frame: pairs in ascending distance (ties: lower truth index,
+/// then lower detection index), within `dist`, each truth and detection used once.
+std::vector<Match> match_pairs(const std::vector<Eigen::Vector3d>& truth,
+                               const std::vector<Eigen::Vector3d>& detections, double dist);
+
 /// Matches one frame: each pair (truth, detection) in ascending distance, within `dist`, each
 /// used once.
 Counts match_frame(const std::vector<Eigen::Vector3d>& truth, const std::vector<Eigen::Vector3d>& detections,

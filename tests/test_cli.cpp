@@ -21,7 +21,7 @@ std::pair<int, std::string> shell(const std::string& args) {
 }  // namespace
 
 TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
-  const auto [rc, out] = shell("demo --seconds 3");
+  const auto [rc, out] = shell("demo --seconds 3 --per-scan");
   CHECK(rc == 0);
   CHECK(out.find("frame  stamp[s]  points on-actors  sim ms storm-ng tracks/ms") != std::string::npos);
   CHECK(out.find("demo: 30 scans (3.0 s), 10 scored after 2.0 s of burn-in") != std::string::npos);
@@ -31,7 +31,7 @@ TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
   CHECK(out.find("\nlvdot-nc   |") != std::string::npos);
   const auto [rc2, out2] = shell("demo --seconds 1");  // shorter than the burn-in
   CHECK(rc2 == 2);
-  CHECK(out2.find("--burn-in 2: allowed 0 <= burn-in < --seconds (1)") != std::string::npos);
+  CHECK(out2.find("--burn-in 2: allowed 0 <= burn-in < the run's 1 s") != std::string::npos);
 }
 
 TEST_CASE("errors name the bad value and point to --help", "[cli][errors]") {

@@ -1,0 +1,255 @@
+#include "harness/results.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "sim/io.hpp"
+#include "storm_version.hpp"
+
+namespace storm::harness {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+
+std::string dist_key(double d) { return fmt::format("{:.2f}", d); }
+
+// JSON has no infinity: distances to no obstacle are written as null.
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json metrics_json(const Metrics& m, const Counts& c) {
+  return json{{"precision", m.precision},
+              {"recall", m.recall},
+              {"f1", m.f1},
+              {"pos_err", m.pos_err},
+              {"tp", m.tp},
+              {"fp", m.fp},
+              {"fn", m.fn},
+              {"err_sum", c.err_sum}};
+}
+
+}  // namespace
+
+json results_json(const RunResult& r) {
+  json j;
+  j["schema"] = kResultsSchema;
+  j["storm_version"] = STORM_VERSION;
+  j["source"] = {{"name", r.source.name},
+                 {"file", r.source.file},
+                 {"seed", r.source.seed ? json(*r.source.seed) : json(nullptr)},
+                 {"duration", r.source.duration},
+                 {"burn_in", r.source.burn_in}};
+  j["frames"] = r.frames;
+  j["scored_frames"] = r.scored_frames;
+  j["has_truth"] = r.has_truth;
+  j["sim_ms_per_scan"] = r.sim_ms;
+  json dets = json::array();
+  for (const auto& d : r.detectors) {
+    json dj;
+    dj["name"] = d.name;
+    dj["config"] = d.config_source;
+    json mj;
+    for (size_t t = 0; t < 3; ++t) {
+      const auto& c = d.curve[static_cast<size_t>(kTableIdx[t])];
+      mj[dist_key(kTableDist[t])] = metrics_json(metrics(c), c);
+    }
+    dj["metrics"] = mj;
+    json curve = json::array();
+    for (int k = 0; k < kCurvePoints; ++k) {
+      const auto& c = d.curve[static_cast<size_t>(k)];
+      json e = {{"dist", curve_threshold(k)}};
+      e.update(metrics_json(metrics(c), c));
+      curve.push_back(e);
+    }
+    dj["curve"] = curve;
+    json bj;
+    for (const auto& [attr, bins] : d.breakdown) {
+      json arr = json::array();
+      for (const auto& [bin, c] : bins) {
+        json found, recall;
+        for (size_t t = 0; t < 3; ++t) {
+          found[dist_key(kTableDist[t])] = c.found[t];
+          recall[dist_key(kTableDist[t])] =
+              c.truth ? static_cast<double>(c.found[t]) / static_cast<double>(c.truth) : 0.0;
+        }
+        arr.push_back({{"bin", bin}, {"truth", c.truth}, {"found", found}, {"recall", recall}});
+      }
+      bj[attr] = arr;
+    }
+    dj["breakdown"] = bj;
+    dj["ms_per_scan"] = {{"total", d.ms_total},
+                         {"preprocess", d.ms_preprocess},
+                         {"mos", d.ms_mos},
+                         {"clustering", d.ms_clustering},
+                         {"fusion", d.ms_fusion}};
+    dj["warnings"] = {{"rejected_frames", d.warnings.rejected_frames},
+                      {"dropped_points", d.warnings.dropped_points},
+                      {"last", d.warnings.last}};
+    dets.push_back(dj);
+  }
+  j["detectors"] = dets;
+  return j;
+}
+
+std::string frames_csv(const RunResult& r) {
+  std::string out =
+      "detector,frame,stamp,truth_id,det_id,distance,kind,visibility,proximity,speed,truth_x,truth_y,truth_z,"
+      "det_x,det_y,det_z\n";
+  const auto id = [](int64_t v) { return v < 0 ? std::string() : std::to_string(v); };
+  for (const auto& d : r.detectors)
+    for (const auto& row : d.rows) {
+      out +=
+          fmt::format("{},{},{:.6f},{},{},", d.name, row.frame, row.stamp, id(row.truth_id), id(row.det_id));
+      out += row.truth_id >= 0 && row.det_id >= 0 ? fmt::format("{:.4f}", row.distance) : std::string();
+      if (row.truth_id >= 0)
+        out += fmt::format(",{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}", row.kind, row.visibility,
+                           row.proximity, row.speed, row.truth_pos.x(), row.truth_pos.y(), row.truth_pos.z());
+      else
+        out += ",,,,,,,";
+      if (row.det_id >= 0)
+        out += fmt::format(",{:.4f},{:.4f},{:.4f}\n", row.det_pos.x(), row.det_pos.y(), row.det_pos.z());
+      else
+        out += ",,,\n";
+    }
+  return out;
+}
+
+void write_results(const std::filesystem::path& dir, const RunResult& r) {
+  sim::ensure_writable_dir(dir);
+  sim::write_file_atomic(dir / "frames.csv", frames_csv(r));
+  sim::write_file_atomic(dir / "results.json", results_json(r).dump(2) + "\n");  // last: marks a finished job
+}
+
+RunResult read_results(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", file.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+  try {
+    if (j.value("schema", std::string()) != kResultsSchema)
+      throw InputError(fmt::format("{}: schema '{}': expected '{}' (a results.json of storm run)",
+                                   file.string(), j.value("schema", std::string("(none)")), kResultsSchema));
+    RunResult r;
+    const auto& s = j.at("source");
+    r.source.name = s.at("name").get<std::string>();
+    r.source.file = s.at("file").get<std::string>();
+    if (!s.at("seed").is_null()) r.source.seed = s.at("seed").get<uint64_t>();
+    r.source.duration = s.at("duration").get<double>();
+    r.source.burn_in = s.at("burn_in").get<double>();
+    r.frames = j.at("frames").get<uint64_t>();
+    r.scored_frames = j.at("scored_frames").get<uint64_t>();
+    r.has_truth = j.at("has_truth").get<bool>();
+    r.sim_ms = j.at("sim_ms_per_scan").get<double>();
+    for (const auto& dj : j.at("detectors")) {
+      DetectorResult d;
+      d.name = dj.at("name").get<std::string>();
+      d.config_source = dj.at("config").get<std::string>();
+      const auto& curve = dj.at("curve");
+      if (curve.size() != static_cast<size_t>(kCurvePoints))
+        throw InputError(fmt::format("{}: detector {}: {} curve points, expected {}", file.string(), d.name,
+                                     curve.size(), kCurvePoints));
+      for (int k = 0; k < kCurvePoints; ++k) {
+        const auto& e = curve[static_cast<size_t>(k)];
+        auto& c = d.curve[static_cast<size_t>(k)];
+        c.tp = e.at("tp").get<size_t>();
+        c.fp = e.at("fp").get<size_t>();
+        c.fn = e.at("fn").get<size_t>();
+        c.err_sum = e.at("err_sum").get<double>();
+      }
+      for (const auto& [attr, arr] : dj.at("breakdown").items()) {
+        auto& out = d.breakdown[attr];
+        for (const auto& b : arr) {
+          BinCounts c;
+          c.truth = b.at("truth").get<size_t>();
+          for (size_t t = 0; t < 3; ++t) c.found[t] = b.at("found").at(dist_key(kTableDist[t])).get<size_t>();
+          out.emplace_back(b.at("bin").get<std::string>(), c);
+        }
+      }
+      const auto& m = dj.at("ms_per_scan");
+      d.ms_total = m.at("total").get<double>();
+      d.ms_preprocess = m.at("preprocess").get<double>();
+      d.ms_mos = m.at("mos").get<double>();
+      d.ms_clustering = m.at("clustering").get<double>();
+      d.ms_fusion = m.at("fusion").get<double>();
+      const auto& w = dj.at("warnings");
+      d.warnings.rejected_frames = w.at("rejected_frames").get<size_t>();
+      d.warnings.dropped_points = w.at("dropped_points").get<size_t>();
+      d.warnings.last = w.at("last").get<std::string>();
+      r.detectors.push_back(std::move(d));
+    }
+    return r;
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: not a results.json of storm run: {}", file.string(), e.what()));
+  }
+}
+
+void print_table(std::FILE* out, const std::vector<std::string>& names,
+                 const std::vector<std::array<Metrics, 3>>& m) {
+  fmt::print(out, "{:<10}", "");
+  for (double d : kTableDist) fmt::print(out, " | {:^35}", fmt::format("DistThresh = {:.2f} m", d));
+  fmt::print(out, "\n{:<10}", "Method");
+  for (int d = 0; d < 3; ++d)
+    fmt::print(out, " | {:>10} {:>7} {:>6} {:>8}", "Precision", "Recall", "F1", "PosErr");
+  fmt::print(out, "\n");
+  const auto value = [&](size_t d, size_t j, int col) {
+    return col == 0 ? m[d][j].precision : col == 1 ? m[d][j].recall : col == 2 ? m[d][j].f1 : m[d][j].pos_err;
+  };
+  for (size_t d = 0; d < names.size(); ++d) {
+    fmt::print(out, "{:<10}", names[d]);
+    for (size_t j = 0; j < 3; ++j) {
+      fmt::print(out, " |");
+      for (int col = 0; col < 4; ++col) {
+        bool best = names.size() > 1;
+        for (size_t e = 0; e < names.size(); ++e) {
+          const bool other_better = col == 3 ? (m[e][j].tp > 0 && value(e, j, col) < value(d, j, col))
+                                             : value(e, j, col) > value(d, j, col);
+          best = best && !other_better;
+        }
+        if (col == 3 && m[d][j].tp == 0) best = false;
+        const int width = col == 0 ? 10 : col == 1 ? 7 : col == 2 ? 6 : 8;
+        fmt::print(out, " {:>{}}", fmt::format("{:.2f}{}", value(d, j, col), best ? "*" : " "), width);
+      }
+    }
+    fmt::print(out, "\n");
+  }
+}
+
+void print_table(std::FILE* out, const RunResult& r) {
+  std::vector<std::string> names;
+  std::vector<std::array<Metrics, 3>> m;
+  for (const auto& d : r.detectors) {
+    names.push_back(d.name);
+    m.push_back({d.at(0.75), d.at(0.5), d.at(0.25)});
+  }
+  print_table(out, names, m);
+}
+
+void print_breakdown(std::FILE* out, const RunResult& r) {
+  if (r.detectors.empty()) return;
+  fmt::print(out, "{:<22}{:>7}", "recall at 0.5 m", "truth");
+  for (const auto& d : r.detectors) fmt::print(out, " {:>10}", d.name);
+  fmt::print(out, "\n");
+  for (const auto& [attr, bins] : r.detectors.front().breakdown) {
+    for (size_t b = 0; b < bins.size(); ++b) {
+      if (!bins[b].second.truth) continue;
+      fmt::print(out, "{:<22}{:>7}", fmt::format("{} {}", attr, bins[b].first), bins[b].second.truth);
+      for (const auto& d : r.detectors) {
+        const auto& c = d.breakdown.at(attr)[b].second;
+        fmt::print(out, " {:>10.2f}",
+                   c.truth ? static_cast<double>(c.found[1]) / static_cast<double>(c.truth) : 0.0);
+      }
+      fmt::print(out, "\n");
+    }
+  }
+}
+
+}  // namespace storm::harness

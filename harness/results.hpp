@@ -1,0 +1,35 @@
+#pragma once
+// A job's results on disk (schema in harness/README.md): results.json (per detector: metrics at
+// the table thresholds, curves over DistThresh, recall breakdowns, per-stage ms per scan) and
+// frames.csv (one row per match, miss and false positive). Both written through temporary names.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/run.hpp"
+
+namespace storm::harness {
+
+inline constexpr const char* kResultsSchema = "storm-sil/results/1";
+
+nlohmann::ordered_json results_json(const RunResult& r);
+std::string frames_csv(const RunResult& r);
+/// Writes results.json and frames.csv into `dir` (created).
+void write_results(const std::filesystem::path& dir, const RunResult& r);
+
+/// Reads a results.json written by write_results (rows are not in it: left empty). Throws
+/// InputError naming the file and what is wrong.
+RunResult read_results(const std::filesystem::path& file);
+
+/// The paper's Table I layout: one row per detector, DistThresh 0.75 / 0.5 / 0.25 m, precision,
+/// recall, F1 and position error; the best per column marked '*'.
+void print_table(std::FILE* out, const std::vector<std::string>& names,
+                 const std::vector<std::array<Metrics, 3>>& metrics);
+void print_table(std::FILE* out, const RunResult& r);
+/// Recall by kind, speed, visibility and proximity bin at 0.5 m, one column per detector.
+void print_breakdown(std::FILE* out, const RunResult& r);
+
+}  // namespace storm::harness

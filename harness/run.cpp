@@ -1,0 +1,227 @@
+#include "harness/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "harness/detector_config.hpp"
+
+namespace storm::harness {
+
+double curve_threshold(int k) { return static_cast<double>(k + 1) / 20.0; }
+
+std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file) {
+  std::vector<std::string> names;
+  if (list == "all") {
+    names = detector::available_detectors();
+  } else {
+    size_t a = 0;
+    while (a <= list.size()) {
+      const size_t b = std::min(list.find(',', a), list.size());
+      names.push_back(list.substr(a, b - a));
+      a = b + 1;
+    }
+  }
+  std::vector<DetectorSpec> out;
+  for (const auto& n : names) {
+    if (std::count(names.begin(), names.end(), n) > 1)
+      throw InputError(fmt::format("--detector {}: '{}' named twice", list, n));
+    try {
+      detector::default_config(n);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("--detector {}: {}", list, e.what()));
+    }
+    DetectorSpec s{n, detector::default_config(n), "defaults"};
+    if (!config_file.empty()) {
+      s.config = load_detector_config(config_file, n);
+      s.config_source = config_file;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Metrics DetectorResult::at(double dist) const {
+  for (int k = 0; k < kCurvePoints; ++k)
+    if (std::abs(curve_threshold(k) - dist) < 1e-9) return metrics(curve[static_cast<size_t>(k)]);
+  throw std::invalid_argument(
+      fmt::format("DistThresh {} m is not on the curve (0.05 .. 1.00 in 0.05 steps)", dist));
+}
+
+bool counts_as_truth(const detector::Pose& T_world_sensor, const Eigen::Vector3d& center,
+                     const RunOptions& o) {
+  const Eigen::Vector3d p = T_world_sensor.inverse() * center;
+  const double r = p.norm();
+  if (!(r <= o.max_range)) return false;
+  if (r < 1e-6) return true;
+  const double elev = std::asin(std::clamp(p.z() / r, -1.0, 1.0)) * 180.0 / M_PI;
+  return elev >= o.fov_min_deg && elev <= o.fov_max_deg;
+}
+
+std::string speed_bin(double v) {
+  return v < 0.5 ? "0-0.5" : v < 1.0 ? "0.5-1" : v < 2.0 ? "1-2" : v < 4.0 ? "2-4" : "4+";
+}
+std::string visibility_bin(uint32_t n) {
+  return n == 0 ? "0" : n < 5 ? "1-4" : n < 20 ? "5-19" : n < 50 ? "20-49" : n < 200 ? "50-199" : "200+";
+}
+std::string proximity_bin(double d) {
+  return d < 0.25 ? "0-0.25" : d < 0.5 ? "0.25-0.5" : d < 1.0 ? "0.5-1" : d < 2.0 ? "1-2" : "2+";
+}
+
+namespace {
+
+const std::vector<std::string>& bin_order(const std::string& attribute) {
+  static const std::map<std::string, std::vector<std::string>> order = {
+      {"speed", {"0-0.5", "0.5-1", "1-2", "2-4", "4+"}},
+      {"visibility", {"0", "1-4", "5-19", "20-49", "50-199", "200+"}},
+      {"proximity", {"0-0.25", "0.25-0.5", "0.5-1", "1-2", "2+"}},
+  };
+  static const std::vector<std::string> none;
+  const auto it = order.find(attribute);
+  return it == order.end() ? none : it->second;
+}
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector<DetectorSpec>& specs,
+                  const RunOptions& o) {
+  RunResult res;
+  res.source = info;
+  res.frames = source.frames();
+  res.has_truth = source.has_truth();
+  std::vector<std::unique_ptr<detector::Detector>> dets;
+  for (const auto& s : specs) {
+    dets.push_back(detector::make_detector(s.name, s.config));
+    DetectorResult r;
+    r.name = s.name;
+    r.config = s.config;
+    r.config_source = s.config_source;
+    res.detectors.push_back(std::move(r));
+  }
+  // attribute -> bin -> counts, per detector, while running (ordered at the end)
+  std::vector<std::map<std::string, std::map<std::string, BinCounts>>> bins(dets.size());
+  double t_first = 0;
+  double sim_ms = 0;
+  const double max_dist = curve_threshold(kCurvePoints - 1);
+  for (uint64_t k = 0; k < res.frames; ++k) {
+    SourceFrame sf = source.get(k);
+    sim_ms += sf.sim_ms;
+    if (k == 0) t_first = sf.frame.t_start;
+    const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;
+    std::vector<TruthObject> truth;
+    for (auto& t : sf.truth)
+      if (counts_as_truth(sf.frame.T_world_sensor, t.center, o)) truth.push_back(std::move(t));
+    std::vector<Eigen::Vector3d> truth_pos;
+    for (const auto& t : truth) truth_pos.push_back(t.center);
+    res.scored_frames += scored;
+    FrameReport rep;
+    rep.frame = k;
+    rep.stamp = sf.frame.stamp;
+    rep.sim_ms = sf.sim_ms;
+    rep.points = sf.frame.points.size();
+    rep.scored = scored;
+    for (const auto& t : truth) rep.truth_returns += t.returns;
+    for (size_t d = 0; d < dets.size(); ++d) {
+      DetectorResult& r = res.detectors[d];
+      const auto t0 = Clock::now();
+      const auto tracks = dets[d]->process(sf.frame);
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      r.ms_total += ms;
+      rep.tracks.push_back(tracks.size());
+      rep.ms.push_back(ms);
+      const auto& st = dets[d]->last_times();
+      r.ms_preprocess += st.preprocess;
+      r.ms_mos += st.mos;
+      r.ms_clustering += st.clustering;
+      r.ms_fusion += st.fusion;
+      if (!res.has_truth)
+        for (const auto& t : tracks) {
+          FrameRow row{k, sf.frame.stamp, -1, t.id, 0.0, "", 0, 0.0, 0.0};
+          row.det_pos = t.position;
+          r.rows.push_back(row);
+        }
+      if (!scored) continue;
+      std::vector<Eigen::Vector3d> det_pos;
+      for (const auto& t : tracks) det_pos.push_back(t.position);
+      const auto matches = match_pairs(truth_pos, det_pos, max_dist);
+      std::vector<double> truth_dist(truth.size(), -1.0);
+      std::vector<bool> det_used(tracks.size(), false);
+      for (const auto& m : matches) {
+        truth_dist[m.truth] = m.distance;
+        det_used[m.detection] = true;
+      }
+      for (int c = 0; c < kCurvePoints; ++c) {
+        Counts& cc = r.curve[static_cast<size_t>(c)];
+        const double th = curve_threshold(c);
+        size_t tp = 0;
+        for (const auto& m : matches)
+          if (m.distance <= th) ++tp, cc.err_sum += m.distance;
+        cc.tp += tp;
+        cc.fn += truth.size() - tp;
+        cc.fp += tracks.size() - tp;
+      }
+      for (size_t i = 0; i < truth.size(); ++i) {
+        const TruthObject& t = truth[i];
+        const double speed = t.velocity.norm();
+        FrameRow row{k, sf.frame.stamp, t.id, -1, 0.0, t.kind, t.returns, t.proximity, speed};
+        row.truth_pos = t.center;
+        if (truth_dist[i] >= 0) {
+          const auto m =
+              std::find_if(matches.begin(), matches.end(), [i](const Match& x) { return x.truth == i; });
+          row.det_id = tracks[m->detection].id;
+          row.distance = m->distance;
+          row.det_pos = tracks[m->detection].position;
+        }
+        r.rows.push_back(row);
+        const std::pair<std::string, std::string> keys[4] = {{"kind", t.kind},
+                                                             {"speed", speed_bin(speed)},
+                                                             {"visibility", visibility_bin(t.returns)},
+                                                             {"proximity", proximity_bin(t.proximity)}};
+        for (const auto& [attr, bin] : keys) {
+          BinCounts& b = bins[d][attr][bin];
+          ++b.truth;
+          for (size_t j = 0; j < 3; ++j) b.found[j] += truth_dist[i] >= 0 && truth_dist[i] <= kTableDist[j];
+        }
+      }
+      for (size_t j = 0; j < tracks.size(); ++j)
+        if (!det_used[j]) {
+          FrameRow row{k, sf.frame.stamp, -1, tracks[j].id, 0.0, "", 0, 0.0, 0.0};
+          row.det_pos = tracks[j].position;
+          r.rows.push_back(row);
+        }
+    }
+    if (o.on_frame) o.on_frame(rep);
+    if (o.progress) o.progress(k + 1, res.frames);
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(res.frames));
+  res.sim_ms = sim_ms / n;
+  for (size_t d = 0; d < dets.size(); ++d) {
+    DetectorResult& r = res.detectors[d];
+    r.ms_total /= n;
+    r.ms_preprocess /= n;
+    r.ms_mos /= n;
+    r.ms_clustering /= n;
+    r.ms_fusion /= n;
+    r.warnings = dets[d]->warnings();
+    for (const char* attr : {"kind", "speed", "visibility", "proximity"}) {
+      auto& out = r.breakdown[attr];
+      const auto& got = bins[d][attr];
+      const auto& order = bin_order(attr);
+      if (order.empty()) {
+        for (const auto& [bin, c] : got) out.emplace_back(bin, c);  // kinds, alphabetical
+      } else {
+        for (const auto& bin : order) {
+          const auto it = got.find(bin);
+          out.emplace_back(bin, it == got.end() ? BinCounts{} : it->second);
+        }
+      }
+    }
+  }
+  return res;
+}
+
+}  // namespace storm::harness

@@ -1,0 +1,109 @@
+#pragma once
+// One job: the frames of one source fed, identical, to each chosen detector (a paired
+// comparison), every frame scored against the ground truth (harness/scoring.hpp), with the
+// breakdowns, curves and per-stage times that results.json carries (harness/README.md).
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "detector/detector.hpp"
+#include "harness/scoring.hpp"
+#include "harness/source.hpp"
+
+namespace storm::harness {
+
+/// DistThresh values of the curves: 0.05, 0.10, ..., 1.00 m (k / 20).
+constexpr int kCurvePoints = 20;
+double curve_threshold(int k);  // k = 0 .. kCurvePoints - 1
+/// The paper's table thresholds 0.75, 0.5, 0.25 m, as indices into the curve.
+constexpr std::array<int, 3> kTableIdx = {14, 9, 4};
+constexpr std::array<double, 3> kTableDist = {0.75, 0.5, 0.25};
+
+/// A detector to run: a built-in name with its configuration, or (later) an external process.
+struct DetectorSpec {
+  std::string name;
+  detector::DetectorConfig config;
+  std::string config_source;  // "defaults" or the YAML file it came from
+};
+/// Resolves "a,b" or "all" to specs with default configs, or overrides from `config_file`
+/// (empty: none). Throws InputError naming an unknown detector and the allowed names.
+std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file = "");
+
+/// One row of the per-frame CSV: a match (both ids), a miss (no detection) or a false positive
+/// (no truth), from the one-to-one matching at the largest curve threshold (1 m). Matching at a
+/// smaller DistThresh d keeps exactly the matches with distance <= d (the matching is greedy in
+/// ascending distance), so every threshold's counts follow from these rows.
+struct FrameRow {
+  uint64_t frame = 0;
+  double stamp = 0;
+  int64_t truth_id = -1, det_id = -1;  // -1: none
+  double distance = 0;                 // m, matches only
+  std::string kind;                    // of the truth
+  uint32_t visibility = 0;             // returns on the truth
+  double proximity = 0, speed = 0;     // of the truth
+  Eigen::Vector3d truth_pos = Eigen::Vector3d::Zero(), det_pos = Eigen::Vector3d::Zero();  // world
+};
+
+/// Recall of the truth in one bin of one attribute, at the three table thresholds.
+struct BinCounts {
+  size_t truth = 0;
+  std::array<size_t, 3> found{};
+};
+
+struct DetectorResult {
+  std::string name, config_source;
+  detector::DetectorConfig config;
+  std::array<Counts, kCurvePoints> curve;  // summed over the scored frames
+  /// attribute ("kind", "speed", "visibility", "proximity") -> bin label -> counts (bins in order)
+  std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
+  // mean ms per scan over all frames: wall time of process() and the detector's own stages
+  double ms_total = 0, ms_preprocess = 0, ms_mos = 0, ms_clustering = 0, ms_fusion = 0;
+  detector::InputWarnings warnings;
+  std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
+  [[nodiscard]] Metrics at(double dist) const;  // dist one of the curve's thresholds
+};
+
+struct RunResult {
+  SourceInfo source;
+  uint64_t frames = 0, scored_frames = 0;
+  bool has_truth = true;
+  double sim_ms = 0;  // mean per frame (simulation, or reading the recording)
+  std::vector<DetectorResult> detectors;
+};
+
+/// What one frame gave, for per-scan lines.
+struct FrameReport {
+  uint64_t frame = 0;
+  double stamp = 0, sim_ms = 0;
+  size_t points = 0, truth_returns = 0;  // returns on the counted truth
+  bool scored = false;
+  std::vector<size_t> tracks;  // per detector
+  std::vector<double> ms;      // per detector
+};
+
+struct RunOptions {
+  double max_range = 11.0;  // m: truth beyond it is out of the detectors' reach, not counted
+  double fov_min_deg = -7.0, fov_max_deg = 52.0;  // Mid-360 vertical field of view
+  /// Called after each frame (done, total); for progress bars.
+  std::function<void(uint64_t, uint64_t)> progress;
+  std::function<void(const FrameReport&)> on_frame;
+};
+
+/// Whether an actor at `center` counts as ground truth for a sensor at T_world_sensor: within
+/// range and the vertical field of view, occluded or not (as motion capture sees it).
+bool counts_as_truth(const detector::Pose& T_world_sensor, const Eigen::Vector3d& center,
+                     const RunOptions& o);
+
+RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector<DetectorSpec>& detectors,
+                  const RunOptions& options = {});
+
+/// The bin labels of each breakdown attribute, in order (kind bins are the kinds met).
+std::string speed_bin(double speed);
+std::string visibility_bin(uint32_t returns);
+std::string proximity_bin(double proximity);
+
+}  // namespace storm::harness

@@ -1,0 +1,73 @@
+#pragma once
+// Where a job's frames come from: a simulated scenario (the exact ground truth alongside), or a
+// recorded sequence on disk (SemanticKITTI-style as `storm simulate` writes it, or a folder of PCD
+// files with a poses CSV), with ground truth when the folder has a truth.csv. Detectors see only
+// the detector::Frame; the harness scores against the truth.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "detector/frame.hpp"
+
+namespace storm::harness {
+
+/// One actor's ground truth at a frame's stamp (world frame).
+struct TruthObject {
+  uint32_t id = 0;
+  std::string kind;  // human | quadcopter | box | ...
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  uint32_t returns = 0;  // points of the scan on the actor (visibility)
+  double proximity = 0;  // m to the nearest static obstacle (inf: none)
+};
+
+struct SourceFrame {
+  uint64_t index = 0;
+  detector::Frame frame;
+  std::vector<TruthObject> truth;
+  double sim_ms = 0;  // time spent producing the frame (simulation or reading)
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  [[nodiscard]] virtual uint64_t frames() const = 0;
+  /// Frame k (called in increasing k).
+  virtual SourceFrame get(uint64_t k) = 0;
+  [[nodiscard]] virtual bool has_truth() const = 0;
+};
+
+/// Input that cannot be used (a bad file, folder or value): the CLI exits 2 with the message.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// What a job ran on, for results.json.
+struct SourceInfo {
+  std::string name;              // scenario name, or the recording folder's name
+  std::string file;              // scenario file or recording folder
+  std::optional<uint64_t> seed;  // simulated only
+  double duration = 0;           // s of frames
+  double burn_in = 0;            // s from the first frame's start left out of the scores
+};
+
+/// A simulated scenario file (seed: replaces the file's), or the built-in demo room (file empty).
+/// `seconds` <= 0: the scenario's duration (5 s for the demo).
+std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
+                                              double seconds, SourceInfo& info);
+
+/// A recorded sequence: `dir` holds velodyne/*.bin + poses.txt + times.txt (+ odometry.csv,
+/// truth.csv), or *.pcd + a poses CSV (odometry.csv or poses.csv: columns stamp,x,y,z,qw,qx,qy,qz,
+/// optionally vx_body,vy_body,vz_body) (+ truth.csv). Checked whole before the first frame: scan,
+/// pose and time counts must agree and times increase. Throws InputError naming file and line.
+std::unique_ptr<FrameSource> recorded_source(const std::filesystem::path& dir, SourceInfo& info);
+
+/// Reads truth.csv (sim/README.md) into per-frame lists (`frames` entries). Throws InputError.
+std::vector<std::vector<TruthObject>> read_truth_csv(const std::filesystem::path& file, uint64_t frames);
+
+}  // namespace storm::harness
