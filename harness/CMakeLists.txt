@@ -3,6 +3,7 @@ add_library(storm_harness STATIC
   cmd_run.cpp
   cmd_scenario.cpp
   cmd_simulate.cpp
+  cmd_suite.cpp
   cli.cpp
   detector_config.cpp
   frame_from_scan.cpp
@@ -10,6 +11,7 @@ add_library(storm_harness STATIC
   results.cpp
   run.cpp
   source.cpp
+  suite.cpp
   scoring.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
@@ -17,3 +19,6 @@ target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::de
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::harness storm::warnings)
+target_compile_definitions(storm_harness PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(Threads REQUIRED)
+target_link_libraries(storm_harness PRIVATE Threads::Threads)

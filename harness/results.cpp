@@ -17,9 +17,6 @@ namespace {
 
 std::string dist_key(double d) { return fmt::format("{:.2f}", d); }
 
-// JSON has no infinity: distances to no obstacle are written as null.
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 json metrics_json(const Metrics& m, const Counts& c) {
   return json{{"precision", m.precision},
               {"recall", m.recall},

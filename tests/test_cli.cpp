@@ -53,7 +53,7 @@ TEST_CASE("storm scenario check and show", "[cli][scenarios]") {
   CHECK(rc == 0);
   CHECK(out.find("ok   " + dir + "/paper/humans_04.yaml: humans_04: 10 x 10 x 3 m room, 4 obstacles") !=
         std::string::npos);
-  CHECK(out.find("suite ci, 3 jobs x 2 seeds x 4 detectors") != std::string::npos);
+  CHECK(out.find("suite ci, 5 jobs x 2 seeds x 3 detectors") != std::string::npos);
   const std::string bad = "/tmp/storm-test-bad-" + std::to_string(::getpid()) + ".yaml";
   { std::ofstream(bad) << "name: bad\nactors:\n  - kind: human\n    speeed: 1.0\n"; }
   std::tie(rc, out) = shell("scenario check " + bad + " " + dir + "/paper/humans_04.yaml");

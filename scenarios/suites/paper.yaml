@@ -1,30 +1,31 @@
-# The paper's experiments (Tables I and II) rebuilt: every detector, three seeds, 60 s each.
-# Criteria hold STORM to a margin below the paper's figures at DistThresh 0.5 m.
+# The paper's experiments (Tables I and II) rebuilt: every built detector, three seeds, 60 s each
+# (storm sweep runs it). Criteria hold STORM NG to a margin below the paper's STORM NG figures at
+# DistThresh 0.5 m; the full STORM (GridNet) joins when it lands.
 name: paper
-detectors: [storm, storm-ng, dynablox, lvdot-nc]
+detectors: [storm-ng, dynablox, lvdot-nc]
 seeds: [1, 2, 3]
 jobs:
   - scenario: ../paper/humans_04.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.85}
-      - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.85}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/humans_16.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.6}
-      - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.6}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/humans_21.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.5}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5}
   - scenario: ../paper/humans_31.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.5}
-      - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/quad_00.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.7}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.7}
   - scenario: ../paper/quad_11.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
   - scenario: ../paper/quad_26.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.4}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.4}

@@ -1,0 +1,265 @@
+// storm suite / storm merge / storm sweep: many jobs, criteria, shards, the paper's tables.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "harness/cli.hpp"
+#include "harness/results.hpp"
+#include "harness/suite.hpp"
+#include "scenarios/loader.hpp"
+
+namespace storm::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+size_t jobs_flag(const cxxopts::ParseResult& r) {
+  if (!r.count("jobs")) return 1;
+  const int n = r["jobs"].as<int>();
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (n < 1 || n > 256)
+    throw UsageError(fmt::format("--jobs {}: allowed 1 .. 256 (this machine has {} cores)", n, cores));
+  return static_cast<size_t>(n);
+}
+
+SuiteOptions suite_options(const cxxopts::ParseResult& r) {
+  SuiteOptions o;
+  if (r.count("out")) o.out = r["out"].as<std::string>();
+  o.jobs = jobs_flag(r);
+  if (r.count("shard")) o.shard = parse_shard(r["shard"].as<std::string>());
+  o.resume = r.count("resume") > 0;
+  if (o.resume && o.out.empty()) throw UsageError("--resume needs --out (the folder of the interrupted run)");
+  o.quiet = r.count("quiet") > 0;
+  if (r.count("detector-config")) o.detector_config = r["detector-config"].as<std::string>();
+  if (r.count("seconds")) {
+    o.seconds = r["seconds"].as<double>();
+    if (!(o.seconds >= 0.1 && o.seconds <= 3600))
+      throw UsageError(fmt::format("--seconds {}: allowed 0.1 .. 3600", o.seconds));
+  }
+  return o;
+}
+
+void add_suite_flags(cxxopts::OptionAdder& add) {
+  add("out", "folder for jobs/<id>/results.json + frames.csv, suite.json, junit.xml",
+      cxxopts::value<std::string>());
+  add("jobs", "jobs run in parallel on local cores (default 1)", cxxopts::value<int>());
+  add("shard", "run only shard I of N (0 <= I < N): jobs j with j mod N = I", cxxopts::value<std::string>());
+  add("resume", "keep the jobs of --out that finished (their results.json exists), run the rest");
+  add("seconds", "cut every scenario to this many seconds", cxxopts::value<double>());
+  add("detector-config", "YAML overrides of the detectors' configurations", cxxopts::value<std::string>());
+  add("quiet", "no progress bar");
+  add("h,help", "show this help");
+}
+
+std::string data_path(const std::string& rel) {
+  if (fs::exists(rel)) return rel;
+  return (fs::path(STORM_SOURCE_DIR) / rel).string();
+}
+
+}  // namespace
+
+int cmd_suite(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm suite",
+      "Run a suite (../shared/SCENARIOS.md): every job x seed with the suite's detectors on identical\n"
+      "scans, check each criterion, print expected and actual values, write JUnit XML and JSON.\n"
+      "Exit 0 when every criterion passes, 1 when one fails, 2 on bad input.\n\n"
+      "examples:\n  storm suite scenarios/suites/ci.yaml --jobs 2 --out out/ci\n"
+      "  storm suite scenarios/suites/paper.yaml --shard $SLURM_ARRAY_TASK_ID/8 --out "
+      "out/paper-$SLURM_ARRAY_TASK_ID\n"
+      "  storm merge out/paper-* --out out/paper\n");
+  auto add = opts.add_options();
+  add_suite_flags(add);
+  add("suite", "suite file", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"suite"});
+  opts.positional_help("SUITE.yaml");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("suite") || r["suite"].as<std::vector<std::string>>().size() != 1)
+    throw UsageError("name one suite file");
+  const SuiteOptions o = suite_options(r);
+  const auto suite = scenarios::load_suite(r["suite"].as<std::vector<std::string>>().front());
+  const SuiteOutcome s = run_suite(suite, o);
+  print_summary(stdout, s);
+  if (!o.out.empty()) fmt::print("written: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());
+  return s.failed() ? 1 : 0;
+}
+
+int cmd_merge(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm merge",
+      "Join the output folders of a suite's shards into one result set (jobs/, suite.json,\n"
+      "junit.xml). Exit 1 when a criterion failed, 2 on bad input (folders of different\n"
+      "suites, a job in two shards).\n\nexample:\n  storm merge out/ci-0 out/ci-1 --out out/ci\n");
+  auto add = opts.add_options();
+  add("out", "merged folder", cxxopts::value<std::string>());
+  add("h,help", "show this help");
+  add("dirs", "shard folders", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"dirs"});
+  opts.positional_help("DIR...");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("out")) throw UsageError("--out DIR is required");
+  if (!r.count("dirs")) throw UsageError("name the shard folders to merge");
+  std::vector<fs::path> dirs;
+  for (const auto& d : r["dirs"].as<std::vector<std::string>>()) dirs.emplace_back(d);
+  const SuiteOutcome s = merge_suites(dirs, r["out"].as<std::string>());
+  print_summary(stdout, s);
+  if (s.jobs.size() != s.total_jobs)
+    fmt::print("note: {} of the suite's {} jobs are here: a shard is missing\n", s.jobs.size(), s.total_jobs);
+  return s.failed() ? 1 : 0;
+}
+
+int cmd_sweep(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm sweep",
+      "The paper's experiments: people among 4-31 obstacles and a quadcopter among 0-26 (the\n"
+      "suite scenarios/suites/paper.yaml, or another), over several seeds; prints Tables I and II\n"
+      "per method and clutter level (counts summed over the seeds) and the runtime table in the\n"
+      "layout of Table III.\n\n"
+      "examples:\n  storm sweep --seeds 1,2,3 --jobs 2 --out out/sweep\n  storm sweep --seeds 1 --seconds "
+      "20\n");
+  auto add = opts.add_options();
+  add_suite_flags(add);
+  add("seeds", "comma-separated seeds (default: the suite's)", cxxopts::value<std::string>());
+  add("detector", "detectors, comma separated, or all (default: the suite's)", cxxopts::value<std::string>());
+  add("suite", "suite file (default scenarios/suites/paper.yaml)",
+      cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"suite"});
+  opts.positional_help("[SUITE.yaml]");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  const SuiteOptions o = suite_options(r);
+  const std::string file = r.count("suite") ? r["suite"].as<std::vector<std::string>>().front()
+                                            : data_path("scenarios/suites/paper.yaml");
+  auto suite = scenarios::load_suite(file);
+  if (r.count("seeds")) {
+    suite.seeds.clear();
+    const std::string s = r["seeds"].as<std::string>();
+    size_t a = 0;
+    while (a <= s.size()) {
+      const size_t b = std::min(s.find(',', a), s.size());
+      const std::string v = s.substr(a, b - a);
+      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 18)
+        throw UsageError(fmt::format("--seeds {}: '{}' is not a seed (a whole number >= 0)", s, v));
+      suite.seeds.push_back(std::stoull(v));
+      a = b + 1;
+    }
+  }
+  if (r.count("detector")) {
+    const auto specs = detector_specs(r["detector"].as<std::string>());
+    suite.detectors.clear();
+    for (const auto& sp : specs) suite.detectors.push_back(sp.name);
+  }
+  for (auto& j : suite.jobs)  // criteria of detectors not run are dropped: a sweep reports, it does not gate
+    j.criteria.erase(std::remove_if(j.criteria.begin(), j.criteria.end(),
+                                    [&](const scenarios::Criterion& c) {
+                                      return std::find(suite.detectors.begin(), suite.detectors.end(),
+                                                       c.detector) == suite.detectors.end();
+                                    }),
+                     j.criteria.end());
+  const SuiteOutcome s = run_suite(suite, o);
+  for (const auto& jo : s.jobs)
+    if (!jo.error.empty()) throw std::runtime_error(fmt::format("job {}: {}", jo.job.id, jo.error));
+  // Group the jobs by scenario (one clutter level), sum the counts over the seeds.
+  struct Level {
+    std::string scenario, actors;
+    int obstacles = 0;
+    std::vector<std::string> seeds;
+    std::map<std::string, std::array<Counts, kCurvePoints>> counts;
+    std::map<std::string, std::array<double, 5>> ms;  // preprocess, mos, clustering, fusion, total (summed)
+    size_t runs = 0;
+  };
+  std::vector<Level> levels;
+  for (const auto& jo : s.jobs) {
+    auto it = std::find_if(levels.begin(), levels.end(),
+                           [&](const Level& l) { return l.scenario == jo.job.scenario_file; });
+    if (it == levels.end()) {
+      const auto spec = scenarios::load_scenario(jo.job.scenario_file);
+      Level l;
+      l.scenario = jo.job.scenario_file;
+      l.obstacles = spec.obstacles.random.count + static_cast<int>(spec.obstacles.fixed.size());
+      for (const auto& a : spec.actors)
+        if (l.actors.find(a.kind) == std::string::npos) l.actors += (l.actors.empty() ? "" : "+") + a.kind;
+      levels.push_back(l);
+      it = levels.end() - 1;
+    }
+    it->seeds.push_back(std::to_string(jo.job.seed));
+    ++it->runs;
+    for (const auto& d : jo.result.detectors) {
+      auto& c = it->counts[d.name];
+      for (int k = 0; k < kCurvePoints; ++k) c[static_cast<size_t>(k)] += d.curve[static_cast<size_t>(k)];
+      auto& m = it->ms[d.name];
+      m[0] += d.ms_preprocess, m[1] += d.ms_mos, m[2] += d.ms_clustering, m[3] += d.ms_fusion,
+          m[4] += d.ms_total;
+    }
+  }
+  std::map<std::string, std::vector<const Level*>> by_actor;
+  std::vector<std::string> actor_order;
+  for (const auto& l : levels) {
+    if (!by_actor.count(l.actors)) actor_order.push_back(l.actors);
+    by_actor[l.actors].push_back(&l);
+  }
+  int table = 1;
+  for (const auto& actors : actor_order) {
+    auto& ls = by_actor[actors];
+    std::sort(ls.begin(), ls.end(),
+              [](const Level* a, const Level* b) { return a->obstacles < b->obstacles; });
+    fmt::print("\nTable {}: {} among static obstacles (counts summed over seeds)\n",
+               table == 1   ? "I"
+               : table == 2 ? "II"
+                            : std::to_string(table),
+               actors);
+    ++table;
+    for (const Level* l : ls) {
+      std::string seeds;
+      for (const auto& sd : l->seeds) seeds += (seeds.empty() ? "" : ",") + sd;
+      fmt::print("\n# Obs {}  ({}, seeds {})\n", l->obstacles, l->scenario, seeds);
+      std::vector<std::string> names;
+      std::vector<std::array<Metrics, 3>> m;
+      for (const auto& d : suite.detectors) {
+        const auto it = l->counts.find(d);
+        if (it == l->counts.end()) continue;
+        names.push_back(d);
+        std::array<Metrics, 3> row;
+        for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
+        m.push_back(row);
+      }
+      print_table(stdout, names, m);
+    }
+  }
+  fmt::print("\nTable III: runtime, ms per scan (mean over all jobs, this machine, one thread per job)\n");
+  fmt::print("{:<10} {:>11} {:>8} {:>11} {:>8} {:>8}\n", "Method", "Pre-process", "MOS", "Clustering",
+             "Fusion", "Total");
+  for (const auto& d : suite.detectors) {
+    std::array<double, 5> sum{};
+    size_t n = 0;
+    for (const auto& l : levels)
+      if (const auto it = l.ms.find(d); it != l.ms.end()) {
+        for (size_t k = 0; k < 5; ++k) sum[k] += it->second[k];
+        n += l.runs;
+      }
+    if (!n) continue;
+    for (auto& v : sum) v /= static_cast<double>(n);
+    fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, sum[0], sum[1], sum[2], sum[3],
+               sum[4]);
+  }
+  if (!o.out.empty()) fmt::print("\nwritten: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());
+  return 0;
+}
+
+}  // namespace storm::harness

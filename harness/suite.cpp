@@ -1,0 +1,420 @@
+#include "harness/suite.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "harness/progress.hpp"
+#include "harness/results.hpp"
+#include "scenarios/loader.hpp"
+#include "sim/io.hpp"
+
+namespace storm::harness {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+std::vector<SuiteJobSpec> expand_suite(const scenarios::SuiteSpec& suite) {
+  std::vector<SuiteJobSpec> out;
+  std::set<std::string> ids;
+  for (const auto& j : suite.jobs) {
+    const scenarios::ScenarioSpec spec = scenarios::load_scenario(j.scenario_path);
+    for (const auto& c : j.criteria)
+      if (c.dist) {
+        const double k = *c.dist * 20.0;
+        if (!(k >= 1 - 1e-9 && k <= 20 + 1e-9 && std::abs(k - std::round(k)) < 1e-6))
+          throw InputError(
+              fmt::format("{}: dist = {}: allowed 0.05 .. 1.0 m in steps of 0.05 (the scored curve)",
+                          c.origin.str(), *c.dist));
+      }
+    const std::vector<uint64_t> seeds = suite.seeds.empty() ? std::vector<uint64_t>{spec.seed} : suite.seeds;
+    for (const uint64_t seed : seeds) {
+      SuiteJobSpec s;
+      s.index = out.size();
+      s.id = fmt::format("{}-s{}", spec.name, seed);
+      for (int n = 2; ids.count(s.id); ++n) s.id = fmt::format("{}-s{}-{}", spec.name, seed, n);
+      ids.insert(s.id);
+      s.scenario_file = j.scenario_path;
+      s.seed = seed;
+      s.criteria = j.criteria;
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+std::pair<size_t, size_t> parse_shard(const std::string& spec) {
+  const size_t slash = spec.find('/');
+  const auto bad = [&] {
+    return InputError(fmt::format(
+        "--shard {}: expected I/N with 0 <= I < N (e.g. --shard $SLURM_ARRAY_TASK_ID/8 with --array=0-7)",
+        spec));
+  };
+  if (slash == std::string::npos || slash == 0 || slash + 1 == spec.size()) throw bad();
+  const std::string a = spec.substr(0, slash), b = spec.substr(slash + 1);
+  if (a.find_first_not_of("0123456789") != std::string::npos ||
+      b.find_first_not_of("0123456789") != std::string::npos || a.size() > 9 || b.size() > 9)
+    throw bad();
+  const size_t i = std::stoul(a), n = std::stoul(b);
+  if (n == 0 || i >= n) throw bad();
+  return {i, n};
+}
+
+bool in_shard(size_t job_index, std::pair<size_t, size_t> shard) {
+  return job_index % shard.second == shard.first;
+}
+
+std::string CriterionResult::describe() const {
+  const auto& c = criterion;
+  std::string s = c.detector + " " + c.metric;
+  if (c.dist) s += fmt::format("@{}", *c.dist);
+  if (c.min) s += fmt::format(" >= {}", *c.min);
+  if (c.min && c.max) s += " and";
+  if (c.max) s += fmt::format(" <= {}", *c.max);
+  return s;
+}
+
+bool JobOutcome::pass() const {
+  if (!error.empty()) return false;
+  return std::all_of(criteria.begin(), criteria.end(), [](const CriterionResult& c) { return c.pass; });
+}
+
+size_t SuiteOutcome::failed() const {
+  return static_cast<size_t>(
+      std::count_if(jobs.begin(), jobs.end(), [](const JobOutcome& j) { return !j.pass(); }));
+}
+
+std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criterion>& criteria,
+                                            const RunResult& r) {
+  std::vector<CriterionResult> out;
+  for (const auto& c : criteria) {
+    CriterionResult cr{c, std::nullopt, false};
+    const auto d = std::find_if(r.detectors.begin(), r.detectors.end(),
+                                [&](const DetectorResult& x) { return x.name == c.detector; });
+    if (d != r.detectors.end()) {
+      if (c.metric == "ms_per_scan") {
+        cr.actual = d->ms_total;
+      } else {
+        const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0);
+        cr.actual = c.metric == "precision" ? m.precision
+                    : c.metric == "recall"  ? m.recall
+                    : c.metric == "f1"      ? m.f1
+                                            : m.pos_err;
+      }
+      cr.pass = (!c.min || *cr.actual >= *c.min) && (!c.max || *cr.actual <= *c.max);
+    }
+    out.push_back(cr);
+  }
+  return out;
+}
+
+SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o) {
+  SuiteOutcome res;
+  res.name = suite.name;
+  res.file = suite.file;
+  const auto all = expand_suite(suite);
+  res.total_jobs = all.size();
+  res.shard = fmt::format("{}/{}", o.shard.first, o.shard.second);
+  std::string list;
+  for (const auto& d : suite.detectors) list += (list.empty() ? "" : ",") + d;
+  const auto specs = detector_specs(list, o.detector_config);  // rejects unknown names up front
+  std::vector<SuiteJobSpec> mine;
+  for (const auto& j : all)
+    if (in_shard(j.index, o.shard)) mine.push_back(j);
+  if (!o.out.empty()) sim::ensure_writable_dir(o.out / "jobs");
+  // Frames of every job, for the progress bar.
+  uint64_t total_frames = 0;
+  std::vector<double> durations(mine.size());
+  for (size_t i = 0; i < mine.size(); ++i) {
+    const auto spec = scenarios::load_scenario(mine[i].scenario_file);
+    durations[i] = o.seconds > 0 ? std::min(o.seconds, spec.duration) : spec.duration;
+    total_frames += static_cast<uint64_t>(std::floor(durations[i] * 10 + 1e-9));
+  }
+  Progress bar(fmt::format("suite {}", suite.name), total_frames, !o.quiet);
+  std::vector<JobOutcome> outcomes(mine.size());
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < mine.size();) {
+      JobOutcome& jo = outcomes[i];
+      jo.job = mine[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      const fs::path dir = o.out.empty() ? fs::path() : o.out / "jobs" / mine[i].id;
+      try {
+        RunResult r;
+        if (o.resume && !dir.empty() && fs::exists(dir / "results.json")) {
+          r = read_results(dir / "results.json");
+          bar.advance(static_cast<uint64_t>(std::floor(durations[i] * 10 + 1e-9)));
+        } else {
+          SourceInfo info;
+          auto src = simulated_source(mine[i].scenario_file, mine[i].seed, durations[i], info);
+          RunOptions opt;
+          opt.progress = [&](uint64_t, uint64_t) { bar.advance(); };
+          r = run_job(*src, info, specs, opt);
+          if (!dir.empty()) write_results(dir, r);
+        }
+        jo.criteria = check_criteria(mine[i].criteria, r);
+        for (auto& d : r.detectors) d.rows = {};
+        jo.result = std::move(r);
+      } catch (const std::exception& e) {
+        jo.error = e.what();
+      }
+      jo.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+  const size_t threads = std::max<size_t>(1, std::min(o.jobs, mine.size()));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  bar.finish();
+  res.jobs = std::move(outcomes);
+  if (!o.out.empty()) write_suite(o.out, res);
+  return res;
+}
+
+json suite_json(const SuiteOutcome& s) {
+  json j;
+  j["schema"] = "storm-sil/suite/1";
+  j["suite"] = s.name;
+  j["file"] = s.file;
+  j["shard"] = s.shard;
+  j["total_jobs"] = s.total_jobs;
+  j["failed"] = s.failed();
+  json jobs = json::array();
+  for (const auto& jo : s.jobs) {
+    json jj;
+    jj["index"] = jo.job.index;
+    jj["id"] = jo.job.id;
+    jj["scenario"] = jo.job.scenario_file;
+    jj["seed"] = jo.job.seed;
+    jj["results"] = fmt::format("jobs/{}/results.json", jo.job.id);
+    jj["pass"] = jo.pass();
+    jj["error"] = jo.error;
+    jj["wall_s"] = jo.wall_s;
+    json cs = json::array();
+    for (const auto& c : jo.criteria) {
+      json cj;
+      cj["detector"] = c.criterion.detector;
+      cj["metric"] = c.criterion.metric;
+      cj["dist"] = c.criterion.dist ? json(*c.criterion.dist) : json(nullptr);
+      cj["min"] = c.criterion.min ? json(*c.criterion.min) : json(nullptr);
+      cj["max"] = c.criterion.max ? json(*c.criterion.max) : json(nullptr);
+      cj["actual"] = c.actual ? json(*c.actual) : json(nullptr);
+      cj["pass"] = c.pass;
+      cj["where"] = c.criterion.origin.str();
+      cs.push_back(cj);
+    }
+    jj["criteria"] = cs;
+    jobs.push_back(jj);
+  }
+  j["jobs"] = jobs;
+  return j;
+}
+
+namespace {
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t')
+          out += ' ';
+        else
+          out += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::string junit_xml(const SuiteOutcome& s) {
+  size_t tests = 0, failures = 0, errors = 0;
+  std::string cases;
+  for (const auto& jo : s.jobs) {
+    const std::string cls = xml_escape(fmt::format("{}.{}", s.name, jo.job.id));
+    if (!jo.error.empty()) {
+      ++tests, ++errors;
+      cases += fmt::format(
+          "    <testcase classname=\"{}\" name=\"job\" time=\"{:.3f}\">\n      <error message=\"{}\"/>\n    "
+          "</testcase>\n",
+          cls, jo.wall_s, xml_escape(jo.error));
+      continue;
+    }
+    if (jo.criteria.empty()) {
+      ++tests;
+      cases +=
+          fmt::format("    <testcase classname=\"{}\" name=\"job ran\" time=\"{:.3f}\"/>\n", cls, jo.wall_s);
+    }
+    for (const auto& c : jo.criteria) {
+      ++tests;
+      cases += fmt::format("    <testcase classname=\"{}\" name=\"{}\" time=\"{:.3f}\"", cls,
+                           xml_escape(c.describe()), jo.wall_s / static_cast<double>(jo.criteria.size()));
+      if (c.pass) {
+        cases += "/>\n";
+      } else {
+        ++failures;
+        const std::string msg =
+            c.actual ? fmt::format("{} = {:.4f}, expected{}{} ({})", c.criterion.metric, *c.actual,
+                                   c.criterion.min ? fmt::format(" >= {}", *c.criterion.min) : "",
+                                   c.criterion.max ? fmt::format(" <= {}", *c.criterion.max) : "",
+                                   c.criterion.origin.str())
+                     : fmt::format("detector {} not in the results", c.criterion.detector);
+        cases += fmt::format(">\n      <failure message=\"{}\"/>\n    </testcase>\n", xml_escape(msg));
+      }
+    }
+  }
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"storm-sil\" tests=\"{}\" "
+      "failures=\"{}\" "
+      "errors=\"{}\">\n  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\">\n{}  "
+      "</testsuite>\n</testsuites>\n",
+      tests, failures, errors, xml_escape(s.name), tests, failures, errors, cases);
+}
+
+void write_suite(const fs::path& dir, const SuiteOutcome& s) {
+  sim::ensure_writable_dir(dir);
+  sim::write_file_atomic(dir / "junit.xml", junit_xml(s));
+  sim::write_file_atomic(dir / "suite.json", suite_json(s).dump(2) + "\n");
+}
+
+SuiteOutcome read_suite(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(
+        fmt::format("{}: cannot read the file (expected a storm suite output folder)", file.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    const json j = json::parse(ss.str());
+    if (j.value("schema", std::string()) != "storm-sil/suite/1")
+      throw InputError(fmt::format("{}: not a suite.json of storm suite", file.string()));
+    SuiteOutcome s;
+    s.name = j.at("suite").get<std::string>();
+    s.file = j.at("file").get<std::string>();
+    s.shard = j.at("shard").get<std::string>();
+    s.total_jobs = j.at("total_jobs").get<size_t>();
+    for (const auto& jj : j.at("jobs")) {
+      JobOutcome jo;
+      jo.job.index = jj.at("index").get<size_t>();
+      jo.job.id = jj.at("id").get<std::string>();
+      jo.job.scenario_file = jj.at("scenario").get<std::string>();
+      jo.job.seed = jj.at("seed").get<uint64_t>();
+      jo.error = jj.at("error").get<std::string>();
+      jo.wall_s = jj.value("wall_s", 0.0);
+      for (const auto& cj : jj.at("criteria")) {
+        CriterionResult c;
+        c.criterion.detector = cj.at("detector").get<std::string>();
+        c.criterion.metric = cj.at("metric").get<std::string>();
+        if (!cj.at("dist").is_null()) c.criterion.dist = cj.at("dist").get<double>();
+        if (!cj.at("min").is_null()) c.criterion.min = cj.at("min").get<double>();
+        if (!cj.at("max").is_null()) c.criterion.max = cj.at("max").get<double>();
+        if (!cj.at("actual").is_null()) c.actual = cj.at("actual").get<double>();
+        c.pass = cj.at("pass").get<bool>();
+        const std::string where = cj.at("where").get<std::string>();
+        const size_t colon = where.rfind(':');
+        c.criterion.origin.file = where.substr(0, colon);
+        if (colon != std::string::npos) c.criterion.origin.line = std::atoi(where.c_str() + colon + 1);
+        jo.criteria.push_back(c);
+        jo.job.criteria.push_back(c.criterion);
+      }
+      s.jobs.push_back(std::move(jo));
+    }
+    return s;
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: not a suite.json of storm suite: {}", file.string(), e.what()));
+  }
+}
+
+SuiteOutcome merge_suites(const std::vector<fs::path>& dirs, const fs::path& out) {
+  if (dirs.empty()) throw InputError("name the shard folders to merge");
+  SuiteOutcome merged;
+  std::map<size_t, JobOutcome> by_index;
+  std::map<size_t, fs::path> from;
+  for (const auto& d : dirs) {
+    SuiteOutcome s = read_suite(d / "suite.json");
+    if (merged.name.empty()) {
+      merged.name = s.name;
+      merged.file = s.file;
+      merged.total_jobs = s.total_jobs;
+    } else if (s.name != merged.name || s.total_jobs != merged.total_jobs) {
+      throw InputError(fmt::format(
+          "{}: suite {} with {} jobs; {} holds suite {} with {} jobs: not shards of one run", d.string(),
+          s.name, s.total_jobs, dirs.front().string(), merged.name, merged.total_jobs));
+    }
+    for (auto& j : s.jobs) {
+      if (by_index.count(j.job.index))
+        throw InputError(fmt::format("job {} ({}) is in both {} and {}", j.job.index, j.job.id,
+                                     from[j.job.index].string(), d.string()));
+      from[j.job.index] = d;
+      by_index.emplace(j.job.index, std::move(j));
+    }
+  }
+  merged.shard = "merged";
+  sim::ensure_writable_dir(out / "jobs");
+  for (auto& [idx, j] : by_index) {
+    const fs::path src = from[idx] / "jobs" / j.job.id, dst = out / "jobs" / j.job.id;
+    if (fs::exists(src) && fs::weakly_canonical(src) != fs::weakly_canonical(dst)) {
+      fs::create_directories(dst);
+      for (const char* f : {"frames.csv", "results.json"}) {
+        std::ifstream in(src / f, std::ios::binary);
+        if (!in) continue;
+        std::stringstream ss;
+        ss << in.rdbuf();
+        sim::write_file_atomic(dst / f, ss.str());
+      }
+    }
+    merged.jobs.push_back(std::move(j));
+  }
+  write_suite(out, merged);
+  return merged;
+}
+
+void print_summary(std::FILE* out, const SuiteOutcome& s) {
+  fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", "job", "criterion", "expected", "actual", "result");
+  for (const auto& jo : s.jobs) {
+    if (!jo.error.empty()) {
+      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  ERROR: {}\n", jo.job.id, "(job)", "", "", jo.error);
+      continue;
+    }
+    if (jo.criteria.empty())
+      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  ran\n", jo.job.id, "(no criteria)", "", "");
+    for (const auto& c : jo.criteria) {
+      const auto& k = c.criterion;
+      const std::string name = k.detector + " " + k.metric + (k.dist ? fmt::format("@{}", *k.dist) : "");
+      const std::string expected = (k.min ? fmt::format(">= {}", *k.min) : "") + (k.min && k.max ? " " : "") +
+                                   (k.max ? fmt::format("<= {}", *k.max) : "");
+      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", jo.job.id, name, expected,
+                 c.actual ? fmt::format("{:.3f}", *c.actual) : "-",
+                 c.pass ? "pass" : "FAIL (" + k.origin.str() + ")");
+    }
+  }
+  const size_t failed = s.failed();
+  fmt::print(out, "suite {} ({}): {} of {} jobs run, {} passed, {} failed\n", s.name, s.shard, s.jobs.size(),
+             s.total_jobs, s.jobs.size() - failed, failed);
+}
+
+}  // namespace storm::harness
