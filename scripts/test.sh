@@ -5,3 +5,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cd "${STORM_BUILD_DIR:-build}"
 ctest --output-on-failure -j2
+cd ..
+# The CI regression suite: every criterion of scenarios/suites/ci.yaml must hold (exit 1 names the
+# failing one); JUnit XML and the per-job results land in build/ci-suite.
+"${STORM_BUILD_DIR:-build}/harness/storm" suite scenarios/suites/ci.yaml --jobs 2 --out "${STORM_BUILD_DIR:-build}/ci-suite"

@@ -10,6 +10,8 @@ add_executable(storm_tests
   test_clustering.cpp
   test_detector_config.cpp
   test_dubins_ekf.cpp
+  test_harness.cpp
+  test_lvdot.cpp
   test_mid360.cpp
   test_motion_segmenter.cpp
   test_scenarios.cpp
@@ -26,7 +28,7 @@ add_test(NAME cli.help COMMAND storm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: storm <verb>")
 add_test(NAME cli.version COMMAND storm --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^storm ${PROJECT_VERSION}")
-foreach(verb demo simulate scenario bench)
+foreach(verb demo run replay suite merge sweep simulate scenario bench)
   add_test(NAME cli.${verb}.help COMMAND storm ${verb} --help)
   set_tests_properties(cli.${verb}.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 endforeach()

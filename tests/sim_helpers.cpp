@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -25,6 +29,20 @@ double box_signed_distance(const sim::Vec3& p, const sim::Vec3& center, const si
 
 sim::Vec3 world_point(const sim::Scan& scan, const sim::Point& p) {
   return scan.sensor_poses.at(scan.t_start + p.t) * sim::Vec3(p.x, p.y, p.z);
+}
+
+std::pair<int, std::string> shell(const std::string& args) {
+  const std::string cmd = std::string(STORM_BINARY) + " " + args + " 2>&1";
+  FILE* f = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = std::fread(buf.data(), 1, buf.size(), f)) out.append(buf.data(), n);
+  const int status = ::pclose(f);
+  return {WEXITSTATUS(status), out};
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
 }
 
 std::filesystem::path temp_dir(const std::string& name) {

@@ -15,6 +15,10 @@ double box_signed_distance(const sim::Vec3& p, const sim::Vec3& center, const si
 sim::Vec3 world_point(const sim::Scan& scan, const sim::Point& p);
 /// A fresh empty folder under the system temp folder.
 std::filesystem::path temp_dir(const std::string& name);
+/// Runs the storm binary with `args` through the shell: exit code and stdout + stderr.
+std::pair<int, std::string> shell(const std::string& args);
+/// Writes `text` to `path`.
+void write_text(const std::filesystem::path& path, const std::string& text);
 /// Whole file as bytes.
 std::string read_file(const std::filesystem::path& path);
 

@@ -8,17 +8,9 @@
 #include <string>
 #include <tuple>
 
-namespace {
-std::pair<int, std::string> shell(const std::string& args) {
-  const std::string cmd = std::string(STORM_BINARY) + " " + args + " 2>&1";
-  FILE* f = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = std::fread(buf.data(), 1, buf.size(), f)) out.append(buf.data(), n);
-  const int status = ::pclose(f);
-  return {WEXITSTATUS(status), out};
-}
-}  // namespace
+#include "sim_helpers.hpp"
+
+using storm::test::shell;
 
 TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
   const auto [rc, out] = shell("demo --seconds 3 --per-scan");

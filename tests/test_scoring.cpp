@@ -28,3 +28,35 @@ TEST_CASE("scoring: one-to-one greedy matching in ascending distance", "[scoring
   CHECK(empty.precision == 0);
   CHECK(empty.f1 == 0);
 }
+
+TEST_CASE("scoring: two truths, three detections, exact metrics; ties broken by index", "[scoring]") {
+  // Truth A at the origin, B 2 m away. Detections: d0 0.2 from A, d1 0.4 from B, d2 0.6 from A.
+  const std::vector<Vector3d> truth = {Vector3d(0, 0, 0), Vector3d(2, 0, 0)};
+  const std::vector<Vector3d> dets = {Vector3d(0.2, 0, 0), Vector3d(2, 0.4, 0), Vector3d(0, 0.6, 0)};
+  const auto pairs = harness::match_pairs(truth, dets, 1.0);
+  REQUIRE(pairs.size() == 2);
+  CHECK(pairs[0].truth == 0);
+  CHECK(pairs[0].detection == 0);
+  CHECK(pairs[1].truth == 1);
+  CHECK(pairs[1].detection == 1);
+  const auto m = harness::metrics(harness::match_frame(truth, dets, 1.0));
+  CHECK(m.tp == 2);
+  CHECK(m.fp == 1);
+  CHECK(m.fn == 0);
+  CHECK(m.precision == Approx(2.0 / 3.0));
+  CHECK(m.recall == Approx(1.0));
+  CHECK(m.f1 == Approx(0.8));
+  CHECK(m.pos_err == Approx(0.3));
+  // A tie: two detections exactly 0.5 from one truth: the lower index wins, every time.
+  const std::vector<Vector3d> one = {Vector3d(0, 0, 0)};
+  const std::vector<Vector3d> tied = {Vector3d(0, 0.5, 0), Vector3d(0.5, 0, 0)};
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto p = harness::match_pairs(one, tied, 1.0);
+    REQUIRE(p.size() == 1);
+    CHECK(p[0].detection == 0);
+  }
+  // Matching at a smaller DistThresh keeps exactly the pairs within it (what frames.csv relies on).
+  const auto at_half = harness::match_pairs(truth, dets, 0.3);
+  REQUIRE(at_half.size() == 1);
+  CHECK(at_half[0].detection == 0);
+}

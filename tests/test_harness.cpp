@@ -1,0 +1,260 @@
+// The harness: jobs, results files, suites, shards, merging, replay of recordings, bad input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "harness/results.hpp"
+#include "harness/run.hpp"
+#include "harness/source.hpp"
+#include "harness/suite.hpp"
+#include "scenarios/loader.hpp"
+#include "sim_helpers.hpp"
+
+using namespace storm;
+using namespace storm::harness;
+using Eigen::Vector3d;
+
+namespace {
+
+const std::string kSrc = STORM_SOURCE_DIR;
+
+RunResult run_scenario(const std::string& file, double seconds, const std::string& detectors = "all") {
+  SourceInfo info;
+  auto src = simulated_source(file, std::nullopt, seconds, info);
+  return run_job(*src, info, detector_specs(detectors));
+}
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+void check_same_counts(const RunResult& a, const RunResult& b) {
+  REQUIRE(a.detectors.size() == b.detectors.size());
+  CHECK(a.scored_frames == b.scored_frames);
+  for (size_t d = 0; d < a.detectors.size(); ++d)
+    for (int k = 0; k < kCurvePoints; ++k) {
+      const auto& x = a.detectors[d].curve[static_cast<size_t>(k)];
+      const auto& y = b.detectors[d].curve[static_cast<size_t>(k)];
+      INFO(a.detectors[d].name << " at " << curve_threshold(k) << " m");
+      CHECK(x.tp == y.tp);
+      CHECK(x.fp == y.fp);
+      CHECK(x.fn == y.fn);
+      CHECK(x.err_sum == Approx(y.err_sum).margin(1e-4 * static_cast<double>(x.tp + 1)));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("truth counts within the detector's range and the Mid-360's vertical field of view", "[harness]") {
+  detector::Pose T = detector::Pose::Identity();
+  T.translation() = Vector3d(0, 0, 0.5);
+  const RunOptions o;
+  CHECK(counts_as_truth(T, {5, 0, 0.5}, o));
+  CHECK(counts_as_truth(T, {-10.9, 0, 0.5}, o));
+  CHECK_FALSE(counts_as_truth(T, {11.1, 0, 0.5}, o));  // beyond the 11 m grid
+  CHECK(counts_as_truth(T, {5, 0, 0}, o));             // 5.7 deg below the horizon
+  CHECK_FALSE(counts_as_truth(T, {2, 0, 0}, o));       // 14 deg below: under the -7 deg edge
+  CHECK(counts_as_truth(T, {1, 0, 1.7}, o));           // 50 deg up
+  CHECK_FALSE(counts_as_truth(T, {1, 0, 2.0}, o));     // 56 deg up: above the 52 deg edge
+}
+
+TEST_CASE("frames.csv sums to the totals in results.json, which read back exactly", "[harness]") {
+  const RunResult r = run_scenario(kSrc + "/scenarios/ci/human_04_short.yaml", 5.0);
+  REQUIRE(r.scored_frames == 30);
+  const auto rows = parse_csv(frames_csv(r));
+  REQUIRE(rows.size() > 1);
+  REQUIRE(rows[0][0] == "detector");
+  REQUIRE(rows[0][3] == "truth_id");
+  REQUIRE(rows[0][5] == "distance");
+  for (const auto& d : r.detectors) {
+    for (size_t t = 0; t < 3; ++t) {
+      size_t tp = 0, truth = 0, dets = 0;
+      for (size_t i = 1; i < rows.size(); ++i) {
+        if (rows[i][0] != d.name) continue;
+        const bool has_truth = !rows[i][3].empty(), has_det = !rows[i][4].empty();
+        truth += has_truth;
+        dets += has_det;
+        tp += has_truth && has_det && std::stod(rows[i][5]) <= kTableDist[t];
+      }
+      const Metrics m = d.at(kTableDist[t]);
+      INFO(d.name << " at " << kTableDist[t]);
+      CHECK(tp == m.tp);
+      CHECK(truth - tp == m.fn);
+      CHECK(dets - tp == m.fp);
+    }
+  }
+  CHECK(r.detectors[0].at(0.5).recall > 0.85);  // storm-ng finds the walker
+
+  const auto dir = test::temp_dir("results");
+  write_results(dir, r);
+  const RunResult back = read_results(dir / "results.json");
+  check_same_counts(r, back);
+  CHECK(back.source.name == "human_04_short");
+  CHECK(back.detectors[0].breakdown.at("kind").front().first == "human");
+  CHECK(back.detectors[0].breakdown.at("kind").front().second.truth == 30);
+  CHECK(test::read_file(dir / "frames.csv") == frames_csv(r));
+}
+
+TEST_CASE("shards cover every job exactly once, for N = 1 .. 7", "[harness][suite]") {
+  for (size_t n = 1; n <= 7; ++n)
+    for (size_t j = 0; j < 50; ++j) {
+      int owners = 0;
+      for (size_t i = 0; i < n; ++i) owners += in_shard(j, {i, n});
+      CHECK(owners == 1);
+    }
+  const auto jobs = expand_suite(scenarios::load_suite(kSrc + "/scenarios/suites/ci.yaml"));
+  REQUIRE(jobs.size() == 10);
+  std::set<std::string> ids;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    CHECK(jobs[i].index == i);
+    ids.insert(jobs[i].id);
+  }
+  CHECK(ids.size() == 10);
+  CHECK(jobs[1].id == "box_crossing-s2");
+  CHECK(parse_shard("2/3") == std::pair<size_t, size_t>{2, 3});
+  for (const char* bad : {"3/2", "2/2", "0/0", "a/b", "1", "-1/2", "1/", "/2", "1/2/3"})
+    CHECK_THROWS_WITH(parse_shard(bad), Catch::Contains("expected I/N with 0 <= I < N"));
+}
+
+TEST_CASE("a sharded suite merged gives the unsharded run's numbers; a failing criterion names itself",
+          "[harness][suite]") {
+  const auto dir = test::temp_dir("suite");
+  const std::string file = (dir / "tiny.yaml").string();
+  test::write_text(file,
+                   "name: tiny\ndetectors: [storm-ng, dynablox]\nseeds: [1, 2, 3]\njobs:\n"
+                   "  - scenario: " +
+                       kSrc +
+                       "/scenarios/ci/box_crossing.yaml\n    criteria:\n"
+                       "      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.9}\n"
+                       "      - {detector: dynablox, metric: f1, dist: 0.25, min: 1.5}\n");
+  const auto suite = scenarios::load_suite(file);
+  SuiteOptions o;
+  o.seconds = 3.0;
+  o.quiet = true;
+  o.out = dir / "all";
+  const SuiteOutcome whole = run_suite(suite, o);
+  REQUIRE(whole.jobs.size() == 3);
+  CHECK(whole.failed() == 3);  // f1 >= 1.5 cannot hold
+  for (const auto& j : whole.jobs) {
+    REQUIRE(j.criteria.size() == 2);
+    CHECK(j.criteria[0].pass);
+    CHECK_FALSE(j.criteria[1].pass);
+    CHECK(j.criteria[1].criterion.origin.line == 8);
+  }
+  o.jobs = 2;
+  for (size_t i = 0; i < 2; ++i) {
+    o.shard = {i, 2};
+    o.out = dir / ("shard" + std::to_string(i));
+    CHECK(run_suite(suite, o).jobs.size() == (i == 0 ? 2u : 1u));
+  }
+  const SuiteOutcome merged = merge_suites({dir / "shard1", dir / "shard0"}, dir / "merged");
+  REQUIRE(merged.jobs.size() == 3);
+  for (size_t i = 0; i < 3; ++i) {
+    CHECK(merged.jobs[i].job.id == whole.jobs[i].job.id);
+    const auto a = read_results(dir / "all" / "jobs" / whole.jobs[i].job.id / "results.json");
+    const auto b = read_results(dir / "merged" / "jobs" / merged.jobs[i].job.id / "results.json");
+    check_same_counts(a, b);
+    CHECK(test::read_file(dir / "all" / "jobs" / whole.jobs[i].job.id / "frames.csv") ==
+          test::read_file(dir / "merged" / "jobs" / merged.jobs[i].job.id / "frames.csv"));
+    CHECK(merged.jobs[i].criteria[0].actual == whole.jobs[i].criteria[0].actual);
+  }
+  const std::string junit = test::read_file(dir / "merged" / "junit.xml");
+  CHECK(junit.find("tests=\"6\" failures=\"3\"") != std::string::npos);
+  CHECK_THROWS_WITH(merge_suites({dir / "shard0", dir / "all"}, dir / "bad"), Catch::Contains("is in both"));
+
+  // Through the CLI: exit 1, the failing criterion named with its file and line.
+  const auto [rc, out] = test::shell("suite " + file + " --seconds 3 --quiet --shard 0/3");
+  CHECK(rc == 1);
+  CHECK(out.find("dynablox f1@0.25") != std::string::npos);
+  CHECK(out.find("FAIL (" + file + ":8)") != std::string::npos);
+  CHECK(out.find("suite tiny (0/3): 1 of 3 jobs run, 0 passed, 1 failed") != std::string::npos);
+}
+
+TEST_CASE("replay: a recorded sequence scores as the live run did (KITTI and PCD layouts)",
+          "[harness][replay]") {
+  const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml";
+  const RunResult live = run_scenario(scenario, 4.0, "storm-ng,lvdot-nc");
+  for (const char* format : {"kitti", "pcd"}) {
+    const auto dir = test::temp_dir(std::string("replay-") + format);
+    const auto [rc, out] = test::shell("simulate " + scenario + " --seconds 4 --quiet --format " + format +
+                                       " --out " + dir.string());
+    REQUIRE(rc == 0);
+    SourceInfo info;
+    auto src = recorded_source(dir, info);
+    CHECK(src->frames() == 40);
+    CHECK(src->has_truth());
+    const RunResult replayed = run_job(*src, info, detector_specs("storm-ng,lvdot-nc"));
+    INFO(format);
+    check_same_counts(live, replayed);
+  }
+}
+
+TEST_CASE("replay and run: bad input is a clear error, exit 2", "[harness][replay][errors]") {
+  const auto dir = test::temp_dir("replay-bad");
+  auto [rc, out] = test::shell("simulate --demo --seconds 1 --quiet --out " + dir.string());
+  REQUIRE(rc == 0);
+  SourceInfo info;
+  CHECK_NOTHROW(recorded_source(dir, info));
+  // times not increasing
+  const std::string times = test::read_file(dir / "times.txt");
+  std::string swapped = times;
+  swapped.replace(0, swapped.find('\n'), "5.000000");
+  test::write_text(dir / "times.txt", swapped);
+  CHECK_THROWS_WITH(recorded_source(dir, info), Catch::Contains("times not increasing: scan 1"));
+  test::write_text(dir / "times.txt", times);
+  // a scan missing
+  std::filesystem::remove(dir / "velodyne" / "000009.bin");
+  CHECK_THROWS_WITH(recorded_source(dir, info),
+                    Catch::Contains("9 scans in velodyne/, 10 lines in poses.txt, 10 in times.txt"));
+  std::tie(rc, out) = test::shell("replay " + dir.string());
+  CHECK(rc == 2);
+  CHECK(out.find("they must agree") != std::string::npos);
+  std::tie(rc, out) = test::shell("replay /nonexistent/rec");
+  CHECK(rc == 2);
+  CHECK(out.find("/nonexistent/rec: not a folder") != std::string::npos);
+  std::tie(rc, out) = test::shell("run " + kSrc + "/scenarios/ci/box_crossing.yaml --detector storm-ng,nope");
+  CHECK(rc == 2);
+  CHECK(out.find("detector 'nope': allowed storm-ng, dynablox, lvdot-nc") != std::string::npos);
+  std::tie(rc, out) = test::shell("run /nonexistent/scenario.yaml");
+  CHECK(rc == 2);
+  CHECK(out.find("/nonexistent/scenario.yaml") != std::string::npos);
+  std::tie(rc, out) = test::shell("suite /nonexistent/suite.yaml");
+  CHECK(rc == 2);
+  std::tie(rc, out) = test::shell("suite " + kSrc + "/scenarios/suites/ci.yaml --shard 3/2");
+  CHECK(rc == 2);
+  CHECK(out.find("--shard 3/2: expected I/N") != std::string::npos);
+  // A broken results.json is named, not half-read.
+  test::write_text(dir / "results.json", "{\"schema\": \"storm-sil/results/1\", \"source\": 3}");
+  CHECK_THROWS_WITH(read_results(dir / "results.json"), Catch::Contains("not a results.json of storm run"));
+}
+
+TEST_CASE("storm run writes results.json and frames.csv and prints the table", "[harness][cli]") {
+  const auto dir = test::temp_dir("run-cli");
+  const auto [rc, out] =
+      test::shell("run " + kSrc + "/scenarios/ci/box_crossing.yaml --seconds 4 --quiet --breakdown --out " +
+                  dir.string());
+  CHECK(rc == 0);
+  CHECK(out.find("box_crossing: 40 scans (4.0 s), 20 scored after 2.0 s of burn-in") != std::string::npos);
+  CHECK(out.find("storm-ng   |      1.00*   1.00*") != std::string::npos);
+  CHECK(out.find("recall at 0.5 m") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "results.json"));
+  CHECK(std::filesystem::exists(dir / "frames.csv"));
+  const RunResult r = read_results(dir / "results.json");
+  CHECK(r.detectors.size() == 3);
+  CHECK(r.detectors[0].at(0.5).tp == 20);
+}
