@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The README's test command (and CI's): set up (install, build in Release), then run every test.
+# The README's test command (and CI's): set up (install, build in Release), run every test, then
+# the CI regression suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cd "${STORM_BUILD_DIR:-build}"
-ctest --output-on-failure -j2
-cd ..
-# The CI regression suite: every criterion of scenarios/suites/ci.yaml must hold (exit 1 names the
-# failing one); JUnit XML and the per-job results land in build/ci-suite.
-"${STORM_BUILD_DIR:-build}/harness/storm" suite scenarios/suites/ci.yaml --jobs 2 --out "${STORM_BUILD_DIR:-build}/ci-suite"
+BUILD_DIR=${STORM_BUILD_DIR:-build}
+(cd "$BUILD_DIR" && ctest --output-on-failure -j2)
+# Every criterion of scenarios/suites/ci.yaml must hold (exit 1 names the failing one); JUnit XML
+# and the per-job results land in $BUILD_DIR/ci-suite.
+"$BUILD_DIR/harness/storm" suite scenarios/suites/ci.yaml --jobs 2 --out "$BUILD_DIR/ci-suite"
