@@ -8,6 +8,7 @@
 
 #include "harness/source.hpp"
 #include "scenarios/loader.hpp"
+#include "sim/io.hpp"
 #include "storm_version.hpp"
 
 namespace storm::harness {
@@ -78,9 +79,15 @@ int run_cli(int argc, char** argv) {
     } catch (const scenarios::ScenarioError& e) {
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
       return 2;
+    } catch (const sim::OutputError& e) {
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
+    } catch (const std::invalid_argument& e) {  // a bad configuration value
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
     } catch (const std::exception& e) {
       fmt::print(stderr, "storm {}: error: {}\n", v.name, e.what());
-      return 1;
+      return 3;
     }
   }
   fmt::print(stderr, "storm: unknown verb '{}'; verbs are:", first);

@@ -54,7 +54,7 @@ int check(int argc, char** argv) {
       fmt::print(stderr, "FAIL {}\n", e.what());
     }
   }
-  return failed ? 1 : 0;
+  return failed ? 2 : 0;  // a bad scenario file is bad input
 }
 
 int show(int argc, char** argv) {

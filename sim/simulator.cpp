@@ -60,8 +60,8 @@ void Simulator::check_covers(uint64_t frames) const {
   auto covers = [&](const Trajectory& tr, double from, const std::string& who) {
     if (!(tr.t_begin() <= from && tr.t_end() >= t_end))
       throw std::out_of_range(
-          fmt::format("{} (trajectory '{}') is defined over [{:.6g}, {:.6g}] s, but the simulation needs "
-                      "[{:.6g}, {:.6g}] s",
+          fmt::format("{} (trajectory '{}') is defined over [{:.7g}, {:.7g}] s, but the simulation needs "
+                      "[{:.7g}, {:.7g}] s",
                       who, tr.name(), tr.t_begin(), tr.t_end(), from, t_end));
   };
   covers(*rig_.platform, 0.0, "the sensor");

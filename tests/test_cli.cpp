@@ -32,7 +32,7 @@ TEST_CASE("errors name the bad value and point to --help", "[cli][errors]") {
   CHECK(out.find("--seconds 0: allowed 0.1 <= seconds <= 3600") != std::string::npos);
   CHECK(out.find("storm simulate --help") != std::string::npos);
   std::tie(rc, out) = shell("simulate --demo --out /proc/forbidden/dir");
-  CHECK(rc == 1);
+  CHECK(rc == 2);
   CHECK(out.find("/proc/forbidden") != std::string::npos);
   std::tie(rc, out) = shell("nope");
   CHECK(rc == 2);
@@ -49,7 +49,7 @@ TEST_CASE("storm scenario check and show", "[cli][scenarios]") {
   const std::string bad = "/tmp/storm-test-bad-" + std::to_string(::getpid()) + ".yaml";
   { std::ofstream(bad) << "name: bad\nactors:\n  - kind: human\n    speeed: 1.0\n"; }
   std::tie(rc, out) = shell("scenario check " + bad + " " + dir + "/paper/humans_04.yaml");
-  CHECK(rc == 1);  // one bad file fails the check, the others are still checked
+  CHECK(rc == 2);  // one bad file fails the check, the others are still checked
   CHECK(out.find("FAIL " + bad + ":4: unknown key 'speeed'") != std::string::npos);
   CHECK(out.find("ok   " + dir + "/paper/humans_04.yaml") != std::string::npos);
   std::remove(bad.c_str());

@@ -131,7 +131,7 @@ TEST_CASE("shards cover every job exactly once, for N = 1 .. 7", "[harness][suit
     CHECK_THROWS_WITH(parse_shard(bad), Catch::Contains("expected I/N with 0 <= I < N"));
 }
 
-TEST_CASE("a sharded suite merged gives the unsharded run's numbers; a failing criterion names itself",
+TEST_CASE("a sharded suite merged gives the unsharded numbers, a failing criterion names itself",
           "[harness][suite]") {
   const auto dir = test::temp_dir("suite");
   const std::string file = (dir / "tiny.yaml").string();

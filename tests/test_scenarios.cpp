@@ -238,7 +238,7 @@ TEST_CASE("a quadcopter 4 m away gives a sparse handful of returns per scan", "[
   CHECK(total / 10 <= 80);
 }
 
-TEST_CASE("same scenario and seed, same bytes; another seed, another world", "[scenarios][determinism]") {
+TEST_CASE("same scenario and seed, same bytes, another seed, another world", "[scenarios][determinism]") {
   auto run = [](uint64_t seed) {
     auto built = scenarios::build_scenario(
         scenarios::load_scenario((kScenarios / "ci/human_04_short.yaml").string()), seed);

@@ -29,7 +29,7 @@ TEST_CASE("scoring: one-to-one greedy matching in ascending distance", "[scoring
   CHECK(empty.f1 == 0);
 }
 
-TEST_CASE("scoring: two truths, three detections, exact metrics; ties broken by index", "[scoring]") {
+TEST_CASE("scoring: two truths, three detections, exact metrics, ties broken by index", "[scoring]") {
   // Truth A at the origin, B 2 m away. Detections: d0 0.2 from A, d1 0.4 from B, d2 0.6 from A.
   const std::vector<Vector3d> truth = {Vector3d(0, 0, 0), Vector3d(2, 0, 0)};
   const std::vector<Vector3d> dets = {Vector3d(0.2, 0, 0), Vector3d(2, 0.4, 0), Vector3d(0, 0.6, 0)};

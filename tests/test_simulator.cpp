@@ -164,7 +164,7 @@ TEST_CASE("a moving sensor: each ray starts from the pose at its own firing time
   CHECK(scan.odometry.w_body.norm() < 1e-9);
 }
 
-TEST_CASE("labels name the body hit; ground truth counts and boxes agree with the returns", "[sim][labels]") {
+TEST_CASE("labels name the body hit, ground truth counts and boxes agree with the returns", "[sim][labels]") {
   const Vec3 room(10, 10, 3);
   auto scene = test::make_room_scene(room, Vec3(0, 0, 0.5));
   const Vec3 sa(0.5, 0.5, 1.8), sb(0.4, 0.8, 0.6), ca(2.0, 0.0, 0.9), cb(-1.5, -1.5, 0.3);
@@ -204,7 +204,7 @@ TEST_CASE("labels name the body hit; ground truth counts and boxes agree with th
   }
 }
 
-TEST_CASE("same seed, same bytes; another seed, other noise", "[sim][determinism]") {
+TEST_CASE("same seed, same bytes, another seed, other noise", "[sim][determinism]") {
   auto bytes = [](uint64_t seed) {
     auto scene = sim::make_demo_scene(1.0);
     sim::SimulatorConfig cfg;
@@ -248,7 +248,7 @@ TEST_CASE("no returns: rays that leave the max range or start in the blind zone 
   for (const auto& p : s2.scan(0).points) REQUIRE(Vec3(p.x, p.y, p.z).norm() >= 0.1);
 }
 
-TEST_CASE("trajectories must cover the simulated time; errors name the trajectory", "[sim][errors]") {
+TEST_CASE("trajectories must cover the simulated time, errors name the trajectory", "[sim][errors]") {
   auto scene = sim::make_demo_scene(1.0);
   sim::Simulator simulator(scene.world, scene.rig, sim::SimulatorConfig{});
   CHECK_NOTHROW(simulator.check_covers(10));

@@ -135,6 +135,6 @@ TEST_CASE("bad CLI input: clear error, non-zero exit, nothing that looks complet
   // An output path that cannot be a folder.
   const fs::path dir = test::temp_dir("unwritable");
   sim::write_file_atomic(dir / "file", "x");
-  CHECK(run({"simulate", "--demo", "--seconds", "0.2", "--out", (dir / "file" / "sub").string()}) == 1);
+  CHECK(run({"simulate", "--demo", "--seconds", "0.2", "--out", (dir / "file" / "sub").string()}) == 2);
   fs::remove_all(dir);
 }
