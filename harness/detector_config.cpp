@@ -33,8 +33,8 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
       const std::string p = w + ".lvdot";
       r.only_keys(m,
                   {"z_floor", "z_ceiling", "max_range", "downsample", "eps", "min_neighbours", "min_points",
-                   "history", "point_speed", "moving_share", "consecutive", "gate", "max_extent_xy",
-                   "max_height", "sigma_meas", "sigma_jerk", "max_coast"},
+                   "history", "point_speed", "moving_share", "consecutive", "gate", "max_size_change",
+                   "max_extent_xy", "max_height", "min_height", "sigma_meas", "sigma_jerk", "max_coast"},
                   p);
       auto& o = c.lvdot;
       const auto num = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo) {
@@ -56,7 +56,9 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
       integer("consecutive", o.consecutive, 1, 50);
       num("gate", o.gate, 0.0, 5.0, "m", true);
       num("max_extent_xy", o.max_extent_xy, 0.0, 100.0, "m", true);
+      num("max_size_change", o.max_size_change, 0.0, 100.0, "m", true);
       num("max_height", o.max_height, 0.0, 100.0, "m", true);
+      num("min_height", o.min_height, 0.0, 100.0, "m", false);
       num("sigma_meas", o.sigma_meas, 0.0, 100.0, "m", true);
       num("sigma_jerk", o.sigma_jerk, 0.0, 1000.0, "m/s^3", true);
       num("max_coast", o.max_coast, 0.0, 10.0, "s", false);

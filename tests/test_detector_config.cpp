@@ -32,3 +32,21 @@ TEST_CASE("detector config: defaults per variant, overrides, errors with file:li
     CHECK_NOTHROW(harness::load_detector_config(
         std::string(STORM_SOURCE_DIR) + "/detector/configs/example.yaml", name));
 }
+
+TEST_CASE("detector config: lvdot-nc's own section", "[detector][config]") {
+  const auto ex = harness::load_detector_config(
+      std::string(STORM_SOURCE_DIR) + "/detector/configs/example.yaml", "lvdot-nc");
+  const detector::LvdotConfig def;
+  CHECK(ex.lvdot.eps == def.eps);  // the example lists the defaults
+  CHECK(ex.lvdot.history == def.history);
+  CHECK(ex.lvdot.min_height == def.min_height);
+  const auto c = harness::parse_detector_config("lvdot-nc:\n  lvdot: {history: 8, min_height: 0.0}\n",
+                                                "c.yaml", "lvdot-nc");
+  CHECK(c.lvdot.history == 8);
+  CHECK(c.lvdot.min_height == 0.0);
+  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot-nc:\n  mos: {tau_u: 1}\n", "c.yaml", "lvdot-nc"),
+                    Catch::Contains("c.yaml:2: unknown key 'mos' in lvdot-nc"));
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    z_ceiling: 0.1\n", "c.yaml", "lvdot-nc"),
+      Catch::Contains("c.yaml:3: lvdot.z_ceiling = 0.1: allowed above z_floor"));
+}

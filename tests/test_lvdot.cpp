@@ -58,8 +58,8 @@ TEST_CASE("planar CA Kalman filter: tracks a constant acceleration within the no
   // Steady state: the filter's RMS error is below the raw measurements' (5 cm per axis, 7 cm in 2D).
   const double rms = std::sqrt(filt2 / n_after), raw = std::sqrt(raw2 / n_after);
   INFO("filtered RMS " << rms << " m, raw " << raw << " m");
-  CHECK(rms < 0.05);         // below one sigma per axis
-  CHECK(rms < 0.75 * raw);   // and a quarter below the raw measurements
+  CHECK(rms < 0.05);        // below one sigma per axis
+  CHECK(rms < 0.75 * raw);  // and a quarter below the raw measurements
   CHECK((kf.velocity() - a * 5.0).norm() < 0.3);
   const Eigen::Matrix<double, 6, 6> P = kf.covariance();
   CHECK((P - P.transpose()).norm() < 1e-12);

@@ -30,3 +30,24 @@ storm-ng:
   grow: true            # grow dynamic points one voxel before clustering
 dynablox:
   cluster: {min_points: 20}
+lvdot-nc:              # its own section: it has no occupancy grid (defaults shown)
+  lvdot:
+    z_floor: 0.15        # m, world: points at or below are the floor
+    z_ceiling: 2.8       # m, world: points above are the ceiling
+    max_range: 11.0      # m
+    downsample: 0.1      # m voxel, one mean point each
+    eps: 0.3             # m, DBSCAN neighbourhood
+    min_neighbours: 4    # DBSCAN core point
+    min_points: 6        # downsampled points per cluster
+    history: 5           # frames back for the motion test
+    point_speed: 0.4     # m/s: a point moved when nothing of the old cluster is this close per second
+    moving_share: 0.5    # share of moved points for a dynamic-looking cluster
+    consecutive: 3       # motion tests in a row to switch a track's status
+    gate: 1.0            # m, association distance
+    max_size_change: 0.5 # m per box side between frames
+    max_extent_xy: 1.2   # m, person-size gate
+    max_height: 2.2      # m
+    min_height: 0.6      # m
+    sigma_meas: 0.1      # m, Kalman measurement noise
+    sigma_jerk: 10.0     # m/s^3, process noise
+    max_coast: 0.3       # s
