@@ -78,6 +78,29 @@ TEST_CASE("EKF: a turning target (2 m/s, 1 rad/s) stays within 0.15 m", "[ekf]")
   CHECK(ekf.state()[Ekf::V] == Approx(2.0).margin(0.3));
 }
 
+TEST_CASE("EKF: a turning and climbing target (helix, 2 m/s around, 0.4 m/s up) stays within 0.15 m",
+          "[ekf]") {
+  // Radius 2 m at 1 rad/s while climbing 0.4 m/s: heading rate 1 rad/s, climb angle 11 deg, both
+  // inside the model (constant turn and climb rates are its zero-noise motions). Measurement noise
+  // 3 cm per axis: a settled filter averages several measurements, so its error stays below the
+  // 5-sigma norm of one measurement (0.15 m).
+  Ekf ekf;
+  sim::Rng rng(4, 4);
+  auto at = [](double t) { return Eigen::Vector3d(2 * std::sin(t), 2 - 2 * std::cos(t), 0.5 + 0.4 * t); };
+  ekf.init(at(0));
+  double worst = 0;
+  for (int k = 1; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    ekf.predict(0.1);
+    ekf.update(at(t) + 0.03 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+    if (k > 20) worst = std::max(worst, (ekf.position() - at(t)).norm());
+  }
+  INFO("worst steady-state error " << worst << " m");
+  CHECK(worst < 0.15);
+  CHECK(ekf.state()[Ekf::V] == Approx(std::hypot(2.0, 0.4)).margin(0.3));
+  CHECK(ekf.state()[Ekf::PHI] == Approx(std::atan2(0.4, 2.0)).margin(0.1));
+}
+
 TEST_CASE("EKF: numerically safe at rest, coasting and climbing straight up", "[ekf]") {
   Ekf ekf(gentle());
   sim::Rng rng(5, 5);

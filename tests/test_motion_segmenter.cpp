@@ -61,6 +61,44 @@ TEST_CASE("MOS: a box moving through free space is dynamic, the room around it i
   CHECK(double(c.static_dynamic) < 0.002 * double(c.static_points));
 }
 
+TEST_CASE("MOS: a box appearing in observed free space is dynamic at once, static tau_o after it parks",
+          "[mos]") {
+  // The room around the box is observed free from the first scan; the box appears at t = 2 s
+  // (after tau_u = 1 s) and stands still. Its voxels were free space: its points are dynamic in
+  // the first scan that sees it; once occupied for tau_o = 0.5 s they are static again.
+  auto scene = test::make_room_scene({8, 8, 3}, {0, 0, 0.5});
+  sim::Body box;
+  box.name = "box";
+  box.kind = "box";
+  box.appear = 2.0;
+  box.parts.push_back({"body", sim::make_box({0.5, 0.5, 1.0}),
+                       std::make_shared<sim::StaticTrajectory>(sim::make_pose({2.0, 1.0, 0.5}))});
+  scene.world.add_body(std::move(box));
+  sim::Simulator simulator(scene.world, scene.rig, test::noiseless());
+  detector::MosConfig cfg;
+  detector::MotionSegmenter mos(cfg);
+  std::vector<double> share;  // per frame with the box: its share of dynamic points
+  std::vector<double> stamps;
+  for (uint64_t k = 0; k < 35; ++k) {
+    const sim::Scan scan = simulator.scan(k);
+    const auto& r = mos.process(harness::frame_from_scan(scan));
+    size_t on = 0, dyn = 0;
+    for (size_t i = 0; i < scan.points.size(); ++i)
+      if (scan.points[i].label && r.used[i]) ++on, dyn += r.dynamic[i];
+    if (on) {
+      share.push_back(double(dyn) / double(on));
+      stamps.push_back(scan.stamp);
+    }
+  }
+  REQUIRE(!share.empty());
+  CHECK(stamps.front() == Approx(2.1).margin(0.06));  // the first scan after it appears
+  CHECK(share.front() > 0.8);                         // dynamic in that very scan
+  for (size_t i = 0; i < share.size(); ++i) {
+    INFO("t = " << stamps[i] << " s: " << share[i] << " dynamic");
+    if (stamps[i] - stamps.front() >= cfg.tau_o + 0.1 + 1e-6) CHECK(share[i] < 0.05);  // parked: static
+  }
+}
+
 TEST_CASE("MOS: a hovering sensor's own motion is compensated", "[mos]") {
   auto scene = test::make_room_scene(sim::Vec3(8, 8, 3), sim::Vec3::Zero());
   scene.rig.platform =
