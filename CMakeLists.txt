@@ -25,6 +25,10 @@ find_package(cxxopts REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); BLAS: libopenblas0-openmp via alternatives
+# tcmalloc: glibc malloc made LibTorch training 4-10x slower here (libtcmalloc-minimal4 ships no
+# dev symlink, so the library is linked by its path).
+find_library(TCMALLOC_LIB NAMES tcmalloc_minimal libtcmalloc_minimal.so.4 REQUIRED)
 
 # Warnings live in one INTERFACE target that every project target links privately.
 add_library(storm_warnings INTERFACE)
@@ -35,6 +39,7 @@ add_library(storm::warnings ALIAS storm_warnings)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
 
 add_subdirectory(sim)
+add_subdirectory(models)
 add_subdirectory(detector)
 add_subdirectory(scenarios)
 add_subdirectory(harness)

@@ -1,6 +1,9 @@
 #include "detector/detector.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <future>
+#include <limits>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -8,6 +11,8 @@
 
 #include "detector/clustering.hpp"
 #include "detector/motion_segmenter.hpp"
+#include "models/bev.hpp"
+#include "models/gridnet.hpp"
 
 namespace storm::detector {
 
@@ -122,10 +127,71 @@ class LvdotNcDetector final : public Detector {
   LvdotNc impl_;
 };
 
+std::string resolve_model(const std::string& path) {
+  if (std::filesystem::exists(path) || std::filesystem::path(path).is_absolute()) return path;
+  const auto in_source = std::filesystem::path(STORM_SOURCE_DIR) / path;
+  return std::filesystem::exists(in_source) ? in_source.string() : path;
+}
+
+// The full STORM (paper, Fig. 2 and Algorithm 1): the OGM pipeline of STORM NG, and GridNet on the
+// same scan in its own thread; after clustering, GridNet's dynamic cells become 2D detections
+// (connected components) that recover tracks the 3D detections missed (eq. 8).
+class StormDetector final : public Detector {
+ public:
+  explicit StormDetector(const DetectorConfig& c) : cfg_(c.gridnet), impl_(c), net_(load(c.gridnet)) {
+    if (!(cfg_.threshold > 0 && cfg_.threshold < 1))
+      throw std::invalid_argument(fmt::format("gridnet.threshold = {}: allowed (0, 1)", cfg_.threshold));
+    models::set_torch_threads(cfg_.threads);
+  }
+  std::vector<Track> process(const Frame& f) override {
+    if (!frame_problem(f, last_stamp_).empty()) return impl_.process(f);  // rejected and counted there
+    last_stamp_ = f.stamp;
+    models::ScanInput in;
+    in.points.reserve(f.points.size());
+    for (const auto& p : f.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
+    in.T_world_sensor = f.T_world_sensor;
+    in.v_body = f.v_body;
+    double grid_ms = 0;
+    auto job = std::async(std::launch::async, [this, &in, &grid_ms] {
+      const auto t0 = Clock::now();
+      Eigen::Vector2d center;
+      const auto prob = net_.infer(in, center);
+      auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{}
+                               : models::dynamic_cells_to_detections(net_.config().bev, center, prob,
+                                                                     static_cast<float>(cfg_.threshold),
+                                                                     cfg_.min_cells);
+      grid_ms = ms(t0, Clock::now());
+      return dets;
+    });
+    auto tracks = impl_.process(f, [&job] { return job.get(); });
+    if (job.valid()) job.get();  // a frame the MOS rejected still finishes GridNet's step
+    times_ = impl_.last_times();
+    times_.gridnet = grid_ms;
+    return tracks;
+  }
+  [[nodiscard]] std::string name() const override { return "storm"; }
+  [[nodiscard]] const StageTimes& last_times() const override { return times_; }
+  [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
+
+ private:
+  static models::GridNet load(const GridNetUse& g) {
+    try {
+      return models::GridNet::load(resolve_model(g.model));
+    } catch (const models::ModelError& e) {
+      throw std::invalid_argument(fmt::format("detector 'storm' needs GridNet: {}", e.what()));
+    }
+  }
+  GridNetUse cfg_;
+  StormNg impl_;
+  models::GridNet net_;
+  StageTimes times_;
+  double last_stamp_ = -std::numeric_limits<double>::infinity();
+};
+
 }  // namespace
 
 const std::vector<std::string>& available_detectors() {
-  static const std::vector<std::string> names = {"storm-ng", "dynablox", "lvdot-nc"};
+  static const std::vector<std::string> names = {"storm", "storm-ng", "dynablox", "lvdot-nc"};
   return names;
 }
 
@@ -142,11 +208,9 @@ DetectorConfig default_config(const std::string& name) {
     return c;
   }
   if (name == "lvdot-nc") return c;  // its own section, `lvdot`
-  if (name == "storm")
-    throw std::invalid_argument(
-        "detector 'storm' needs GridNet (models/), which is not built yet; allowed now: "
-        "storm-ng, dynablox, lvdot-nc");
-  throw std::invalid_argument(fmt::format("detector '{}': allowed storm-ng, dynablox, lvdot-nc", name));
+  if (name == "storm") return c;     // STORM NG's defaults plus gridnet
+  throw std::invalid_argument(
+      fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc", name));
 }
 
 std::unique_ptr<Detector> make_detector(const std::string& name) {
@@ -156,6 +220,7 @@ std::unique_ptr<Detector> make_detector(const std::string& name) {
 std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorConfig& config) {
   default_config(name);  // rejects unknown names
   if (name == "storm-ng") return std::make_unique<StormNgDetector>(config);
+  if (name == "storm") return std::make_unique<StormDetector>(config);
   if (name == "dynablox") return std::make_unique<DynabloxDetector>(config);
   return std::make_unique<LvdotNcDetector>(config);
 }

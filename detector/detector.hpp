@@ -3,7 +3,8 @@
 // tracking), `dynablox` (our re-implementation of Dynablox's rules: the same free-space MOS, then
 // clusters filtered by point count, reported as they are, untracked), `lvdot-nc` (LiDAR-only,
 // LV-DOT-style: DBSCAN clusters first, each called dynamic by its motion against five frames
-// earlier, planar Kalman filter, person-size gate). `storm` (with GridNet) arrives with the GridNet work.
+// earlier, planar Kalman filter, person-size gate), `storm` (STORM NG plus GridNet's 2D cells in
+// Algorithm 1's second loop, GridNet in its own thread beside the OGM pipeline).
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,8 +28,17 @@ class Detector {
 
 /// Every variant is configured by the same structs (MOS, clustering, tracking); each name has its
 /// own defaults, which a YAML file may override (harness/detector_config.hpp).
+/// The full STORM's GridNet: where its weights are and how its grid becomes 2D detections.
+struct GridNetUse {
+  std::string model = "models/gridnet.pt";  // relative: from the working folder, else the source tree
+  double threshold = 0.5;                   // dynamic probability of a cell
+  int min_cells = 2;                        // cells of a component to make a 2D detection
+  int threads = 1;                          // LibTorch threads of the GridNet thread
+};
+
 struct DetectorConfig : StormNgConfig {
-  LvdotConfig lvdot;  // lvdot-nc only: it has no occupancy grid
+  LvdotConfig lvdot;   // lvdot-nc only: it has no occupancy grid
+  GridNetUse gridnet;  // storm only
 };
 /// The defaults of a variant. Throws std::invalid_argument naming the allowed names.
 DetectorConfig default_config(const std::string& name);

@@ -1,6 +1,7 @@
 #include "detector/storm_ng.hpp"
 
 #include <chrono>
+#include <functional>
 
 namespace storm::detector {
 
@@ -8,7 +9,10 @@ StormNg::StormNg(const StormNgConfig& config) : config_(config), mos_(config.mos
   config_.cluster.validate();
 }
 
-std::vector<Track> StormNg::process(const Frame& frame) {
+std::vector<Track> StormNg::process(const Frame& frame) { return process(frame, {}); }
+
+std::vector<Track> StormNg::process(const Frame& frame,
+                                    const std::function<std::vector<Eigen::Vector2d>()>& detections_2d) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -22,7 +26,8 @@ std::vector<Track> StormNg::process(const Frame& frame) {
   split_points(mos, *mos_.grid(), config_.grow, dynamic, statics);
   const auto detections = cluster_detections(dynamic, statics, config_.cluster);
   const auto t2 = Clock::now();
-  auto tracks = tracker_.step(frame.stamp, detections);
+  auto tracks = tracker_.step(frame.stamp, detections,
+                              detections_2d ? detections_2d() : std::vector<Eigen::Vector2d>{});
   const auto t3 = Clock::now();
   times_ = {0.0, ms(t0, t1), ms(t1, t2), ms(t2, t3)};
   return tracks;

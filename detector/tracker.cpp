@@ -13,6 +13,8 @@ void TrackerConfig::validate() const {
     throw std::invalid_argument(fmt::format("tracker.gate = {}: allowed (0, 5] m", gate));
   if (confirm_hits < 1)
     throw std::invalid_argument(fmt::format("tracker.confirm_hits = {}: allowed >= 1", confirm_hits));
+  if (!(max_2d_only >= 0 && max_2d_only <= 60))
+    throw std::invalid_argument(fmt::format("tracker.max_2d_only = {}: allowed 0 .. 60 s", max_2d_only));
   if (!(max_coast >= 0 && max_coast <= 10))
     throw std::invalid_argument(fmt::format("tracker.max_coast = {}: allowed 0 .. 10 s", max_coast));
 }
@@ -50,6 +52,7 @@ std::vector<Track> Tracker::step(double stamp, const std::vector<Detection>& det
     best->ekf.update(det3[i].centroid);
     best->box_min = det3[i].min;
     best->box_max = det3[i].max;
+    best->last_3d = stamp;
     report(*best, Source::detection_3d);
   }
   // Lines 18-31: 2D detections recover estimates without a 3D one, z from the estimate (eq. 8).
@@ -57,7 +60,7 @@ std::vector<Track> Tracker::step(double stamp, const std::vector<Detection>& det
     Estimate* best = nullptr;
     double d_min = config_.gate;
     for (auto& k : tracks_) {
-      if (k.assigned) continue;
+      if (k.assigned || k.hits < config_.confirm_hits) continue;
       const double d = (s2 - k.last_position.head<2>()).norm();
       if (d < d_min) d_min = d, best = &k;
     }
@@ -72,13 +75,16 @@ std::vector<Track> Tracker::step(double stamp, const std::vector<Detection>& det
   std::vector<Estimate> kept;
   for (auto& k : tracks_) {
     if (!k.assigned) advance(k);
-    if (stamp - k.last_measured <= config_.max_coast + 1e-9) kept.push_back(std::move(k));
+    if (stamp - k.last_measured <= config_.max_coast + 1e-9 &&
+        stamp - k.last_3d <= config_.max_2d_only + 1e-9)
+      kept.push_back(std::move(k));
   }
   tracks_ = std::move(kept);
   for (size_t i = 0; i < det3.size(); ++i) {
     if (used[i]) continue;
-    Estimate k{next_id_++, DubinsEkf(config_.ekf), det3[i].centroid, stamp, stamp, 0, true, det3[i].min,
-               det3[i].max};
+    Estimate k{
+        next_id_++, DubinsEkf(config_.ekf), det3[i].centroid, stamp, stamp, 0, stamp, true, det3[i].min,
+        det3[i].max};
     k.ekf.init(det3[i].centroid);
     report(k, Source::detection_3d);
     tracks_.push_back(std::move(k));

@@ -17,6 +17,10 @@ struct TrackerConfig {
   double gate = 0.75;      // m, Algorithm 1's distance tolerance d_min
   int confirm_hits = 3;    // detections before a track is reported
   double max_coast = 0.5;  // s without a measurement before a track is dropped
+  // Track life with 2D recoveries (ours; Algorithm 1 leaves it open): 2D cells are offered only to
+  // confirmed tracks (confirm_hits 3D detections), and a track kept alive by 2D cells alone dies
+  // after max_2d_only s without a 3D detection (a static false cell must not hold a track forever).
+  double max_2d_only = 1.0;
   void validate() const;
 };
 
@@ -45,6 +49,7 @@ class Tracker {
     Eigen::Vector3d last_position;  // k.pos_{t-1}
     double last_time, last_measured;
     int hits = 0;
+    double last_3d = 0;  // s, the latest 3D detection
     bool assigned = false;
     Eigen::Vector3d box_min, box_max;
   };

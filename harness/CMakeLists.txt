@@ -1,5 +1,6 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  cmd_models.cpp
   cmd_run.cpp
   cmd_scenario.cpp
   cmd_simulate.cpp
@@ -15,10 +16,10 @@ add_library(storm_harness STATIC
   scoring.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector cxxopts::cxxopts fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp storm::warnings)
+target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector storm::models cxxopts::cxxopts fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs storm::warnings)
 
 add_executable(storm main.cpp)
-target_link_libraries(storm PRIVATE storm::harness storm::warnings)
+target_link_libraries(storm PRIVATE storm::harness storm::warnings ${TCMALLOC_LIB})
 target_compile_definitions(storm_harness PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(storm_harness PRIVATE Threads::Threads)

@@ -29,6 +29,8 @@ int cmd_replay(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);
+int cmd_dataset(int argc, char** argv);
+int cmd_train(int argc, char** argv);
 int cmd_simulate(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_scenario(int argc, char** argv);

@@ -12,6 +12,11 @@
 #include "detector/storm_ng.hpp"
 #include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
+#include "models/gridnet.hpp"
+#include "sim/io.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -192,20 +197,137 @@ int bench_mos(int argc, char** argv) {
   return 0;
 }
 
+models::ScanInput scan_input(const sim::Scan& scan) {
+  models::ScanInput in;
+  in.points.reserve(scan.points.size());
+  for (const auto& p : scan.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
+  in.T_world_sensor = scan.T_world_sensor;
+  in.v_body = scan.odometry.v_body;
+  return in;
+}
+
+// A grid as an image, row 0 at the bottom (world y up): probability in grey, the truth's cells red.
+void write_grid_png(const std::string& dir, uint64_t k, const models::BevConfig& c,
+                    const std::vector<float>& prob, const std::vector<uint8_t>& truth) {
+  sim::ensure_writable_dir(dir);
+  const int n = c.cells, s = 4;
+  cv::Mat img(n * s, n * s, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      const size_t i = static_cast<size_t>(row * n + col);
+      const double g = std::clamp(prob[i], 0.f, 1.f) * 255.0;
+      const cv::Scalar colour = truth[i] ? cv::Scalar(g / 2, g / 2, 255) : cv::Scalar(g, g, g);
+      cv::rectangle(img, cv::Rect(col * s, (n - 1 - row) * s, s, s), colour, cv::FILLED);
+    }
+  cv::imwrite(fmt::format("{}/{:06d}.png", dir, k), img);
+}
+
+int bench_gridnet(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm bench gridnet",
+      "Time GridNet: inference per scan with the encoding cache (one encoder pass and T LSTM steps\n"
+      "per new scan), and training samples per second (batch 8, Adam), on simulated scans.\n\n"
+      "example:\n  storm bench gridnet --model models/gridnet.pt --threads 1\n");
+  auto add = opts.add_options();
+  add("model", "model file (default: a fresh network of the default shape)", cxxopts::value<std::string>());
+  add("scenario", "scenario file (default: the bench room)", cxxopts::value<std::string>());
+  add("scans", "scans to time (after 5 warm-up scans)", cxxopts::value<int>()->default_value("50"));
+  add("steps", "training steps to time (after 2 warm-up steps)", cxxopts::value<int>()->default_value("10"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  add("png", "also write each scan's grid as DIR/NNNNNN.png (probability in grey, truth boxes in red)",
+      cxxopts::value<std::string>());
+  add("h,help", "show this help");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  const int scans = r["scans"].as<int>(), steps = r["steps"].as<int>(), threads = r["threads"].as<int>();
+  if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
+  if (steps < 0 || steps > 1000) throw UsageError(fmt::format("--steps {}: allowed 0 .. 1000", steps));
+  if (threads < 1 || threads > 64) throw UsageError(fmt::format("--threads {}: allowed 1 .. 64", threads));
+  pin_to_core(r["cpu"].as<int>());
+  models::set_torch_threads(threads);
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, 31, 3, 1, scans + 5);
+  sim::Simulator simulator(bw.world(), bw.rig(), bw.cfg);
+  std::vector<models::ScanInput> in;
+  std::vector<std::vector<sim::ActorTruth>> truth;
+  for (int k = 0; k < scans + 5; ++k) {
+    const sim::Scan scan = simulator.scan(static_cast<uint64_t>(k));
+    in.push_back(scan_input(scan));
+    truth.push_back(scan.truth);
+  }
+  models::GridNet net = r.count("model") ? models::GridNet::load(r["model"].as<std::string>())
+                                         : models::GridNet(models::GridNetConfig{}, 1);
+  std::vector<double> ms;
+  Eigen::Vector2d center;
+  for (int k = 0; k < scans + 5; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto prob = net.infer(in[static_cast<size_t>(k)], center);
+    const double dt =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (k >= 5) ms.push_back(dt);
+    if (r.count("png") && !prob.empty()) {
+      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
+      for (const auto& t : truth[static_cast<size_t>(k)]) boxes.emplace_back(t.box.min, t.box.max);
+      write_grid_png(r["png"].as<std::string>(), static_cast<uint64_t>(k), net.config().bev, prob,
+                     models::target_grid(net.config().bev, center, boxes));
+    }
+  }
+  const double mean_ms = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+  fmt::print("storm bench gridnet: {} parameters, {} threads, scans of {}\n", net.parameters(), threads,
+             bw.what);
+  fmt::print("  inference, cached   mean {:.2f} ms  median {:.2f}  p95 {:.2f} per scan\n", mean_ms,
+             percentile(ms, 0.5), percentile(ms, 0.95));
+  if (steps > 0) {
+    const auto& c = net.config();
+    std::vector<std::vector<models::Pillars>> pil;
+    std::vector<std::vector<Eigen::Vector3d>> vel;
+    for (int i = 0; i < 8; ++i) {
+      const size_t k = static_cast<size_t>(2 + i);
+      const Eigen::Vector2d cc = models::grid_center(c.bev, in[k].T_world_sensor.translation());
+      pil.emplace_back();
+      vel.emplace_back();
+      for (int t = c.history - 1; t >= 0; --t) {
+        pil.back().push_back(models::pillarize(c.bev, in[k - static_cast<size_t>(t)], cc));
+        vel.back().push_back(in[k - static_cast<size_t>(t)].v_body);
+      }
+    }
+    models::Batch b = models::make_batch(c.bev, pil, vel);
+    b.target.assign(8 * static_cast<size_t>(c.bev.cells * c.bev.cells), 0.f);
+    double train_ms = 0;
+    for (int s = 0; s < steps + 2; ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      net.train_step(b, 1e-4);
+      if (s >= 2)
+        train_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    fmt::print(
+        "  training step       {:.1f} ms per batch of 8 ({:.1f} samples/s; pillarisation not included)\n",
+        train_ms / steps, 8000.0 * steps / train_ms);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   const std::string what = argc >= 2 ? argv[1] : "";
   if (what == "sim") return bench_sim(argc - 1, argv + 1);
   if (what == "detector" || what == "mos") return bench_mos(argc - 1, argv + 1);
+  if (what == "gridnet") return bench_gridnet(argc - 1, argv + 1);
   if (what == "--help" || what == "-h" || what.empty()) {
     fmt::print(
         "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n"
-        "  detector  STORM NG's stages (MOS, clustering, tracking), ms per scan (alias: mos)\n\n"
+        "  detector  STORM NG's stages (MOS, clustering, tracking), ms per scan (alias: mos)\n"
+        "  gridnet   GridNet inference per scan (cached) and training samples per second\n\n"
         "example:\n  storm bench sim --scans 300\n");
     return what.empty() ? 2 : 0;
   }
-  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector", what));
+  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector, gridnet", what));
 }
 
 }  // namespace storm::harness

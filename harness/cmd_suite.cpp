@@ -181,7 +181,8 @@ int cmd_sweep(int argc, char** argv) {
     int obstacles = 0;
     std::vector<std::string> seeds;
     std::map<std::string, std::array<Counts, kCurvePoints>> counts;
-    std::map<std::string, std::array<double, 5>> ms;  // preprocess, mos, clustering, fusion, total (summed)
+    std::map<std::string, std::array<double, 6>>
+        ms;  // preprocess, mos, clustering, fusion, total, gridnet (sums)
     size_t runs = 0;
   };
   std::vector<Level> levels;
@@ -205,7 +206,7 @@ int cmd_sweep(int argc, char** argv) {
       for (int k = 0; k < kCurvePoints; ++k) c[static_cast<size_t>(k)] += d.curve[static_cast<size_t>(k)];
       auto& m = it->ms[d.name];
       m[0] += d.ms_preprocess, m[1] += d.ms_mos, m[2] += d.ms_clustering, m[3] += d.ms_fusion,
-          m[4] += d.ms_total;
+          m[4] += d.ms_total, m[5] += d.ms_gridnet;
     }
   }
   std::map<std::string, std::vector<const Level*>> by_actor;
@@ -246,17 +247,22 @@ int cmd_sweep(int argc, char** argv) {
   fmt::print("{:<10} {:>11} {:>8} {:>11} {:>8} {:>8}\n", "Method", "Pre-process", "MOS", "Clustering",
              "Fusion", "Total");
   for (const auto& d : suite.detectors) {
-    std::array<double, 5> sum{};
+    std::array<double, 6> sum{};
     size_t n = 0;
     for (const auto& l : levels)
       if (const auto it = l.ms.find(d); it != l.ms.end()) {
-        for (size_t k = 0; k < 5; ++k) sum[k] += it->second[k];
+        for (size_t k = 0; k < 6; ++k) sum[k] += it->second[k];
         n += l.runs;
       }
     if (!n) continue;
     for (auto& v : sum) v /= static_cast<double>(n);
     fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, sum[0], sum[1], sum[2], sum[3],
                sum[4]);
+    if (sum[5] > 0)
+      fmt::print(
+          "{:<10} {:>11} {:>8.2f} {:>11} {:>8} {:>8.2f}  (GridNet, in its own thread beside the OGM "
+          "pipeline)\n",
+          "  GridNet", "-", sum[5], "-", "-", sum[5]);
   }
   if (!o.out.empty()) fmt::print("\nwritten: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());
   return 0;

@@ -1,5 +1,6 @@
 #include "harness/detector_config.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -21,8 +22,7 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
   }
   if (!root.IsDefined() || root.IsNull()) return c;
   const Reader r(file);
-  std::vector<std::string> names = detector::available_detectors();
-  names.push_back("storm");
+  const std::vector<std::string>& names = detector::available_detectors();
   r.only_keys(root, names, "the detector configuration");
   const YAML::Node sec = Reader::get(root, name);
   if (!sec) return c;
@@ -70,7 +70,29 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     }
     return c;
   }
-  r.only_keys(sec, {"mos", "cluster", "tracker", "grow"}, w);
+  if (name == "storm") {
+    r.only_keys(sec, {"mos", "cluster", "tracker", "grow", "gridnet"}, w);
+    if (const auto m = Reader::get(sec, "gridnet")) {
+      const std::string p = w + ".gridnet";
+      r.only_keys(m, {"model", "threshold", "min_cells", "threads"}, p);
+      auto& o = c.gridnet;
+      if (const auto n = Reader::get(m, "model")) {
+        o.model = r.string(n, p + ".model");
+        if (std::filesystem::path(o.model).is_relative() && !std::filesystem::exists(o.model)) {
+          const auto beside =
+              std::filesystem::path(file).parent_path() / o.model;  // relative to the config file
+          if (std::filesystem::exists(beside)) o.model = beside.string();
+        }
+      }
+      o.threshold = r.number(m, "threshold", p + ".threshold", o.threshold, 0.0, 1.0, "", true);
+      if (const auto n = Reader::get(m, "min_cells"))
+        o.min_cells = static_cast<int>(r.integer(n, p + ".min_cells", 1, 10000));
+      if (const auto n = Reader::get(m, "threads"))
+        o.threads = static_cast<int>(r.integer(n, p + ".threads", 1, 64));
+    }
+  } else {
+    r.only_keys(sec, {"mos", "cluster", "tracker", "grow"}, w);
+  }
   if (const auto m = Reader::get(sec, "mos")) {
     const std::string p = w + ".mos";
     r.only_keys(m,
@@ -106,14 +128,16 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
   }
   if (const auto m = Reader::get(sec, "tracker")) {
     const std::string p = w + ".tracker";
-    r.only_keys(
-        m, {"gate", "confirm_hits", "max_coast", "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
-        p);
+    r.only_keys(m,
+                {"gate", "confirm_hits", "max_coast", "max_2d_only", "sigma_meas", "sigma_accel",
+                 "sigma_turn", "sigma_climb"},
+                p);
     auto& o = c.tracker;
     o.gate = r.number(m, "gate", p + ".gate", o.gate, 0.0, 5.0, "m", true);
     if (const auto n = Reader::get(m, "confirm_hits"))
       o.confirm_hits = static_cast<int>(r.integer(n, p + ".confirm_hits", 1, 100));
     o.max_coast = r.number(m, "max_coast", p + ".max_coast", o.max_coast, 0.0, 10.0, "s");
+    o.max_2d_only = r.number(m, "max_2d_only", p + ".max_2d_only", o.max_2d_only, 0.0, 60.0, "s");
     o.ekf.sigma_meas = r.number(m, "sigma_meas", p + ".sigma_meas", o.ekf.sigma_meas, 0.0, 100.0, "m", true);
     o.ekf.sigma_accel =
         r.number(m, "sigma_accel", p + ".sigma_accel", o.ekf.sigma_accel, 0.0, 100.0, "m/s^2", true);

@@ -77,11 +77,9 @@ json results_json(const RunResult& r) {
       bj[attr] = arr;
     }
     dj["breakdown"] = bj;
-    dj["ms_per_scan"] = {{"total", d.ms_total},
-                         {"preprocess", d.ms_preprocess},
-                         {"mos", d.ms_mos},
-                         {"clustering", d.ms_clustering},
-                         {"fusion", d.ms_fusion}};
+    dj["ms_per_scan"] = {{"total", d.ms_total},   {"preprocess", d.ms_preprocess},
+                         {"mos", d.ms_mos},       {"clustering", d.ms_clustering},
+                         {"fusion", d.ms_fusion}, {"gridnet", d.ms_gridnet}};
     dj["warnings"] = {{"rejected_frames", d.warnings.rejected_frames},
                       {"dropped_points", d.warnings.dropped_points},
                       {"last", d.warnings.last}};
@@ -177,6 +175,7 @@ RunResult read_results(const std::filesystem::path& file) {
       d.ms_mos = m.at("mos").get<double>();
       d.ms_clustering = m.at("clustering").get<double>();
       d.ms_fusion = m.at("fusion").get<double>();
+      d.ms_gridnet = m.value("gridnet", 0.0);
       const auto& w = dj.at("warnings");
       d.warnings.rejected_frames = w.at("rejected_frames").get<size_t>();
       d.warnings.dropped_points = w.at("dropped_points").get<size_t>();

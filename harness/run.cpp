@@ -38,6 +38,11 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const std::str
       s.config = load_detector_config(config_file, n);
       s.config_source = config_file;
     }
+    if (n == "storm") try {  // its model must load before any job starts
+        detector::make_detector(n, s.config);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(e.what());
+      }
     out.push_back(std::move(s));
   }
   return out;
@@ -138,6 +143,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
       r.ms_mos += st.mos;
       r.ms_clustering += st.clustering;
       r.ms_fusion += st.fusion;
+      r.ms_gridnet += st.gridnet;
       if (!res.has_truth)
         for (const auto& t : tracks) {
           FrameRow row{k, sf.frame.stamp, -1, t.id, 0.0, "", 0, 0.0, 0.0};
@@ -206,6 +212,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     r.ms_mos /= n;
     r.ms_clustering /= n;
     r.ms_fusion /= n;
+    r.ms_gridnet /= n;
     r.warnings = dets[d]->warnings();
     for (const char* attr : {"kind", "speed", "visibility", "proximity"}) {
       auto& out = r.breakdown[attr];

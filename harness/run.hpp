@@ -62,6 +62,7 @@ struct DetectorResult {
   std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
   // mean ms per scan over all frames: wall time of process() and the detector's own stages
   double ms_total = 0, ms_preprocess = 0, ms_mos = 0, ms_clustering = 0, ms_fusion = 0;
+  double ms_gridnet = 0;  // storm: GridNet's thread, beside the others (not in ms_total's sum of stages)
   detector::InputWarnings warnings;
   std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
   [[nodiscard]] Metrics at(double dist) const;  // dist one of the curve's thresholds

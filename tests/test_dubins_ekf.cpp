@@ -176,3 +176,35 @@ TEST_CASE("tracker: Algorithm 1 on hand-built cases", "[tracker]") {
   rec.step(0.8, {});
   CHECK(rec.live_tracks() == 0);
 }
+
+TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, never spawns one",
+          "[tracker][fusion]") {
+  detector::TrackerConfig cfg;
+  cfg.confirm_hits = 1;
+  auto det = [](double x, double y, double z) {
+    detector::Detection d;
+    d.centroid = Eigen::Vector3d(x, y, z);
+    d.min = d.centroid - Eigen::Vector3d::Constant(0.2);
+    d.max = d.centroid + Eigen::Vector3d::Constant(0.2);
+    return d;
+  };
+  detector::Tracker tr(cfg);
+  tr.step(0.0, {det(0, 0, 1.2), det(3, 0, 0.9)});
+  REQUIRE(tr.live_tracks() == 2);
+  // Track 1 gets its 3D detection; the 2D cell beside it must not touch it. Track 2 has none: the
+  // 2D cell recovers it with z from its own estimate. A 2D cell far from all tracks spawns nothing.
+  const auto out =
+      tr.step(0.1, {det(0.05, 0, 1.2)},
+              {Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(3.1, 0.0), Eigen::Vector2d(-4.0, 4.0)});
+  REQUIRE(out.size() == 2);
+  CHECK(out[0].source == detector::Source::detection_3d);
+  CHECK(out[0].position.x() == Approx(0.05).margin(0.05));
+  CHECK(out[1].source == detector::Source::recovered_2d);
+  CHECK(out[1].position.x() == Approx(3.1).margin(0.1));
+  CHECK(out[1].position.z() == Approx(0.9).margin(0.02));
+  CHECK(tr.live_tracks() == 2);  // nothing spawned at (-4, 4)
+  // Only 2D cells, nowhere near a track: still nothing.
+  detector::Tracker empty(cfg);
+  CHECK(empty.step(0.0, {}, {Eigen::Vector2d(1, 1)}).empty());
+  CHECK(empty.live_tracks() == 0);
+}

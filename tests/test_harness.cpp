@@ -22,7 +22,8 @@ namespace {
 
 const std::string kSrc = STORM_SOURCE_DIR;
 
-RunResult run_scenario(const std::string& file, double seconds, const std::string& detectors = "all") {
+RunResult run_scenario(const std::string& file, double seconds,
+                       const std::string& detectors = "storm-ng,dynablox,lvdot-nc") {
   SourceInfo info;
   auto src = simulated_source(file, std::nullopt, seconds, info);
   return run_job(*src, info, detector_specs(detectors));
@@ -229,7 +230,7 @@ TEST_CASE("replay and run: bad input is a clear error, exit 2", "[harness][repla
   CHECK(out.find("/nonexistent/rec: not a folder") != std::string::npos);
   std::tie(rc, out) = test::shell("run " + kSrc + "/scenarios/ci/box_crossing.yaml --detector storm-ng,nope");
   CHECK(rc == 2);
-  CHECK(out.find("detector 'nope': allowed storm-ng, dynablox, lvdot-nc") != std::string::npos);
+  CHECK(out.find("detector 'nope': allowed storm, storm-ng, dynablox, lvdot-nc") != std::string::npos);
   std::tie(rc, out) = test::shell("run /nonexistent/scenario.yaml");
   CHECK(rc == 2);
   CHECK(out.find("/nonexistent/scenario.yaml") != std::string::npos);
@@ -255,6 +256,6 @@ TEST_CASE("storm run writes results.json and frames.csv and prints the table", "
   CHECK(std::filesystem::exists(dir / "results.json"));
   CHECK(std::filesystem::exists(dir / "frames.csv"));
   const RunResult r = read_results(dir / "results.json");
-  CHECK(r.detectors.size() == 3);
-  CHECK(r.detectors[0].at(0.5).tp == 20);
+  CHECK(r.detectors.size() == 4);          // all: storm, storm-ng, dynablox, lvdot-nc
+  CHECK(r.detectors[1].at(0.5).tp == 20);  // storm-ng
 }

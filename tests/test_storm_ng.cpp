@@ -61,7 +61,8 @@ TEST_CASE("the baselines: Dynablox-style and LV-DOT-style find the demo's box to
     CHECK(m.precision > 0.9);
   }
   CHECK_THROWS_WITH(detector::make_detector("storm"), Catch::Contains("needs GridNet"));
-  CHECK_THROWS_WITH(detector::make_detector("yolo"), Catch::Contains("allowed storm-ng, dynablox, lvdot-nc"));
+  CHECK_THROWS_WITH(detector::make_detector("yolo"),
+                    Catch::Contains("allowed storm, storm-ng, dynablox, lvdot-nc"));
 }
 
 TEST_CASE("STORM NG: a person walking through an empty room, recall >= 0.95 at 0.5 m", "[storm-ng]") {

@@ -23,6 +23,7 @@ storm-ng:
     gate: 0.75          # m, Algorithm 1's distance tolerance
     confirm_hits: 3
     max_coast: 0.5      # s
+    max_2d_only: 1.0    # s a track may live on 2D cells alone (storm)
     sigma_meas: 0.08    # m
     sigma_accel: 4.0    # m/s^2
     sigma_turn: 2.0     # rad/s
@@ -51,3 +52,9 @@ lvdot-nc:              # its own section: it has no occupancy grid (defaults sho
     sigma_meas: 0.1      # m, Kalman measurement noise
     sigma_jerk: 10.0     # m/s^3, process noise
     max_coast: 0.3       # s
+storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
+  gridnet:
+    model: models/gridnet.pt   # relative: from the working folder, then the source tree
+    threshold: 0.5             # dynamic probability of a cell
+    min_cells: 2               # cells of a component to make a 2D detection
+    threads: 1                 # LibTorch threads of the GridNet thread

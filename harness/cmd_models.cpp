@@ -1,0 +1,257 @@
+// storm dataset / storm train: GridNet's training data from the simulator, and training it.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "harness/cli.hpp"
+#include "harness/progress.hpp"
+#include "harness/source.hpp"
+#include "models/bev.hpp"
+#include "models/dataset.hpp"
+#include "models/train.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "scenarios/yaml_reader.hpp"
+#include "sim/io.hpp"
+#include "sim/writers.hpp"
+
+namespace storm::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RecipeEntry {
+  std::string split, scenario;
+  uint64_t seed = 0;
+};
+struct Recipe {
+  std::string name;
+  double seconds = 0;  // 0: each scenario's duration
+  std::vector<RecipeEntry> entries;
+};
+
+Recipe load_recipe(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot read the file", file));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(ss.str());
+  } catch (const YAML::ParserException& e) {
+    scenarios::fail({file, e.mark.line + 1}, "YAML syntax error: " + e.msg);
+  }
+  const scenarios::detail::Reader r(file);
+  r.only_keys(root, {"name", "description", "seconds", "splits"}, "the recipe");
+  Recipe rec;
+  if (const auto n = scenarios::detail::Reader::get(root, "name")) rec.name = r.string(n, "name");
+  rec.seconds = r.number(root, "seconds", "seconds", 0.0, 0.0, 3600.0, "s");
+  const auto splits = scenarios::detail::Reader::get(root, "splits");
+  if (!splits) r.fail_at(root, "splits is required: train, val and test lists of {scenario, seeds}");
+  r.only_keys(splits, {"train", "val", "test"}, "splits");
+  const auto dir = fs::path(file).parent_path();
+  for (const char* split : {"train", "val", "test"}) {
+    const auto list = scenarios::detail::Reader::get(splits, split);
+    if (!list) continue;
+    r.require_sequence(list, fmt::format("splits.{}", split));
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string w = fmt::format("splits.{}[{}]", split, i);
+      r.only_keys(list[i], {"scenario", "seeds"}, w);
+      const auto sc = scenarios::detail::Reader::get(list[i], "scenario");
+      const auto sd = scenarios::detail::Reader::get(list[i], "seeds");
+      if (!sc || !sd) r.fail_at(list[i], w + " needs scenario and seeds");
+      const std::string path = (dir / r.string(sc, w + ".scenario")).lexically_normal().string();
+      if (!fs::exists(path)) r.fail_at(sc, fmt::format("{}.scenario: no such file ({})", w, path));
+      r.require_sequence(sd, w + ".seeds");
+      for (size_t k = 0; k < sd.size(); ++k)
+        rec.entries.push_back(
+            {split, path,
+             static_cast<uint64_t>(r.integer(sd[k], fmt::format("{}.seeds[{}]", w, k), 0, INT64_MAX))});
+    }
+  }
+  // No seed in two splits (the same layout would leak from training into evaluation).
+  for (const auto& a : rec.entries)
+    for (const auto& b : rec.entries)
+      if (a.seed == b.seed && a.split != b.split)
+        throw InputError(fmt::format("{}: seed {} is in both {} and {}: splits must not share seeds", file,
+                                     a.seed, a.split, b.split));
+  return rec;
+}
+
+}  // namespace
+
+int cmd_dataset(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm dataset",
+      "GridNet's training data: simulate each recipe entry (scenario x seed, per split) into\n"
+      "OUT/<split>/<scenario>-s<seed>/ in the SemanticKITTI-MOS layout (velodyne/, labels/, poses.txt,\n"
+      "times.txt, calib.txt) plus odometry.csv (body velocity), truth.csv (the objects) and bev/\n"
+      "(the target grids, models/README.md). Complete sequences (poses.txt present) are kept, so an\n"
+      "interrupted run resumes where it stopped.\n\n"
+      "example:\n  storm dataset models/recipe.yaml --out data/gridnet\n");
+  auto add = opts.add_options();
+  add("out", "dataset folder", cxxopts::value<std::string>());
+  add("seconds", "cut every sequence to this long (default: the recipe's)", cxxopts::value<double>());
+  add("quiet", "no progress bar");
+  add("h,help", "show this help");
+  add("recipe", "recipe file", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"recipe"});
+  opts.positional_help("RECIPE.yaml");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("recipe") || r["recipe"].as<std::vector<std::string>>().size() != 1)
+    throw UsageError("name one recipe file (models/recipe.yaml)");
+  if (!r.count("out")) throw UsageError("--out DIR is required");
+  const std::string recipe_file = r["recipe"].as<std::vector<std::string>>().front();
+  const Recipe rec = load_recipe(recipe_file);
+  const fs::path out = r["out"].as<std::string>();
+  sim::ensure_writable_dir(out);
+  const models::BevConfig bev;
+  double seconds = r.count("seconds") ? r["seconds"].as<double>() : rec.seconds;
+  size_t kept = 0, written = 0;
+  std::map<std::string, size_t> scans_per_split;
+  Progress bar("dataset", rec.entries.size(), !r.count("quiet"));
+  for (const auto& e : rec.entries) {
+    auto built = scenarios::build_scenario(scenarios::load_scenario(e.scenario), e.seed);
+    const double dur = seconds > 0 ? std::min(seconds, built.spec.duration) : built.spec.duration;
+    const auto frames = static_cast<uint64_t>(std::floor(dur * built.sim_config.sensor.frame_rate + 1e-9));
+    scans_per_split[e.split] += frames;
+    const fs::path dir = out / e.split / fmt::format("{}-s{}", built.spec.name, e.seed);
+    if (fs::exists(dir / "poses.txt")) {
+      ++kept;
+      bar.advance();
+      continue;
+    }
+    sim::Simulator simulator(built.world, built.rig, built.sim_config);
+    simulator.check_covers(frames);
+    sim::SequenceWriter writer(dir, sim::ScanFormat::kitti);
+    sim::ensure_writable_dir(dir / "bev");
+    for (uint64_t k = 0; k < frames; ++k) {
+      const sim::Scan scan = simulator.scan(k);
+      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
+      for (const auto& t : scan.truth)
+        if (t.velocity.norm() > 0.2) boxes.emplace_back(t.box.min, t.box.max);  // moving actors only
+      const auto grid =
+          models::target_grid(bev, models::grid_center(bev, scan.T_world_sensor.translation()), boxes);
+      sim::write_file_atomic(dir / "bev" / fmt::format("{:06d}.bin", k), models::encode_target(grid));
+      writer.write(scan);
+    }
+    writer.finish();  // poses.txt last: the sequence is complete
+    ++written;
+    bar.advance();
+  }
+  bar.finish();
+  {
+    std::ifstream in(recipe_file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    sim::write_file_atomic(out / "recipe.yaml", ss.str());
+    sim::write_file_atomic(
+        out / "bev.yaml",
+        fmt::format("# BEV target grids in <split>/<sequence>/bev/NNNNNN.bin: uint8, row-major\n"
+                    "resolution: {}\ncells: {}\ncentre: sensor position snapped to the cell lattice\n"
+                    "moving_speed: 0.2  # m/s: actors faster than this are dynamic\n",
+                    bev.resolution, bev.cells));
+  }
+  size_t total = 0;
+  for (const auto& [s, n] : scans_per_split) total += n;
+  fmt::print("dataset {}: {} sequences written, {} kept from an earlier run; scans", out.string(), written,
+             kept);
+  for (const char* s : {"train", "val", "test"})
+    fmt::print(" {} {} ({:.0f} %)", s, scans_per_split[s],
+               total ? 100.0 * static_cast<double>(scans_per_split[s]) / static_cast<double>(total) : 0.0);
+  fmt::print("\n");
+  return 0;
+}
+
+int cmd_train(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm train",
+      "Train GridNet on a dataset of storm dataset (its train/ and val/ splits): Adam on the\n"
+      "paper's loss (0.7 BCE + 0.3 Dice), validation every epoch, the best model written to\n"
+      "--out, a checkpoint after every epoch (--resume continues from it). The test split is\n"
+      "scored at the end.\n\n"
+      "example:\n  storm train data/gridnet --out models/gridnet.pt --epochs 8\n");
+  auto add = opts.add_options();
+  add("out", "model file to write", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
+  add("epochs", "passes over the training split", cxxopts::value<int>()->default_value("8"));
+  add("batch", "samples per step", cxxopts::value<int>()->default_value("8"));
+  add("lr", "Adam learning rate", cxxopts::value<double>()->default_value("0.001"));
+  add("seed", "weights and shuffling", cxxopts::value<uint64_t>()->default_value("1"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("2"));
+  add("max-minutes", "stop after the epoch that passes this wall time", cxxopts::value<double>());
+  add("resume", "continue from <out>.ckpt");
+  add("quiet", "no progress bar");
+  add("h,help", "show this help");
+  add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"dataset"});
+  opts.positional_help("DATASET");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("dataset") || r["dataset"].as<std::vector<std::string>>().size() != 1)
+    throw UsageError("name one dataset folder (storm dataset writes one)");
+  models::TrainOptions o;
+  o.epochs = r["epochs"].as<int>();
+  o.batch = r["batch"].as<int>();
+  o.learning_rate = r["lr"].as<double>();
+  o.seed = r["seed"].as<uint64_t>();
+  o.threads = r["threads"].as<int>();
+  o.resume = r.count("resume") > 0;
+  if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
+  if (o.epochs < 1 || o.epochs > 1000)
+    throw UsageError(fmt::format("--epochs {}: allowed 1 .. 1000", o.epochs));
+  if (o.batch < 1 || o.batch > 256) throw UsageError(fmt::format("--batch {}: allowed 1 .. 256", o.batch));
+  if (!(o.learning_rate > 0 && o.learning_rate < 1))
+    throw UsageError(fmt::format("--lr {}: allowed (0, 1)", o.learning_rate));
+  if (o.threads < 1 || o.threads > 256)
+    throw UsageError(fmt::format("--threads {}: allowed 1 .. 256", o.threads));
+  const std::string dataset = r["dataset"].as<std::vector<std::string>>().front();
+  const std::string out = r["out"].as<std::string>();
+  if (!fs::is_directory(fs::path(dataset) / "train"))
+    throw InputError(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
+  std::unique_ptr<Progress> bar;
+  int epoch = 0;
+  o.log = [&](const std::string& line) {
+    if (bar) bar->finish();
+    bar.reset();
+    fmt::print("{}\n", line);
+    std::fflush(stdout);
+  };
+  const bool quiet = r.count("quiet") > 0;
+  o.progress = [&](int step, int steps, double loss) {
+    if (quiet) return;
+    if (!bar)
+      bar = std::make_unique<Progress>(fmt::format("epoch {}", ++epoch), static_cast<uint64_t>(steps), true);
+    bar->set_label(fmt::format("epoch {} loss {:.4f}", epoch, loss));
+    bar->advance();
+    (void)step;
+  };
+  const auto rep = models::train_gridnet(dataset, out, o);
+  fmt::print(
+      "trained {} parameters, {} epochs in {:.1f} min ({:.1f} samples/s); best epoch {}: val IoU {:.3f} "
+      "precision {:.3f} recall {:.3f}; written {}\n",
+      rep.parameters, rep.epochs_run, rep.wall_s / 60, rep.samples_per_s, rep.best_epoch, rep.best_val.iou,
+      rep.best_val.precision, rep.best_val.recall, out);
+  if (fs::is_directory(fs::path(dataset) / "test")) {
+    auto model = models::GridNet::load(out);
+    const auto t = models::evaluate_gridnet(model, (fs::path(dataset) / "test").string());
+    fmt::print("test split: IoU {:.3f} precision {:.3f} recall {:.3f} (cells at 0.5)\n", t.iou, t.precision,
+               t.recall);
+  }
+  return 0;
+}
+
+}  // namespace storm::harness

@@ -1,0 +1,148 @@
+#include "models/bev.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace storm::models {
+
+Eigen::Vector2d grid_center(const BevConfig& c, const Eigen::Vector3d& p) {
+  return {std::round(p.x() / c.resolution) * c.resolution, std::round(p.y() / c.resolution) * c.resolution};
+}
+
+int64_t cell_of(const BevConfig& c, const Eigen::Vector2d& center, const Eigen::Vector2d& w) {
+  const Eigen::Vector2d e = w - center;
+  const double col = std::floor((e.x() + c.half()) / c.resolution),
+               row = std::floor((e.y() + c.half()) / c.resolution);
+  if (!(col >= 0 && row >= 0 && col < c.cells && row < c.cells)) return -1;
+  return static_cast<int64_t>(row) * c.cells + static_cast<int64_t>(col);
+}
+
+Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, int64_t cell) {
+  const double row = static_cast<double>(cell / c.cells), col = static_cast<double>(cell % c.cells);
+  return center +
+         Eigen::Vector2d((col + 0.5) * c.resolution - c.half(), (row + 0.5) * c.resolution - c.half());
+}
+
+Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
+  // Points of each cell, in scan order, at most max_points.
+  std::map<int64_t, std::vector<Eigen::Vector4d>> by_cell;  // grid-frame x y z, intensity
+  for (const auto& p : scan.points) {
+    const Eigen::Vector3d ps(p[0], p[1], p[2]);
+    const double r = ps.norm();
+    if (!std::isfinite(r) || r < c.min_range) continue;
+    const Eigen::Vector3d w = scan.T_world_sensor * ps;
+    if (w.z() < c.z_min || w.z() > c.z_max) continue;
+    const int64_t cell = cell_of(c, center, w.head<2>());
+    if (cell < 0) continue;
+    auto& v = by_cell[cell];
+    if (static_cast<int>(v.size()) < c.max_points)
+      v.emplace_back(w.x() - center.x(), w.y() - center.y(), w.z(), std::isfinite(p[3]) ? p[3] : 0.f);
+  }
+  Pillars out;
+  out.pillars = static_cast<int>(by_cell.size());
+  const size_t P = by_cell.size(), N = static_cast<size_t>(c.max_points);
+  out.features.assign(kPointFeatures * N * P, 0.f);
+  out.mask.assign(N * P, 0.f);
+  out.cells.reserve(P);
+  size_t pi = 0;
+  for (const auto& [cell, pts] : by_cell) {
+    out.cells.push_back(cell);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& q : pts) mean += q.head<3>();
+    mean /= static_cast<double>(pts.size());
+    const Eigen::Vector2d cc = cell_center(c, Eigen::Vector2d::Zero(), cell);
+    for (size_t n = 0; n < pts.size(); ++n) {
+      const auto& q = pts[n];
+      const float f[kPointFeatures] = {static_cast<float>(0.1 * q.x()),
+                                       static_cast<float>(0.1 * q.y()),
+                                       static_cast<float>(0.5 * q.z()),
+                                       static_cast<float>(q[3] / 255.0),
+                                       static_cast<float>(5.0 * (q.x() - mean.x())),
+                                       static_cast<float>(5.0 * (q.y() - mean.y())),
+                                       static_cast<float>(5.0 * (q.z() - mean.z())),
+                                       static_cast<float>(5.0 * (q.x() - cc.x())),
+                                       static_cast<float>(5.0 * (q.y() - cc.y()))};
+      for (int k = 0; k < kPointFeatures; ++k) out.features[(static_cast<size_t>(k) * N + n) * P + pi] = f[k];
+      out.mask[n * P + pi] = 1.f;
+    }
+    ++pi;
+  }
+  return out;
+}
+
+std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& center,
+                                 const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& boxes) {
+  std::vector<uint8_t> g(static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells), 0);
+  for (const auto& [lo, hi] : boxes) {
+    const int64_t mid = cell_of(c, center, 0.5 * (lo + hi).head<2>());
+    if (mid >= 0) g[static_cast<size_t>(mid)] = 1;
+    const Eigen::Vector2d e0 = lo.head<2>() - center, e1 = hi.head<2>() - center;
+    const int c0 = static_cast<int>(std::floor((e0.x() + c.half()) / c.resolution)),
+              c1 = static_cast<int>(std::floor((e1.x() + c.half()) / c.resolution)),
+              r0 = static_cast<int>(std::floor((e0.y() + c.half()) / c.resolution)),
+              r1 = static_cast<int>(std::floor((e1.y() + c.half()) / c.resolution));
+    for (int r = std::max(0, r0); r <= std::min(c.cells - 1, r1); ++r)
+      for (int col = std::max(0, c0); col <= std::min(c.cells - 1, c1); ++col) {
+        const int64_t cell = static_cast<int64_t>(r) * c.cells + col;
+        const Eigen::Vector2d cc = cell_center(c, center, cell);
+        if (cc.x() >= lo.x() && cc.x() <= hi.x() && cc.y() >= lo.y() && cc.y() <= hi.y())
+          g[static_cast<size_t>(cell)] = 1;
+      }
+  }
+  return g;
+}
+
+std::vector<uint8_t> radius_mask(const BevConfig& c) {
+  std::vector<uint8_t> m(static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells), 0);
+  for (int64_t cell = 0; cell < static_cast<int64_t>(m.size()); ++cell)
+    m[static_cast<size_t>(cell)] = cell_center(c, Eigen::Vector2d::Zero(), cell).norm() <= c.radius;
+  return m;
+}
+
+std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, const Eigen::Vector2d& center,
+                                                         const std::vector<float>& prob, float threshold,
+                                                         int min_cells) {
+  const int n = c.cells;
+  std::vector<int> label(prob.size(), -1);
+  std::vector<Eigen::Vector2d> out;
+  std::vector<int64_t> stack;
+  for (int64_t s = 0; s < static_cast<int64_t>(prob.size()); ++s) {
+    if (prob[static_cast<size_t>(s)] < threshold || label[static_cast<size_t>(s)] >= 0) continue;
+    const int id = static_cast<int>(out.size());
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    double w = 0;
+    int count = 0;
+    stack.assign(1, s);
+    label[static_cast<size_t>(s)] = id;
+    while (!stack.empty()) {
+      const int64_t q = stack.back();
+      stack.pop_back();
+      const double p = prob[static_cast<size_t>(q)];
+      sum += p * cell_center(c, center, q);
+      w += p;
+      ++count;
+      const int r = static_cast<int>(q / n), col = static_cast<int>(q % n);
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = col + dc;
+          if (rr < 0 || cc < 0 || rr >= n || cc >= n) continue;
+          const int64_t t = static_cast<int64_t>(rr) * n + cc;
+          if (prob[static_cast<size_t>(t)] >= threshold && label[static_cast<size_t>(t)] < 0) {
+            label[static_cast<size_t>(t)] = id;
+            stack.push_back(t);
+          }
+        }
+    }
+    if (count >= min_cells)
+      out.push_back(sum / w);
+    else
+      out.emplace_back(std::numeric_limits<double>::quiet_NaN(), 0.0);  // keeps ids; dropped below
+  }
+  out.erase(
+      std::remove_if(out.begin(), out.end(), [](const Eigen::Vector2d& v) { return std::isnan(v.x()); }),
+      out.end());
+  return out;
+}
+
+}  // namespace storm::models

@@ -1,0 +1,76 @@
+#pragma once
+// GridNet's bird's-eye view, without LibTorch: the grid (0.2 m cells, 112 x 112 around the
+// current sensor position, world-aligned axes), pillarisation of a scan into PointPillars'
+// augmented 9-D point features, the ground-truth target grid, and dynamic cells -> 2D detections.
+//
+// Ego-motion: every scan of the history is placed in the world with its own pose and then
+// expressed in the *current* scan's grid (centred on the current sensor position), so a static
+// wall lands on the same cells in all T scans and only moving things shift (MotionBEV's lesson:
+// the network then sees motion as differences between aligned images).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace storm::models {
+
+struct BevConfig {
+  double resolution = 0.2;           // m per cell (the detector's voxel)
+  int cells = 112;                   // per side: 22.4 m, covering the 11 m radius
+  int max_points = 16;               // per pillar (PointPillars' N); more are dropped, deterministically
+  double z_min = -0.5, z_max = 3.5;  // m, world z of the points kept
+  double min_range = 0.3;            // m from the sensor: its own platform
+  double radius = 11.0;              // m: cells beyond are outside the loss and the output
+  [[nodiscard]] double half() const { return 0.5 * resolution * cells; }
+};
+
+/// One scan as GridNet takes it: points in the sensor frame, the pose, the body velocity.
+struct ScanInput {
+  std::vector<std::array<float, 4>> points;  // x y z intensity (0..255), sensor frame
+  Eigen::Isometry3d T_world_sensor = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_body = Eigen::Vector3d::Zero();
+};
+
+/// A scan's pillars in some grid: features [9][max_points][pillars] (feature-major, as the 1x1
+/// convolution wants them) and each pillar's flat cell index (row * cells + col).
+struct Pillars {
+  int pillars = 0;
+  std::vector<float> features;  // 9 * max_points * pillars, zero where a pillar has fewer points
+  std::vector<float> mask;      // max_points * pillars: 1 for a real point
+  std::vector<int64_t> cells;   // pillars
+};
+
+inline constexpr int kPointFeatures = 9;
+
+/// The grid centre for a sensor position: snapped to the cell lattice, so that a sensor moving
+/// less than a cell keeps its grid (and GridNet its cached encodings).
+Eigen::Vector2d grid_center(const BevConfig& c, const Eigen::Vector3d& sensor_position);
+
+/// The grid's cell of a world point, for a grid centred on `center` (world xy); -1 outside.
+int64_t cell_of(const BevConfig& c, const Eigen::Vector2d& center, const Eigen::Vector2d& world_xy);
+/// World xy of a cell's centre.
+Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, int64_t cell);
+
+/// Pillarises `scan` into the grid centred on `center` (world xy). Features per point, as in
+/// PointPillars: x, y, z in the grid frame (x, y scaled by 0.1, z by 0.5), intensity / 255, the
+/// offsets from the pillar's point mean (x5) and from the pillar's centre (x5). Pillars come in
+/// ascending cell order; points in scan order.
+Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center);
+
+/// The target: 1 for every cell whose centre lies in the xy footprint of a moving actor's box
+/// (world frame min/max), grown to at least the cell that holds the box centre.
+std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& center,
+                                 const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& boxes);
+
+/// 1 inside the radius (cells the loss and the output use).
+std::vector<uint8_t> radius_mask(const BevConfig& c);
+
+/// Connected components (8-neighbours) of the cells with probability >= threshold: each gives
+/// its probability-weighted centroid in world xy. Components in order of their first cell.
+std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, const Eigen::Vector2d& center,
+                                                         const std::vector<float>& probability,
+                                                         float threshold, int min_cells = 1);
+
+}  // namespace storm::models

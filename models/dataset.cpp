@@ -1,0 +1,98 @@
+#include "models/dataset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace storm::models {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_all(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", f.string()));
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::vector<std::string> lines_of(const fs::path& f) {
+  std::istringstream in(read_all(f));
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(l);
+  return out;
+}
+
+}  // namespace
+
+std::string encode_target(const std::vector<uint8_t>& grid) { return {grid.begin(), grid.end()}; }
+
+std::vector<fs::path> list_sequences(const fs::path& split_dir) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(split_dir)) return out;
+  for (const auto& e : fs::directory_iterator(split_dir))
+    if (e.is_directory() && fs::exists(e.path() / "poses.txt")) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
+  Sequence s;
+  s.name = dir.filename().string();
+  const auto poses = lines_of(dir / "poses.txt");
+  const auto odo = lines_of(dir / "odometry.csv");
+  const size_t n = poses.size();
+  if (odo.size() != n + 1)
+    throw std::runtime_error(
+        fmt::format("{}: {} rows for {} poses", (dir / "odometry.csv").string(), odo.size() - 1, n));
+  const size_t cells = static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells);
+  for (size_t k = 0; k < n; ++k) {
+    ScanInput in;
+    std::istringstream ps(poses[k]);
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    for (int i = 0; i < 12; ++i)
+      if (!(ps >> M(i / 4, i % 4)))
+        throw std::runtime_error(
+            fmt::format("{}:{}: expected 12 numbers", (dir / "poses.txt").string(), k + 1));
+    in.T_world_sensor.matrix() = M;
+    std::vector<double> row;
+    std::istringstream os(odo[k + 1]);
+    for (std::string cell; std::getline(os, cell, ',');) row.push_back(std::atof(cell.c_str()));
+    if (row.size() < 12)
+      throw std::runtime_error(fmt::format("{}:{}: short row", (dir / "odometry.csv").string(), k + 2));
+    in.v_body = {row[9], row[10], row[11]};
+    const std::string stem = fmt::format("{:06d}", k);
+    const std::string bin = read_all(dir / "velodyne" / (stem + ".bin"));
+    if (bin.size() % 16) throw std::runtime_error(fmt::format("{}: not whole float32 x4 points", stem));
+    in.points.resize(bin.size() / 16);
+    std::memcpy(in.points.data(), bin.data(), bin.size());
+    for (auto& p : in.points) p[3] *= 255.f;
+    std::string t = read_all(dir / "bev" / (stem + ".bin"));
+    if (t.size() != cells)
+      throw std::runtime_error(fmt::format("{}: {} bytes, expected {} (cells^2): a dataset of another grid?",
+                                           (dir / "bev" / (stem + ".bin")).string(), t.size(), cells));
+    s.targets.emplace_back(t.begin(), t.end());
+    s.scans.push_back(std::move(in));
+  }
+  return s;
+}
+
+void make_sample(const BevConfig& c, const Sequence& s, size_t k, int history, std::vector<Pillars>& pillars,
+                 std::vector<Eigen::Vector3d>& velocities) {
+  pillars.clear();
+  velocities.clear();
+  const Eigen::Vector2d center = grid_center(c, s.scans[k].T_world_sensor.translation());
+  for (int t = history - 1; t >= 0; --t) {
+    const size_t j = k >= static_cast<size_t>(t) ? k - static_cast<size_t>(t) : 0;
+    pillars.push_back(pillarize(c, s.scans[j], center));
+    velocities.push_back(s.scans[j].v_body);
+  }
+}
+
+}  // namespace storm::models

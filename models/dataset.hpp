@@ -1,0 +1,33 @@
+#pragma once
+// GridNet's training data on disk: sequences in the SemanticKITTI-MOS layout that `storm dataset`
+// writes (velodyne/*.bin, labels/*.label, poses.txt, times.txt, calib.txt, odometry.csv,
+// truth.csv) plus bev/NNNNNN.bin: the target grid (uint8, cells x cells, row-major, 1 = a moving
+// actor's column) of each scan, in the grid centred on that scan's snapped sensor position.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "models/bev.hpp"
+
+namespace storm::models {
+
+struct Sequence {
+  std::string name;
+  std::vector<ScanInput> scans;
+  std::vector<std::vector<uint8_t>> targets;  // per scan, cells^2
+};
+
+/// Reads one complete sequence (poses.txt marks it complete). Throws std::runtime_error naming
+/// the file on anything missing or inconsistent.
+Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config);
+/// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
+std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
+
+/// Sample k of a sequence (k >= T - 1): scans k-T+1 .. k pillarised into scan k's grid.
+void make_sample(const BevConfig& c, const Sequence& s, size_t k, int history, std::vector<Pillars>& pillars,
+                 std::vector<Eigen::Vector3d>& velocities);
+
+/// Encodes / decodes a target grid file.
+std::string encode_target(const std::vector<uint8_t>& grid);
+
+}  // namespace storm::models

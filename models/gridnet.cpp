@@ -1,0 +1,400 @@
+// GridNet in LibTorch: the only file of the project that includes torch (it compiles slowly).
+#include "models/gridnet.hpp"
+
+#include <torch/torch.h>
+
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace storm::models {
+
+namespace nn = torch::nn;
+using torch::Tensor;
+
+void GridNetConfig::validate() const {
+  if (bev.cells % 8 != 0 || bev.cells < 16 || bev.cells > 1024)
+    throw std::invalid_argument(
+        fmt::format("gridnet: cells = {}: allowed a multiple of 8 in 16 .. 1024", bev.cells));
+  if (!(bev.resolution > 0.01 && bev.resolution <= 2))
+    throw std::invalid_argument(fmt::format("gridnet: resolution = {}: allowed 0.01 .. 2 m", bev.resolution));
+  if (history < 1 || history > 16)
+    throw std::invalid_argument(fmt::format("gridnet: history = {}: allowed 1 .. 16 scans", history));
+  if (bev.max_points < 1 || bev.max_points > 256)
+    throw std::invalid_argument(fmt::format("gridnet: max_points = {}: allowed 1 .. 256", bev.max_points));
+  if (pfn_channels < 1 || latent_channels < 1 || velocity_features < 1 || lstm_hidden < 1)
+    throw std::invalid_argument("gridnet: channel counts must be >= 1");
+}
+
+std::string torch_config() { return at::show_config(); }
+
+namespace {
+
+struct NetImpl : nn::Module {
+  GridNetConfig c;
+  int g, g8;
+  nn::Conv2d pfn{nullptr}, e1{nullptr}, e2{nullptr}, e3{nullptr}, fuse{nullptr}, head{nullptr};
+  nn::Linear vel1{nullptr}, vel2{nullptr}, fc{nullptr};
+  nn::LSTM lstm{nullptr};
+  nn::ConvTranspose2d d3{nullptr}, d2{nullptr}, d1{nullptr};
+
+  explicit NetImpl(const GridNetConfig& cfg) : c(cfg), g(cfg.bev.cells), g8(cfg.bev.cells / 8) {
+    const int C = c.pfn_channels, L = c.latent_channels, T = c.history;
+    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, C, 1)));
+    e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, 32, 3).stride(2).padding(1)));
+    e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(32, 64, 3).stride(2).padding(1)));
+    e3 = register_module("e3", nn::Conv2d(nn::Conv2dOptions(64, L, 3).stride(2).padding(1)));
+    vel1 = register_module("vel1", nn::Linear(3, c.velocity_features));
+    vel2 = register_module("vel2", nn::Linear(c.velocity_features, c.velocity_features));
+    lstm = register_module(
+        "lstm",
+        nn::LSTM(nn::LSTMOptions(L * g8 * g8 + c.velocity_features, c.lstm_hidden).batch_first(true)));
+    fc = register_module("fc", nn::Linear(c.lstm_hidden, L * g8 * g8));
+    d3 = register_module(
+        "d3", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(L + T * L, 32, 4).stride(2).padding(1)));
+    d2 = register_module(
+        "d2", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(32 + T * 64, 32, 4).stride(2).padding(1)));
+    d1 = register_module(
+        "d1", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(32 + T * 32, 16, 4).stride(2).padding(1)));
+    // Full resolution: the decoder's output with every scan's pillar canvas (1x1: per-cell
+    // differences between the aligned scans, where a walker moves a cell in 0.2 s).
+    fuse = register_module("fuse", nn::Conv2d(nn::Conv2dOptions(16 + T * C, 32, 1)));
+    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(32, 1, 1)));
+  }
+
+  struct Enc {
+    Tensor canvas, a, b, z;  // [n, C, g, g], [n, 32, g/2, g/2], [n, 64, g/4, g/4], [n, L, g/8, g/8]
+  };
+  // feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding)
+  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells) {
+    const int64_t n = feats.size(0), P = feats.size(3);
+    Tensor x = torch::relu(pfn->forward(feats)) * mask;  // padded points -> 0, below every real ReLU output
+    x = std::get<0>(x.max(2));                           // [n, C, P]
+    Tensor canvas = torch::zeros({n, c.pfn_channels, static_cast<int64_t>(g) * g + 1}, x.options());
+    canvas = canvas.scatter(2, cells.unsqueeze(1).expand({n, c.pfn_channels, P}), x);
+    canvas = canvas.narrow(2, 0, static_cast<int64_t>(g) * g).view({n, c.pfn_channels, g, g});
+    Enc e;
+    e.canvas = canvas;
+    e.a = torch::relu(e1->forward(canvas));
+    e.b = torch::relu(e2->forward(e.a));
+    e.z = torch::relu(e3->forward(e.b));
+    return e;
+  }
+  // Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] -> logits [B, g*g].
+  Tensor decode(const Enc& e, const Tensor& vel, int64_t B) {
+    const int64_t T = c.history, L = c.latent_channels;
+    const Tensor lat = e.z.reshape({B, T, -1});
+    const Tensor v = torch::relu(vel2->forward(torch::relu(vel1->forward(vel))));
+    const Tensor out = std::get<0>(lstm->forward(torch::cat({lat, v}, 2)));
+    const Tensor h = out.select(1, T - 1);
+    Tensor x = torch::relu(fc->forward(h)).view({B, L, g8, g8});
+    x = torch::relu(d3->forward(torch::cat({x, e.z.reshape({B, T * L, g8, g8})}, 1)));
+    x = torch::relu(d2->forward(torch::cat({x, e.b.reshape({B, T * 64, 2 * g8, 2 * g8})}, 1)));
+    x = torch::relu(d1->forward(torch::cat({x, e.a.reshape({B, T * 32, 4 * g8, 4 * g8})}, 1)));
+    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, T * c.pfn_channels, g, g})}, 1)));
+    return head->forward(x).view({B, static_cast<int64_t>(g) * g});
+  }
+};
+TORCH_MODULE(Net);
+
+std::string config_string(const GridNetConfig& c) {
+  return fmt::format(
+      "storm-gridnet/2 resolution={} cells={} max_points={} z_min={} z_max={} min_range={} radius={} "
+      "history={} "
+      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={}",
+      c.bev.resolution, c.bev.cells, c.bev.max_points, c.bev.z_min, c.bev.z_max, c.bev.min_range,
+      c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden);
+}
+
+GridNetConfig parse_config(const std::string& s, const std::string& file) {
+  std::istringstream in(s);
+  std::string tag;
+  in >> tag;
+  if (tag != "storm-gridnet/2")
+    throw ModelError(fmt::format("{}: format '{}': expected storm-gridnet/2", file, tag.substr(0, 40)));
+  GridNetConfig c;
+  for (std::string kv; in >> kv;) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw ModelError(fmt::format("{}: bad configuration entry '{}'", file, kv));
+    const std::string k = kv.substr(0, eq);
+    const double v = std::atof(kv.c_str() + eq + 1);
+    if (k == "resolution")
+      c.bev.resolution = v;
+    else if (k == "cells")
+      c.bev.cells = static_cast<int>(v);
+    else if (k == "max_points")
+      c.bev.max_points = static_cast<int>(v);
+    else if (k == "z_min")
+      c.bev.z_min = v;
+    else if (k == "z_max")
+      c.bev.z_max = v;
+    else if (k == "min_range")
+      c.bev.min_range = v;
+    else if (k == "radius")
+      c.bev.radius = v;
+    else if (k == "history")
+      c.history = static_cast<int>(v);
+    else if (k == "pfn_channels")
+      c.pfn_channels = static_cast<int>(v);
+    else if (k == "latent_channels")
+      c.latent_channels = static_cast<int>(v);
+    else if (k == "velocity_features")
+      c.velocity_features = static_cast<int>(v);
+    else if (k == "lstm_hidden")
+      c.lstm_hidden = static_cast<int>(v);
+    else
+      throw ModelError(fmt::format("{}: unknown configuration key '{}'", file, k));
+  }
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(fmt::format("{}: {}", file, e.what()));
+  }
+  return c;
+}
+
+Tensor from(const std::vector<float>& v, at::IntArrayRef shape) {
+  return torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32).clone();
+}
+Tensor from(const std::vector<int64_t>& v, at::IntArrayRef shape) {
+  return torch::from_blob(const_cast<int64_t*>(v.data()), shape, torch::kInt64).clone();
+}
+
+}  // namespace
+
+Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& samples,
+                 const std::vector<std::vector<Eigen::Vector3d>>& velocities) {
+  Batch b;
+  b.batch = static_cast<int>(samples.size());
+  b.history = samples.empty() ? 0 : static_cast<int>(samples.front().size());
+  b.max_points = c.max_points;
+  for (const auto& s : samples)
+    for (const auto& p : s) b.pillars = std::max(b.pillars, p.pillars);
+  b.pillars = std::max(b.pillars, 1);
+  const size_t P = static_cast<size_t>(b.pillars), N = static_cast<size_t>(c.max_points);
+  const size_t n = static_cast<size_t>(b.batch) * static_cast<size_t>(b.history);
+  b.features.assign(n * kPointFeatures * N * P, 0.f);
+  b.mask.assign(n * N * P, 0.f);
+  b.cells.assign(n * P, static_cast<int64_t>(c.cells) * c.cells);
+  b.velocity.assign(n * 3, 0.f);
+  size_t s_i = 0;
+  for (size_t i = 0; i < samples.size(); ++i)
+    for (size_t t = 0; t < samples[i].size(); ++t, ++s_i) {
+      const Pillars& p = samples[i][t];
+      const size_t Ps = static_cast<size_t>(p.pillars);
+      for (size_t row = 0; row < kPointFeatures * N; ++row)
+        std::copy_n(p.features.data() + row * Ps, Ps,
+                    b.features.data() + (s_i * kPointFeatures * N + row) * P);
+      for (size_t row = 0; row < N; ++row)
+        std::copy_n(p.mask.data() + row * Ps, Ps, b.mask.data() + (s_i * N + row) * P);
+      std::copy(p.cells.begin(), p.cells.end(), b.cells.begin() + static_cast<std::ptrdiff_t>(s_i * P));
+      for (int k = 0; k < 3; ++k)
+        b.velocity[s_i * 3 + static_cast<size_t>(k)] = static_cast<float>(velocities[i][t][k]);
+    }
+  return b;
+}
+
+struct GridNet::Impl {
+  GridNetConfig cfg;
+  Net net{nullptr};
+  std::unique_ptr<torch::optim::Adam> adam;
+  std::string card;
+  Tensor radius_mask;
+  // inference cache
+  std::deque<ScanInput> raw;
+  std::deque<NetImpl::Enc> enc;
+  Eigen::Vector2d cache_center = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+
+  explicit Impl(const GridNetConfig& c) : cfg(c), net(Net(c)) {
+    const auto m = models::radius_mask(c.bev);
+    std::vector<float> mf(m.begin(), m.end());
+    radius_mask = from(mf, {static_cast<int64_t>(mf.size())});
+  }
+  struct In {
+    Tensor feats, mask, cells, vel;
+  };
+  In inputs(const Batch& b) const {
+    const int64_t n = static_cast<int64_t>(b.batch) * b.history;
+    return {from(b.features, {n, kPointFeatures, b.max_points, b.pillars}),
+            from(b.mask, {n, 1, b.max_points, b.pillars}), from(b.cells, {n, b.pillars}),
+            from(b.velocity, {static_cast<int64_t>(b.batch), b.history, 3})};
+  }
+  Tensor logits(const Batch& b) {
+    if (b.history != cfg.history)
+      throw std::invalid_argument(
+          fmt::format("gridnet: a batch of {} scans per sample, the model takes {}", b.history, cfg.history));
+    const In in = inputs(b);
+    return net->decode(net->encode(in.feats, in.mask, in.cells), in.vel, b.batch);
+  }
+  std::pair<Tensor, TrainStats> loss(const Batch& b) {
+    const Tensor z = logits(b);
+    const Tensor y =
+        from(b.target, {static_cast<int64_t>(b.batch), static_cast<int64_t>(cfg.bev.cells) * cfg.bev.cells});
+    const Tensor m = radius_mask.unsqueeze(0).expand_as(z);
+    const Tensor pw = torch::full({1}, kPosWeight);
+    const Tensor bce_map = torch::binary_cross_entropy_with_logits(z, y, {}, pw, at::Reduction::None);
+    const Tensor bce = (bce_map * m).sum() / m.sum();
+    const Tensor p = torch::sigmoid(z) * m;
+    const Tensor inter = (p * y).sum(1), denom = p.sum(1) + (y * m).sum(1);
+    const Tensor dice = ((2 * inter + 1.0) / (denom + 1.0)).mean();
+    const Tensor total = 0.7 * bce + 0.3 * (1 - dice);
+    return {total, {total.item<double>(), bce.item<double>(), dice.item<double>()}};
+  }
+  static constexpr double kPosWeight = 5.0;
+};
+
+GridNet::GridNet(const GridNetConfig& config, uint64_t seed) {
+  config.validate();
+  torch::manual_seed(seed);
+  impl_ = std::make_unique<Impl>(config);
+}
+GridNet::GridNet(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+GridNet::~GridNet() = default;
+GridNet::GridNet(GridNet&&) noexcept = default;
+GridNet& GridNet::operator=(GridNet&&) noexcept = default;
+
+const GridNetConfig& GridNet::config() const { return impl_->cfg; }
+const std::string& GridNet::card() const { return impl_->card; }
+int64_t GridNet::parameters() const {
+  int64_t n = 0;
+  for (const auto& p : impl_->net->parameters()) n += p.numel();
+  return n;
+}
+
+void GridNet::save(const std::string& path, const std::string& card) const {
+  torch::serialize::OutputArchive ar;
+  impl_->net->save(ar);
+  ar.write("storm_config", c10::IValue(config_string(impl_->cfg)));
+  ar.write("storm_card", c10::IValue(card));
+  const std::string tmp = path + ".tmp";
+  try {
+    ar.save_to(tmp);
+  } catch (const c10::Error& e) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, e.what_without_backtrace()));
+  }
+  std::filesystem::rename(tmp, path);
+  impl_->card = card;
+}
+
+GridNet GridNet::load(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw ModelError(
+        fmt::format("{}: no such model file (train one with storm train, or use models/gridnet.pt)", path));
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path);
+  } catch (const c10::Error& e) {
+    throw ModelError(fmt::format("{}: not a GridNet model file (truncated or another format): {}", path,
+                                 std::string(e.what_without_backtrace()).substr(0, 200)));
+  }
+  c10::IValue v;
+  if (!ar.try_read("storm_config", v) || !v.isString())
+    throw ModelError(fmt::format("{}: no storm_config entry: not a model written by storm train", path));
+  const GridNetConfig cfg = parse_config(v.toStringRef(), path);
+  auto impl = std::make_unique<Impl>(cfg);
+  try {
+    impl->net->load(ar);
+  } catch (const c10::Error& e) {
+    throw ModelError(fmt::format("{}: weights do not match the configuration ({}): {}", path,
+                                 config_string(cfg), std::string(e.what_without_backtrace()).substr(0, 200)));
+  }
+  if (ar.try_read("storm_card", v) && v.isString()) impl->card = v.toStringRef();
+  return GridNet(std::move(impl));
+}
+
+std::vector<std::vector<float>> GridNet::predict(const Batch& b) {
+  torch::NoGradGuard ng;
+  const Tensor p = torch::sigmoid(impl_->logits(b)).contiguous();
+  std::vector<std::vector<float>> out(static_cast<size_t>(b.batch));
+  const int64_t cells = p.size(1);
+  for (int64_t i = 0; i < p.size(0); ++i)
+    out[static_cast<size_t>(i)].assign(p[i].data_ptr<float>(), p[i].data_ptr<float>() + cells);
+  return out;
+}
+
+TrainStats GridNet::loss(const Batch& b) {
+  torch::NoGradGuard ng;
+  return impl_->loss(b).second;
+}
+
+TrainStats GridNet::train_step(const Batch& b, double lr) {
+  if (!impl_->adam)
+    impl_->adam =
+        std::make_unique<torch::optim::Adam>(impl_->net->parameters(), torch::optim::AdamOptions(lr));
+  for (auto& g : impl_->adam->param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+  impl_->adam->zero_grad();
+  auto [total, stats] = impl_->loss(b);
+  total.backward();
+  impl_->adam->step();
+  return stats;
+}
+
+void GridNet::reset_cache() {
+  impl_->raw.clear();
+  impl_->enc.clear();
+  impl_->cache_center = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+}
+
+std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center) {
+  torch::NoGradGuard ng;
+  Impl& m = *impl_;
+  const auto& c = m.cfg.bev;
+  center = grid_center(c, scan.T_world_sensor.translation());
+  auto encode_one = [&](const ScanInput& s) {
+    const Pillars p = pillarize(c, s, center);
+    const Batch b = make_batch(c, {{p}}, {{s.v_body}});
+    const auto in = m.inputs(b);
+    return m.net->encode(in.feats, in.mask, in.cells);
+  };
+  if (!(center == m.cache_center)) {  // the grid moved a cell: the kept scans are re-encoded in it
+    m.enc.clear();
+    for (const auto& s : m.raw) m.enc.push_back(encode_one(s));
+    m.cache_center = center;
+  }
+  m.raw.push_back(scan);
+  m.enc.push_back(encode_one(scan));
+  while (static_cast<int>(m.raw.size()) > m.cfg.history) m.raw.pop_front(), m.enc.pop_front();
+  if (static_cast<int>(m.raw.size()) < m.cfg.history) return {};
+  NetImpl::Enc e;
+  std::vector<Tensor> cv, a, b2, z;
+  std::vector<float> vel;
+  for (size_t t = 0; t < m.enc.size(); ++t) {
+    cv.push_back(m.enc[t].canvas);
+    a.push_back(m.enc[t].a);
+    b2.push_back(m.enc[t].b);
+    z.push_back(m.enc[t].z);
+    for (int k = 0; k < 3; ++k) vel.push_back(static_cast<float>(m.raw[t].v_body[k]));
+  }
+  e.canvas = torch::cat(cv, 0);
+  e.a = torch::cat(a, 0);
+  e.b = torch::cat(b2, 0);
+  e.z = torch::cat(z, 0);
+  const Tensor p = torch::sigmoid(m.net->decode(e, from(vel, {1, m.cfg.history, 3}), 1)).contiguous();
+  return std::vector<float>(p.data_ptr<float>(), p.data_ptr<float>() + p.numel());
+}
+
+double bev_loss(const std::vector<float>& logits, const std::vector<float>& target,
+                const std::vector<uint8_t>& mask, double pos_weight, double w_bce, double w_dice) {
+  const int64_t n = static_cast<int64_t>(logits.size());
+  const Tensor z = from(logits, {1, n}), y = from(target, {1, n});
+  std::vector<float> mf(mask.begin(), mask.end());
+  const Tensor m = from(mf, {1, n});
+  const Tensor bce =
+      (torch::binary_cross_entropy_with_logits(z, y, {}, torch::full({1}, pos_weight), at::Reduction::None) *
+       m)
+          .sum() /
+      m.sum();
+  const Tensor p = torch::sigmoid(z) * m;
+  const Tensor dice = (2 * (p * y).sum() + 1.0) / (p.sum() + (y * m).sum() + 1.0);
+  return (w_bce * bce + w_dice * (1 - dice)).item<double>();
+}
+
+}  // namespace storm::models
+
+namespace storm::models {
+void set_torch_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
+}  // namespace storm::models

@@ -1,0 +1,100 @@
+#pragma once
+// GridNet (paper, Sec. III-B), behind an interface free of LibTorch headers: a PointPillars pillar
+// feature net (a 1x1 convolution over [scans, 9, points, pillars], max over points) scattered to
+// the BEV grid, a 2D conv encoder to a 16 x 14 x 14 latent per scan, concatenated with an MLP
+// embedding of the body velocity, an LSTM over the last T = 3 scans, and a 2D conv decoder to one
+// dynamic logit per cell. Differs from the paper: the decoder also takes skip connections from
+// every scan's encoder levels and, at full resolution, every scan's pillar canvas (U-Net style;
+// the scans are ego-aligned, so their differences show motion where it is, which a 256-wide LSTM
+// state cannot localise to 0.2 m).
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "models/bev.hpp"
+
+namespace storm::models {
+
+struct GridNetConfig {
+  BevConfig bev;
+  int history = 3;        // T scans
+  int pfn_channels = 32;  // C
+  int latent_channels = 16;
+  int velocity_features = 32;
+  int lstm_hidden = 256;
+  void validate() const;
+};
+
+/// A model file that cannot be used: missing, truncated, another format, or shapes that do not
+/// match. The message names the file and what is wrong.
+struct ModelError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A batch of samples, each T scans pillarised into the last scan's grid.
+struct Batch {
+  int batch = 0, history = 0, max_points = 0, pillars = 0;  // pillars: padded to the largest scan
+  std::vector<float> features;                              // [B*T][9][N][P]
+  std::vector<float> mask;                                  // [B*T][N][P]
+  std::vector<int64_t> cells;                               // [B*T][P], cells^2 for padding
+  std::vector<float> velocity;                              // [B*T][3]
+  std::vector<float> target;                                // [B][cells^2] (training only)
+};
+/// Packs samples (each a list of T Pillars and T velocities) into a batch.
+Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& samples,
+                 const std::vector<std::vector<Eigen::Vector3d>>& velocities);
+
+struct TrainStats {
+  double loss = 0, bce = 0, dice = 0;
+};
+
+class GridNet {
+ public:
+  /// A new network with weights drawn from `seed`.
+  GridNet(const GridNetConfig& config, uint64_t seed);
+  ~GridNet();
+  GridNet(GridNet&&) noexcept;
+  GridNet& operator=(GridNet&&) noexcept;
+  /// Loads a model file written by save(); throws ModelError.
+  static GridNet load(const std::string& path);
+  /// Writes the weights and the configuration (and `card`, free text) through a temporary name.
+  void save(const std::string& path, const std::string& card = "") const;
+
+  [[nodiscard]] const GridNetConfig& config() const;
+  [[nodiscard]] int64_t parameters() const;
+  [[nodiscard]] const std::string& card() const;
+
+  /// Dynamic probability per cell for each sample of the batch: [B][cells^2].
+  std::vector<std::vector<float>> predict(const Batch& batch);
+  /// Loss (paper: 0.7 BCE with positive weight + 0.3 (1 - Dice), cells outside the radius
+  /// ignored) on a batch with targets.
+  TrainStats loss(const Batch& batch);
+  /// One Adam step on the batch.
+  TrainStats train_step(const Batch& batch, double learning_rate);
+
+  /// Inference with a cache: the encodings of the last T scans are kept while the grid centre
+  /// (the sensor position snapped to the cell lattice) stays put, so a new scan costs one encoder
+  /// pass and T LSTM steps. Returns the probabilities for the newest scan's grid (empty until T
+  /// scans were seen) and its centre.
+  std::vector<float> infer(const ScanInput& scan, Eigen::Vector2d& center);
+  void reset_cache();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  explicit GridNet(std::unique_ptr<Impl> impl);
+};
+
+/// The BEV loss on plain arrays (for tests): logits and targets [cells^2], mask 1 = counted.
+double bev_loss(const std::vector<float>& logits, const std::vector<float>& target,
+                const std::vector<uint8_t>& mask, double pos_weight, double w_bce = 0.7, double w_dice = 0.3);
+
+/// LibTorch's intra-op threads for this process.
+void set_torch_threads(int threads);
+
+/// The BLAS and threads LibTorch uses (at::show_config()), for logs.
+std::string torch_config();
+
+}  // namespace storm::models

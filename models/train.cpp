@@ -1,0 +1,151 @@
+#include "models/train.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "models/dataset.hpp"
+
+namespace storm::models {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Loaded {
+  std::vector<Sequence> seqs;
+  std::vector<std::pair<size_t, size_t>> samples;  // (sequence, scan)
+};
+
+Loaded load_split(const fs::path& dir, const GridNetConfig& c) {
+  Loaded l;
+  for (const auto& p : list_sequences(dir)) l.seqs.push_back(load_sequence(p, c.bev));
+  for (size_t s = 0; s < l.seqs.size(); ++s)
+    for (size_t k = static_cast<size_t>(c.history - 1); k < l.seqs[s].scans.size(); ++k)
+      l.samples.emplace_back(s, k);
+  return l;
+}
+
+Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::pair<size_t, size_t>>& which) {
+  std::vector<std::vector<Pillars>> pil(which.size());
+  std::vector<std::vector<Eigen::Vector3d>> vel(which.size());
+  for (size_t i = 0; i < which.size(); ++i)
+    make_sample(c.bev, l.seqs[which[i].first], which[i].second, c.history, pil[i], vel[i]);
+  Batch b = make_batch(c.bev, pil, vel);
+  b.target.clear();
+  for (const auto& [s, k] : which) {
+    const auto& t = l.seqs[s].targets[k];
+    b.target.insert(b.target.end(), t.begin(), t.end());
+  }
+  return b;
+}
+
+CellScores score(const GridNetConfig& c, GridNet& model, const Loaded& l, int batch) {
+  const auto mask = radius_mask(c.bev);
+  CellScores s;
+  for (size_t a = 0; a < l.samples.size(); a += static_cast<size_t>(batch)) {
+    std::vector<std::pair<size_t, size_t>> which(
+        l.samples.begin() + static_cast<std::ptrdiff_t>(a),
+        l.samples.begin() +
+            static_cast<std::ptrdiff_t>(std::min(l.samples.size(), a + static_cast<size_t>(batch))));
+    const Batch b = batch_of(c, l, which);
+    const auto pred = model.predict(b);
+    for (size_t i = 0; i < which.size(); ++i) {
+      const auto& t = l.seqs[which[i].first].targets[which[i].second];
+      for (size_t cell = 0; cell < t.size(); ++cell) {
+        if (!mask[cell]) continue;
+        const bool p = pred[i][cell] >= 0.5f, y = t[cell] != 0;
+        s.tp += p && y;
+        s.fp += p && !y;
+        s.fn += !p && y;
+      }
+    }
+  }
+  const double tp = static_cast<double>(s.tp);
+  if (s.tp + s.fp) s.precision = tp / static_cast<double>(s.tp + s.fp);
+  if (s.tp + s.fn) s.recall = tp / static_cast<double>(s.tp + s.fn);
+  if (s.tp + s.fp + s.fn) s.iou = tp / static_cast<double>(s.tp + s.fp + s.fn);
+  return s;
+}
+
+}  // namespace
+
+CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch) {
+  return score(model.config(), model, load_split(split_dir, model.config()), batch);
+}
+
+TrainReport train_gridnet(const std::string& dataset, const std::string& out, const TrainOptions& o,
+                          const GridNetConfig& config) {
+  set_torch_threads(o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path root(dataset);
+  if (!fs::is_directory(root / "train"))
+    throw std::runtime_error(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
+  const Loaded train = load_split(root / "train", config);
+  const Loaded val = load_split(root / "val", config);
+  if (train.samples.empty())
+    throw std::runtime_error(fmt::format("{}/train: no complete sequences", dataset));
+  GridNet model(config, o.seed);
+  TrainReport rep;
+  rep.parameters = model.parameters();
+  int first_epoch = 0;
+  const std::string ckpt = out + ".ckpt";
+  double best_iou = -1;
+  if (o.resume && fs::exists(ckpt)) {
+    model = GridNet::load(ckpt);
+    std::istringstream card(model.card());
+    card >> first_epoch >> best_iou;  // the checkpoint's card: "<epochs done> <best IoU>"
+  }
+  std::mt19937_64 rng(o.seed);
+  size_t seen = 0;
+  double train_s = 0;
+  for (int epoch = 0; epoch < o.epochs; ++epoch) {
+    std::vector<size_t> order(train.samples.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);  // drawn for skipped epochs too: resume stays exact
+    if (epoch < first_epoch) continue;
+    const auto e0 = std::chrono::steady_clock::now();
+    const int steps = static_cast<int>(order.size() / static_cast<size_t>(o.batch));
+    double sum = 0;
+    for (int st = 0; st < steps; ++st) {
+      std::vector<std::pair<size_t, size_t>> which;
+      for (int i = 0; i < o.batch; ++i)
+        which.push_back(train.samples[order[static_cast<size_t>(st * o.batch + i)]]);
+      const double lr = o.learning_rate * (epoch + 1 == o.epochs ? 0.3 : 1.0);  // a cooler last epoch
+      const TrainStats ts = model.train_step(batch_of(config, train, which), lr);
+      sum += ts.loss;
+      seen += which.size();
+      if (o.progress) o.progress(st + 1, steps, sum / (st + 1));
+    }
+    train_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
+    const CellScores v = val.samples.empty() ? CellScores{} : score(config, model, val, o.batch);
+    rep.epochs_run = epoch + 1;
+    if (v.iou > best_iou) {
+      best_iou = v.iou;
+      rep.best_epoch = epoch + 1;
+      rep.best_val = v;
+      model.save(out, fmt::format("epoch {} of {}; val IoU {:.4f} precision {:.4f} recall {:.4f}", epoch + 1,
+                                  o.epochs, v.iou, v.precision, v.recall));
+    }
+    model.save(ckpt, fmt::format("{} {}", epoch + 1, best_iou));
+    if (o.log)
+      o.log(fmt::format("epoch {}/{}: train loss {:.4f}; val IoU {:.3f} precision {:.3f} recall {:.3f}{}",
+                        epoch + 1, o.epochs, sum / std::max(1, steps), v.iou, v.precision, v.recall,
+                        rep.best_epoch == epoch + 1 ? " (best, saved)" : ""));
+    if (o.max_minutes > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > 60 * o.max_minutes)
+      break;
+  }
+  rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.samples_per_s = train_s > 0 ? static_cast<double>(seen) / train_s : 0;
+  return rep;
+}
+
+}  // namespace storm::models

@@ -1,0 +1,44 @@
+#pragma once
+// Training GridNet on a dataset written by `storm dataset` (DATASET/train, DATASET/val): Adam on the
+// paper's loss, validation every epoch (cell IoU, precision, recall at 0.5), the best checkpoint
+// kept, resumable from the last finished epoch, deterministic for a seed and thread count.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "models/gridnet.hpp"
+
+namespace storm::models {
+
+struct TrainOptions {
+  int epochs = 8;
+  int batch = 8;
+  double learning_rate = 1e-3;
+  uint64_t seed = 1;
+  int threads = 2;
+  bool resume = false;                             // continue from <out>.ckpt
+  double max_minutes = 0;                          // > 0: stop after the epoch that passes it
+  std::function<void(const std::string&)> log;     // one line per epoch
+  std::function<void(int, int, double)> progress;  // step, steps of the epoch, loss
+};
+
+struct CellScores {
+  double iou = 0, precision = 0, recall = 0;
+  size_t tp = 0, fp = 0, fn = 0;
+};
+
+struct TrainReport {
+  int epochs_run = 0, best_epoch = 0;
+  CellScores best_val;
+  double wall_s = 0, samples_per_s = 0;
+  int64_t parameters = 0;
+};
+
+/// Trains and writes the best model to `out` (and <out>.ckpt after every epoch, for --resume).
+TrainReport train_gridnet(const std::string& dataset, const std::string& out, const TrainOptions& options,
+                          const GridNetConfig& config = {});
+
+/// Cell scores of `model` on every sample of the sequences under `split_dir`, threshold 0.5.
+CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch = 8);
+
+}  // namespace storm::models

@@ -1,0 +1,249 @@
+// GridNet: pillarisation, the loss, training, the model file, and the shipped weights on a
+// rendered scene.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "detector/detector.hpp"
+#include "harness/frame_from_scan.hpp"
+#include "models/bev.hpp"
+#include "models/dataset.hpp"
+#include "models/gridnet.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "sim_helpers.hpp"
+
+using namespace storm;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+models::ScanInput scan_input(const sim::Scan& scan) {
+  models::ScanInput in;
+  for (const auto& p : scan.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
+  in.T_world_sensor = scan.T_world_sensor;
+  in.v_body = scan.odometry.v_body;
+  return in;
+}
+
+// A small network for fast tests: 16 x 16 cells of 0.5 m.
+models::GridNetConfig tiny() {
+  models::GridNetConfig c;
+  c.bev.cells = 16;
+  c.bev.resolution = 0.5;
+  c.bev.radius = 4.0;
+  c.bev.max_points = 4;
+  c.pfn_channels = 8;
+  c.latent_channels = 4;
+  c.velocity_features = 4;
+  c.lstm_hidden = 16;
+  return c;
+}
+
+const std::string kModel = std::string(STORM_SOURCE_DIR) + "/models/gridnet.pt";
+
+}  // namespace
+
+TEST_CASE("LibTorch's configuration (the BLAS in use shows in CI logs)", "[gridnet]") {
+  const std::string cfg = models::torch_config();
+  std::cout << cfg << "\n";
+  CHECK(cfg.find("PyTorch built with") != std::string::npos);
+}
+
+TEST_CASE("pillarisation: each point's features land in its cell", "[gridnet]") {
+  models::BevConfig c;  // 0.2 m, 112 cells: the grid spans [-11.2, 11.2) around the centre
+  models::ScanInput s;
+  s.T_world_sensor.translation() = Vector3d(1.0, 2.0, 0.5);
+  // Two points in one cell, one in another, one too close to the sensor, one outside the grid.
+  s.points = {{0.05f, 0.05f, 0.5f, 100.f},
+              {0.15f, 0.1f, 0.7f, 200.f},
+              {-2.9f, 0.05f, 0.0f, 50.f},
+              {0.1f, 0.1f, 0.1f, 10.f},
+              {20.0f, 0.0f, 0.0f, 5.f}};
+  const Vector2d center(1.0, 2.0);
+  const auto p = models::pillarize(c, s, center);
+  REQUIRE(p.pillars == 2);
+  // World (1.05, 2.05) is 0.05 m from the centre in x and y: column and row 56.
+  const int64_t cell_a = 56 * 112 + 56, cell_b = 56 * 112 + 41;  // world x -1.9: 2.9 m left, 15 cells
+  CHECK(p.cells[0] == cell_b);                                   // ascending cell order
+  CHECK(p.cells[1] == cell_a);
+  const size_t P = 2, N = 16;
+  const auto f = [&](int feature, size_t point, size_t pillar) {
+    return p.features[(static_cast<size_t>(feature) * N + point) * P + pillar];
+  };
+  CHECK(f(0, 0, 1) == Approx(0.1 * 0.05));          // x in the grid frame, scaled 0.1
+  CHECK(f(2, 1, 1) == Approx(0.5 * 1.2));           // world z 1.2, scaled 0.5
+  CHECK(f(3, 1, 1) == Approx(200.0 / 255.0));       // intensity
+  CHECK(f(4, 0, 1) == Approx(5.0 * (0.05 - 0.1)));  // offset from the pillar's mean x (0.1)
+  CHECK(f(7, 0, 1) == Approx(5.0 * (0.05 - 0.1)));  // offset from the cell centre x (0.1)
+  CHECK(p.mask[0 * P + 1] == 1.f);
+  CHECK(p.mask[1 * P + 1] == 1.f);
+  CHECK(p.mask[2 * P + 1] == 0.f);  // a pillar of two points
+  CHECK(p.mask[1 * P + 0] == 0.f);
+  CHECK(models::cell_center(c, center, cell_a).isApprox(Vector2d(1.1, 2.1)));
+  // The target: the cells under a moving box's footprint, and back to detections.
+  const auto t = models::target_grid(c, center, {{Vector3d(1.0, 2.0, 0), Vector3d(1.35, 2.15, 1.7)}});
+  size_t on = 0;
+  for (auto v : t) on += v;
+  CHECK(on == 2);  // centres (1.1, 2.1) and (1.3, 2.1)
+  std::vector<float> prob(t.begin(), t.end());
+  const auto dets = models::dynamic_cells_to_detections(c, center, prob, 0.5f);
+  REQUIRE(dets.size() == 1);
+  CHECK(dets[0].isApprox(Vector2d(1.2, 2.1)));
+}
+
+TEST_CASE("the loss equals a hand computation on 2 x 2 cells", "[gridnet]") {
+  // logits 0, 2, -1, 3; targets 1, 0, 0, 1; the last cell masked out; positive weight 5.
+  const std::vector<float> z = {0.f, 2.f, -1.f, 3.f}, y = {1.f, 0.f, 0.f, 1.f};
+  const std::vector<uint8_t> m = {1, 1, 1, 0};
+  const auto sig = [](double v) { return 1 / (1 + std::exp(-v)); };
+  const double bce = (5 * -std::log(sig(0)) - std::log(1 - sig(2)) - std::log(1 - sig(-1))) / 3;
+  const double inter = sig(0) * 1, psum = sig(0) + sig(2) + sig(-1), ysum = 1;
+  const double dice = (2 * inter + 1) / (psum + ysum + 1);
+  CHECK(models::bev_loss(z, y, m, 5.0) == Approx(0.7 * bce + 0.3 * (1 - dice)).epsilon(1e-6));
+}
+
+TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical outputs", "[gridnet]") {
+  models::set_torch_threads(1);
+  const auto c = tiny();
+  models::GridNet net(c, 7);
+  // Two samples of 3 scans: a "person" column of points moving 0.5 m per scan past a wall.
+  std::vector<std::vector<models::Pillars>> pil(2);
+  std::vector<std::vector<Vector3d>> vel(2, std::vector<Vector3d>(3, Vector3d::Zero()));
+  std::vector<float> target;
+  for (int s = 0; s < 2; ++s) {
+    const Vector2d center(0, 0);
+    for (int t = 0; t < 3; ++t) {
+      models::ScanInput in;
+      for (int k = 0; k < 20; ++k) in.points.push_back({-3.0f, -2.0f + 0.2f * k, 0.5f, 80.f});  // the wall
+      const float x = (s ? -1.5f : 1.0f) + 0.5f * static_cast<float>(t);
+      for (int k = 0; k < 6; ++k) in.points.push_back({x, 1.0f, 0.3f * static_cast<float>(k), 120.f});
+      pil[static_cast<size_t>(s)].push_back(models::pillarize(c.bev, in, center));
+      if (t == 2) {
+        const auto g =
+            models::target_grid(c.bev, center, {{Vector3d(x - 0.2, 0.8, 0), Vector3d(x + 0.2, 1.2, 1.7)}});
+        target.insert(target.end(), g.begin(), g.end());
+      }
+    }
+  }
+  models::Batch b = models::make_batch(c.bev, pil, vel);
+  b.target = target;
+  const double first = net.loss(b).loss;
+  for (int step = 0; step < 300; ++step) net.train_step(b, 3e-3);
+  const double last = net.loss(b).loss;
+  INFO("loss " << first << " -> " << last);
+  CHECK(last < 0.1 * first);
+  const auto before = net.predict(b);
+  const auto dir = test::temp_dir("gridnet");
+  net.save((dir / "m.pt").string(), "a card");
+  auto back = models::GridNet::load((dir / "m.pt").string());
+  CHECK(back.card() == "a card");
+  CHECK(back.parameters() == net.parameters());
+  CHECK(back.predict(b) == before);
+  // Training is deterministic for a seed and a thread count: the same steps give the same weights.
+  models::GridNet twin(c, 7);
+  for (int step = 0; step < 300; ++step) twin.train_step(b, 3e-3);
+  CHECK(twin.predict(b) == before);
+  // The trained cells: the person's cell is dynamic, the wall's is not.
+  const int64_t person = models::cell_of(c.bev, {0, 0}, {2.0, 1.0}),
+                wall = models::cell_of(c.bev, {0, 0}, {-3.0, 0.0});
+  CHECK(before[0][static_cast<size_t>(person)] > 0.5f);
+  CHECK(before[0][static_cast<size_t>(wall)] < 0.5f);
+}
+
+TEST_CASE("model files: missing, truncated or foreign files are clear errors", "[gridnet][errors]") {
+  const auto dir = test::temp_dir("gridnet-bad");
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "none.pt").string()), Catch::Contains("no such model file"));
+  models::GridNet net(tiny(), 1);
+  net.save((dir / "m.pt").string());
+  const std::string bytes = test::read_file(dir / "m.pt");
+  test::write_text(dir / "cut.pt", bytes.substr(0, bytes.size() / 2));
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "cut.pt").string()),
+                    Catch::Contains("not a GridNet model file"));
+  test::write_text(dir / "text.pt", "hello");
+  CHECK_THROWS_AS(models::GridNet::load((dir / "text.pt").string()), models::ModelError);
+  // --detector storm without a usable model is an error, never a silent storm-ng.
+  detector::DetectorConfig cfg = detector::default_config("storm");
+  cfg.gridnet.model = (dir / "cut.pt").string();
+  CHECK_THROWS_WITH(detector::make_detector("storm", cfg), Catch::Contains("detector 'storm' needs GridNet"));
+}
+
+TEST_CASE("the shipped GridNet sees a person walking through a room", "[gridnet][shipped]") {
+  REQUIRE(std::filesystem::exists(kModel));
+  models::set_torch_threads(1);
+  auto net = models::GridNet::load(kModel);
+  CHECK(net.config().bev.cells == 112);
+  CHECK(net.config().history == 3);
+  auto built = scenarios::build_scenario(
+      scenarios::load_scenario(std::string(STORM_SOURCE_DIR) + "/scenarios/ci/human_04_short.yaml"), 11);
+  sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  size_t frames = 0, overlap = 0, dynamic_cells = 0, cells_total = 0;
+  for (uint64_t k = 0; k < 60; ++k) {
+    const sim::Scan scan = simulator.scan(k);
+    Vector2d center;
+    const auto prob = net.infer(scan_input(scan), center);
+    if (prob.empty() || k < 20) continue;
+    ++frames;
+    size_t on = 0;
+    for (float p : prob) on += p >= 0.5f;
+    dynamic_cells += on;
+    cells_total += prob.size();
+    for (const auto& t : scan.truth) {  // a dynamic cell within the person's footprint (grown a cell)
+      bool hit = false;
+      for (size_t cell = 0; cell < prob.size() && !hit; ++cell) {
+        if (prob[cell] < 0.5f) continue;
+        const Vector2d cc = models::cell_center(net.config().bev, center, static_cast<int64_t>(cell));
+        hit = cc.x() >= t.box.min.x() - 0.2 && cc.x() <= t.box.max.x() + 0.2 &&
+              cc.y() >= t.box.min.y() - 0.2 && cc.y() <= t.box.max.y() + 0.2;
+      }
+      overlap += hit;
+    }
+  }
+  INFO("frames " << frames << ", with a dynamic cell on the person " << overlap << ", dynamic share "
+                 << double(dynamic_cells) / double(cells_total));
+  CHECK(overlap >= 0.8 * frames);                             // the person is seen
+  CHECK(double(dynamic_cells) < 0.01 * double(cells_total));  // and the room is not
+}
+
+TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, and resumes",
+          "[gridnet][dataset]") {
+  const auto dir = test::temp_dir("dataset");
+  const std::string src = STORM_SOURCE_DIR;
+  test::write_text(dir / "recipe.yaml",
+                   "name: tiny\nseconds: 1.0\nsplits:\n  train:\n    - {scenario: " + src +
+                       "/scenarios/ci/human_04_short.yaml, seeds: [5]}\n  val:\n"
+                       "    - {scenario: " +
+                       src + "/scenarios/ci/human_04_short.yaml, seeds: [6]}\n");
+  auto [rc, out] =
+      test::shell("dataset " + (dir / "recipe.yaml").string() + " --quiet --out " + (dir / "d").string());
+  REQUIRE(rc == 0);
+  CHECK(out.find("2 sequences written, 0 kept") != std::string::npos);
+  CHECK(out.find("train 10 (50 %) val 10 (50 %) test 0 (0 %)") != std::string::npos);
+  const auto seq = dir / "d" / "train" / "human_04_short-s5";
+  for (const char* f : {"poses.txt", "times.txt", "calib.txt", "odometry.csv", "truth.csv",
+                        "velodyne/000009.bin", "labels/000009.label", "bev/000009.bin"})
+    CHECK(std::filesystem::exists(seq / f));
+  const models::BevConfig c;
+  const auto s = models::load_sequence(seq, c);
+  REQUIRE(s.scans.size() == 10);
+  size_t on = 0;
+  for (auto v : s.targets.back()) on += v;
+  CHECK(on >= 4);  // the walking person's footprint: a few 0.2 m cells
+  CHECK(on <= 30);
+  std::tie(rc, out) =
+      test::shell("dataset " + (dir / "recipe.yaml").string() + " --quiet --out " + (dir / "d").string());
+  CHECK(out.find("0 sequences written, 2 kept from an earlier run") != std::string::npos);
+  // A seed in two splits would leak a layout from training into evaluation.
+  test::write_text(dir / "leak.yaml", "seconds: 1.0\nsplits:\n  train:\n    - {scenario: " + src +
+                                          "/scenarios/ci/human_04_short.yaml, seeds: [5]}\n  test:\n"
+                                          "    - {scenario: " +
+                                          src + "/scenarios/ci/quad_11_short.yaml, seeds: [5]}\n");
+  std::tie(rc, out) =
+      test::shell("dataset " + (dir / "leak.yaml").string() + " --out " + (dir / "e").string());
+  CHECK(rc == 2);
+  CHECK(out.find("seed 5 is in both train and test") != std::string::npos);
+}
