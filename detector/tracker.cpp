@@ -57,10 +57,17 @@ std::vector<Track> Tracker::step(double stamp, const std::vector<Detection>& det
   }
   // Lines 18-31: 2D detections recover estimates without a 3D one, z from the estimate (eq. 8).
   for (const auto& s2 : det2) {
+    // Ours: a cell a 3D detection already explains (within the gate) recovers nothing, so that a
+    // person's one blob cannot keep a duplicate track alive beside the person's own.
+    bool explained = false;
+    if (config_.explained_2d)
+      for (const auto& d : det3) explained |= (d.centroid.head<2>() - s2).norm() < config_.gate;
+    if (explained) continue;
     Estimate* best = nullptr;
     double d_min = config_.gate;
     for (auto& k : tracks_) {
-      if (k.assigned || k.hits < config_.confirm_hits) continue;
+      if (k.assigned || k.hits < config_.confirm_hits || k.ekf.velocity().norm() < config_.min_speed_2d)
+        continue;
       const double d = (s2 - k.last_position.head<2>()).norm();
       if (d < d_min) d_min = d, best = &k;
     }

@@ -129,8 +129,8 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
   if (const auto m = Reader::get(sec, "tracker")) {
     const std::string p = w + ".tracker";
     r.only_keys(m,
-                {"gate", "confirm_hits", "max_coast", "max_2d_only", "sigma_meas", "sigma_accel",
-                 "sigma_turn", "sigma_climb"},
+                {"gate", "confirm_hits", "max_coast", "max_2d_only", "min_speed_2d", "explained_2d",
+                 "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
                 p);
     auto& o = c.tracker;
     o.gate = r.number(m, "gate", p + ".gate", o.gate, 0.0, 5.0, "m", true);
@@ -138,6 +138,8 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
       o.confirm_hits = static_cast<int>(r.integer(n, p + ".confirm_hits", 1, 100));
     o.max_coast = r.number(m, "max_coast", p + ".max_coast", o.max_coast, 0.0, 10.0, "s");
     o.max_2d_only = r.number(m, "max_2d_only", p + ".max_2d_only", o.max_2d_only, 0.0, 60.0, "s");
+    o.min_speed_2d = r.number(m, "min_speed_2d", p + ".min_speed_2d", o.min_speed_2d, 0.0, 100.0, "m/s");
+    if (const auto b = Reader::get(m, "explained_2d")) o.explained_2d = r.boolean(b, p + ".explained_2d");
     o.ekf.sigma_meas = r.number(m, "sigma_meas", p + ".sigma_meas", o.ekf.sigma_meas, 0.0, 100.0, "m", true);
     o.ekf.sigma_accel =
         r.number(m, "sigma_accel", p + ".sigma_accel", o.ekf.sigma_accel, 0.0, 100.0, "m/s^2", true);

@@ -15,7 +15,8 @@ using storm::test::shell;
 TEST_CASE("storm demo prints a line per scan and the scored table", "[cli]") {
   const auto [rc, out] = shell("demo --seconds 3 --per-scan");
   CHECK(rc == 0);
-  CHECK(out.find("frame  stamp[s]  points on-actors  sim ms storm-ng tracks/ms") != std::string::npos);
+  CHECK(out.find("frame  stamp[s]  points on-actors  sim ms  storm tracks/ms storm-ng tracks/ms") !=
+        std::string::npos);
   CHECK(out.find("demo: 30 scans (3.0 s), 10 scored after 2.0 s of burn-in") != std::string::npos);
   CHECK(out.find("|  Precision  Recall     F1   PosErr |") != std::string::npos);
   CHECK(out.find("storm-ng   |      1.00*   1.00*  1.00*") != std::string::npos);  // the box is found
@@ -45,7 +46,7 @@ TEST_CASE("storm scenario check and show", "[cli][scenarios]") {
   CHECK(rc == 0);
   CHECK(out.find("ok   " + dir + "/paper/humans_04.yaml: humans_04: 10 x 10 x 3 m room, 4 obstacles") !=
         std::string::npos);
-  CHECK(out.find("suite ci, 5 jobs x 2 seeds x 3 detectors") != std::string::npos);
+  CHECK(out.find("suite ci, 5 jobs x 2 seeds x 4 detectors") != std::string::npos);
   const std::string bad = "/tmp/storm-test-bad-" + std::to_string(::getpid()) + ".yaml";
   { std::ofstream(bad) << "name: bad\nactors:\n  - kind: human\n    speeed: 1.0\n"; }
   std::tie(rc, out) = shell("scenario check " + bad + " " + dir + "/paper/humans_04.yaml");

@@ -132,6 +132,7 @@ TEST_CASE("EKF: numerically safe at rest, coasting and climbing straight up", "[
 TEST_CASE("tracker: Algorithm 1 on hand-built cases", "[tracker]") {
   detector::TrackerConfig cfg;
   cfg.confirm_hits = 1;
+  cfg.min_speed_2d = 0;  // Algorithm 1 alone: still tracks may be recovered
   auto det = [](double x, double y, double z) {
     detector::Detection d;
     d.centroid = Eigen::Vector3d(x, y, z);
@@ -181,6 +182,7 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
           "[tracker][fusion]") {
   detector::TrackerConfig cfg;
   cfg.confirm_hits = 1;
+  cfg.min_speed_2d = 0;  // Algorithm 1 alone (the speed rule is checked below)
   auto det = [](double x, double y, double z) {
     detector::Detection d;
     d.centroid = Eigen::Vector3d(x, y, z);
@@ -207,4 +209,19 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
   detector::Tracker empty(cfg);
   CHECK(empty.step(0.0, {}, {Eigen::Vector2d(1, 1)}).empty());
   CHECK(empty.live_tracks() == 0);
+  // Our track-life rules: a still track is not recovered (min_speed_2d), nor is a tentative one.
+  detector::TrackerConfig strict;
+  strict.confirm_hits = 2;
+  detector::Tracker still(strict);
+  still.step(0.0, {det(1, 1, 1)});
+  CHECK(still.step(0.1, {}, {Eigen::Vector2d(1.0, 1.0)}).empty());  // tentative (1 hit of 2)
+  still.step(0.2, {det(1, 1, 1)});                                  // confirmed, but not moving
+  CHECK(still.step(0.3, {}, {Eigen::Vector2d(1.0, 1.0)}).empty());
+  // With explained_2d, a cell beside a 3D detection recovers nothing even for an unassigned track.
+  cfg.explained_2d = true;
+  detector::Tracker ex(cfg);
+  ex.step(0.0, {det(0, 0, 1), det(0.9, 0, 1)});
+  const auto o2 = ex.step(0.1, {det(0.0, 0, 1)}, {Eigen::Vector2d(0.5, 0.0)});
+  REQUIRE(o2.size() == 1);
+  CHECK(o2[0].source == detector::Source::detection_3d);
 }

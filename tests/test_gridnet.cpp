@@ -247,3 +247,26 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   CHECK(rc == 2);
   CHECK(out.find("seed 5 is in both train and test") != std::string::npos);
 }
+
+TEST_CASE("storm, the full detector, tracks a walker with the shipped model and reports GridNet's time",
+          "[gridnet][shipped][storm]") {
+  auto built = scenarios::build_scenario(
+      scenarios::load_scenario(std::string(STORM_SOURCE_DIR) + "/scenarios/ci/human_04_short.yaml"));
+  sim::Simulator simulator(built.world, built.rig, built.sim_config);
+  auto storm = detector::make_detector("storm");
+  REQUIRE(storm->name() == "storm");
+  size_t found = 0, scored = 0;
+  double grid_ms = 0;
+  for (uint64_t k = 0; k < 60; ++k) {
+    const sim::Scan scan = simulator.scan(k);
+    const auto tracks = storm->process(harness::frame_from_scan(scan));
+    grid_ms += storm->last_times().gridnet;
+    if (scan.stamp < 2.0) continue;
+    for (const auto& t : scan.truth) {
+      ++scored;
+      for (const auto& tr : tracks) found += (tr.position - t.center).norm() <= 0.5;
+    }
+  }
+  CHECK(double(found) >= 0.85 * double(scored));
+  CHECK(grid_ms > 0);  // GridNet ran, in its thread, every frame
+}

@@ -60,7 +60,9 @@ TEST_CASE("the baselines: Dynablox-style and LV-DOT-style find the demo's box to
     CHECK(m.recall > 0.9);
     CHECK(m.precision > 0.9);
   }
-  CHECK_THROWS_WITH(detector::make_detector("storm"), Catch::Contains("needs GridNet"));
+  detector::DetectorConfig no_model = detector::default_config("storm");
+  no_model.gridnet.model = "/nonexistent/gridnet.pt";
+  CHECK_THROWS_WITH(detector::make_detector("storm", no_model), Catch::Contains("needs GridNet"));
   CHECK_THROWS_WITH(detector::make_detector("yolo"),
                     Catch::Contains("allowed storm, storm-ng, dynablox, lvdot-nc"));
 }

@@ -24,6 +24,8 @@ storm-ng:
     confirm_hits: 3
     max_coast: 0.5      # s
     max_2d_only: 1.0    # s a track may live on 2D cells alone (storm)
+    min_speed_2d: 0.3   # m/s: slower tracks are not recovered by 2D cells (storm)
+    explained_2d: false # true: a 2D cell near a 3D detection recovers nothing (storm)
     sigma_meas: 0.08    # m
     sigma_accel: 4.0    # m/s^2
     sigma_turn: 2.0     # rad/s
@@ -55,6 +57,6 @@ lvdot-nc:              # its own section: it has no occupancy grid (defaults sho
 storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
   gridnet:
     model: models/gridnet.pt   # relative: from the working folder, then the source tree
-    threshold: 0.5             # dynamic probability of a cell
+    threshold: 0.7             # dynamic probability of a cell
     min_cells: 2               # cells of a component to make a 2D detection
     threads: 1                 # LibTorch threads of the GridNet thread

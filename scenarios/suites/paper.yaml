@@ -2,7 +2,7 @@
 # (storm sweep runs it). Criteria hold STORM NG to a margin below the paper's STORM NG figures at
 # DistThresh 0.5 m; the full STORM (GridNet) joins when it lands.
 name: paper
-detectors: [storm-ng, dynablox, lvdot-nc]
+detectors: [storm, storm-ng, dynablox, lvdot-nc]
 seeds: [1, 2, 3]
 jobs:
   - scenario: ../paper/humans_04.yaml
