@@ -264,9 +264,14 @@ int64_t GridNet::parameters() const {
   return n;
 }
 
-void GridNet::save(const std::string& path, const std::string& card) const {
+void GridNet::save(const std::string& path, const std::string& card, bool with_optimizer) const {
   torch::serialize::OutputArchive ar;
   impl_->net->save(ar);
+  if (with_optimizer && impl_->adam) {  // Adam's moments: a resumed training continues exactly
+    torch::serialize::OutputArchive oa;
+    impl_->adam->save(oa);
+    ar.write("storm_optimizer", oa);
+  }
   ar.write("storm_config", c10::IValue(config_string(impl_->cfg)));
   ar.write("storm_card", c10::IValue(card));
   const std::string tmp = path + ".tmp";
@@ -303,6 +308,17 @@ GridNet GridNet::load(const std::string& path) {
                                  config_string(cfg), std::string(e.what_without_backtrace()).substr(0, 200)));
   }
   if (ar.try_read("storm_card", v) && v.isString()) impl->card = v.toStringRef();
+  torch::serialize::InputArchive oa;
+  if (ar.try_read("storm_optimizer", oa)) {
+    impl->adam =
+        std::make_unique<torch::optim::Adam>(impl->net->parameters(), torch::optim::AdamOptions(1e-3));
+    try {
+      impl->adam->load(oa);
+    } catch (const c10::Error& e) {
+      throw ModelError(fmt::format("{}: the optimizer state does not match the weights: {}", path,
+                                   std::string(e.what_without_backtrace()).substr(0, 200)));
+    }
+  }
   return GridNet(std::move(impl));
 }
 

@@ -59,8 +59,9 @@ class GridNet {
   GridNet& operator=(GridNet&&) noexcept;
   /// Loads a model file written by save(); throws ModelError.
   static GridNet load(const std::string& path);
-  /// Writes the weights and the configuration (and `card`, free text) through a temporary name.
-  void save(const std::string& path, const std::string& card = "") const;
+  /// Writes the weights and the configuration (and `card`, free text) through a temporary name;
+  /// `with_optimizer` adds Adam's state (training checkpoints: a resumed run continues exactly).
+  void save(const std::string& path, const std::string& card = "", bool with_optimizer = false) const;
 
   [[nodiscard]] const GridNetConfig& config() const;
   [[nodiscard]] int64_t parameters() const;

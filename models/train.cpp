@@ -134,7 +134,7 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
       model.save(out, fmt::format("epoch {} of {}; val IoU {:.4f} precision {:.4f} recall {:.4f}", epoch + 1,
                                   o.epochs, v.iou, v.precision, v.recall));
     }
-    model.save(ckpt, fmt::format("{} {}", epoch + 1, best_iou));
+    model.save(ckpt, fmt::format("{} {}", epoch + 1, best_iou), true);
     if (o.log)
       o.log(fmt::format("epoch {}/{}: train loss {:.4f}; val IoU {:.3f} precision {:.3f} recall {:.3f}{}",
                         epoch + 1, o.epochs, sum / std::max(1, steps), v.iou, v.precision, v.recall,

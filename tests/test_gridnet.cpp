@@ -237,6 +237,24 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   std::tie(rc, out) =
       test::shell("dataset " + (dir / "recipe.yaml").string() + " --quiet --out " + (dir / "d").string());
   CHECK(out.find("0 sequences written, 2 kept from an earlier run") != std::string::npos);
+
+  // storm train: two epochs straight, or one, a stop, and --resume, give the same network.
+  const std::string data = (dir / "d").string(), a = (dir / "a.pt").string(), b = (dir / "b.pt").string();
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 2 --threads 1 --quiet --out " + a);
+  REQUIRE(rc == 0);
+  CHECK(out.find("trained 4536609 parameters, 2 epochs") != std::string::npos);
+  std::tie(rc, out) =
+      test::shell("train " + data + " --epochs 2 --threads 1 --quiet --max-minutes 0.00001 --out " + b);
+  REQUIRE(rc == 0);
+  CHECK(out.find("1 epochs") != std::string::npos);  // stopped after the first
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 2 --threads 1 --quiet --resume --out " + b);
+  REQUIRE(rc == 0);
+  auto ma = models::GridNet::load(a + ".ckpt"), mb = models::GridNet::load(b + ".ckpt");
+  std::vector<models::Pillars> pil;
+  std::vector<Vector3d> vel;
+  models::make_sample(c, s, 9, 3, pil, vel);
+  const auto batch = models::make_batch(c, {pil}, {vel});
+  CHECK(ma.predict(batch) == mb.predict(batch));
   // A seed in two splits would leak a layout from training into evaluation.
   test::write_text(dir / "leak.yaml", "seconds: 1.0\nsplits:\n  train:\n    - {scenario: " + src +
                                           "/scenarios/ci/human_04_short.yaml, seeds: [5]}\n  test:\n"
