@@ -119,7 +119,8 @@ TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical out
     const Vector2d center(0, 0);
     for (int t = 0; t < 3; ++t) {
       models::ScanInput in;
-      for (int k = 0; k < 20; ++k) in.points.push_back({-3.0f, -2.0f + 0.2f * k, 0.5f, 80.f});  // the wall
+      for (int k = 0; k < 20; ++k)
+        in.points.push_back({-3.0f, -2.0f + 0.2f * static_cast<float>(k), 0.5f, 80.f});  // the wall
       const float x = (s ? -1.5f : 1.0f) + 0.5f * static_cast<float>(t);
       for (int k = 0; k < 6; ++k) in.points.push_back({x, 1.0f, 0.3f * static_cast<float>(k), 120.f});
       pil[static_cast<size_t>(s)].push_back(models::pillarize(c.bev, in, center));
@@ -205,7 +206,7 @@ TEST_CASE("the shipped GridNet sees a person walking through a room", "[gridnet]
   }
   INFO("frames " << frames << ", with a dynamic cell on the person " << overlap << ", dynamic share "
                  << double(dynamic_cells) / double(cells_total));
-  CHECK(overlap >= 0.8 * frames);                             // the person is seen
+  CHECK(double(overlap) >= 0.8 * double(frames));             // the person is seen
   CHECK(double(dynamic_cells) < 0.01 * double(cells_total));  // and the room is not
 }
 
