@@ -104,12 +104,12 @@ std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, con
                                                          const std::vector<float>& prob, float threshold,
                                                          int min_cells) {
   const int n = c.cells;
-  std::vector<int> label(prob.size(), -1);
+  std::vector<int> label(prob.size(), -1);  // the component a cell joined (its first cell's index)
   std::vector<Eigen::Vector2d> out;
   std::vector<int64_t> stack;
   for (int64_t s = 0; s < static_cast<int64_t>(prob.size()); ++s) {
     if (prob[static_cast<size_t>(s)] < threshold || label[static_cast<size_t>(s)] >= 0) continue;
-    const int id = static_cast<int>(out.size());
+    const int id = static_cast<int>(s);
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     double w = 0;
     int count = 0;
@@ -134,14 +134,8 @@ std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, con
           }
         }
     }
-    if (count >= min_cells)
-      out.push_back(sum / w);
-    else
-      out.emplace_back(std::numeric_limits<double>::quiet_NaN(), 0.0);  // keeps ids; dropped below
+    if (count >= min_cells) out.push_back(sum / w);
   }
-  out.erase(
-      std::remove_if(out.begin(), out.end(), [](const Eigen::Vector2d& v) { return std::isnan(v.x()); }),
-      out.end());
   return out;
 }
 
