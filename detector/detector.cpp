@@ -146,11 +146,7 @@ class StormDetector final : public Detector {
   std::vector<Track> process(const Frame& f) override {
     if (!frame_problem(f, last_stamp_).empty()) return impl_.process(f);  // rejected and counted there
     last_stamp_ = f.stamp;
-    models::ScanInput in;
-    in.points.reserve(f.points.size());
-    for (const auto& p : f.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
-    in.T_world_sensor = f.T_world_sensor;
-    in.v_body = f.v_body;
+    const models::ScanInput in = gridnet_input(f);
     double grid_ms = 0;
     auto job = std::async(std::launch::async, [this, &in, &grid_ms] {
       const auto t0 = Clock::now();
@@ -189,6 +185,15 @@ class StormDetector final : public Detector {
 };
 
 }  // namespace
+
+models::ScanInput gridnet_input(const Frame& f) {
+  models::ScanInput in;
+  in.points.reserve(f.points.size());
+  for (const auto& p : f.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
+  in.T_world_sensor = f.T_world_sensor;
+  in.v_body = f.v_body;
+  return in;
+}
 
 const std::vector<std::string>& available_detectors() {
   static const std::vector<std::string> names = {"storm", "storm-ng", "dynablox", "lvdot-nc"};

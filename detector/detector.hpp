@@ -12,6 +12,7 @@
 #include "detector/frame.hpp"
 #include "detector/lvdot_nc.hpp"
 #include "detector/storm_ng.hpp"
+#include "models/bev.hpp"
 
 namespace storm::detector {
 
@@ -46,6 +47,9 @@ DetectorConfig default_config(const std::string& name);
 /// Throws std::invalid_argument naming the allowed names, or on a bad configuration.
 std::unique_ptr<Detector> make_detector(const std::string& name);
 std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorConfig& config);
+/// A frame as GridNet takes it (points, pose, body velocity).
+models::ScanInput gridnet_input(const Frame& frame);
+
 /// The names make_detector knows now.
 const std::vector<std::string>& available_detectors();
 

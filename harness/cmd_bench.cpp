@@ -9,9 +9,11 @@
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
+#include "detector/detector.hpp"
 #include "detector/storm_ng.hpp"
 #include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
+#include "models/dataset.hpp"
 #include "models/gridnet.hpp"
 #include "sim/io.hpp"
 
@@ -197,15 +199,6 @@ int bench_mos(int argc, char** argv) {
   return 0;
 }
 
-models::ScanInput scan_input(const sim::Scan& scan) {
-  models::ScanInput in;
-  in.points.reserve(scan.points.size());
-  for (const auto& p : scan.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
-  in.T_world_sensor = scan.T_world_sensor;
-  in.v_body = scan.odometry.v_body;
-  return in;
-}
-
 // A grid as an image, row 0 at the bottom (world y up): probability in grey, the truth's cells red.
 void write_grid_png(const std::string& dir, uint64_t k, const models::BevConfig& c,
                     const std::vector<float>& prob, const std::vector<uint8_t>& truth) {
@@ -257,7 +250,7 @@ int bench_gridnet(int argc, char** argv) {
   std::vector<std::vector<sim::ActorTruth>> truth;
   for (int k = 0; k < scans + 5; ++k) {
     const sim::Scan scan = simulator.scan(static_cast<uint64_t>(k));
-    in.push_back(scan_input(scan));
+    in.push_back(detector::gridnet_input(frame_from_scan(scan)));
     truth.push_back(scan.truth);
   }
   models::GridNet net = r.count("model") ? models::GridNet::load(r["model"].as<std::string>())
@@ -286,15 +279,10 @@ int bench_gridnet(int argc, char** argv) {
     const auto& c = net.config();
     std::vector<std::vector<models::Pillars>> pil;
     std::vector<std::vector<Eigen::Vector3d>> vel;
-    for (int i = 0; i < 8; ++i) {
-      const size_t k = static_cast<size_t>(2 + i);
-      const Eigen::Vector2d cc = models::grid_center(c.bev, in[k].T_world_sensor.translation());
+    for (size_t k = 2; k < 10; ++k) {
       pil.emplace_back();
       vel.emplace_back();
-      for (int t = c.history - 1; t >= 0; --t) {
-        pil.back().push_back(models::pillarize(c.bev, in[k - static_cast<size_t>(t)], cc));
-        vel.back().push_back(in[k - static_cast<size_t>(t)].v_body);
-      }
+      models::make_sample(c.bev, in, k, c.history, pil.back(), vel.back());
     }
     models::Batch b = models::make_batch(c.bev, pil, vel);
     b.target.assign(8 * static_cast<size_t>(c.bev.cells * c.bev.cells), 0.f);

@@ -15,6 +15,7 @@
 #include "harness/detector_config.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "harness/scoring.hpp"
+#include "harness/source.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
@@ -32,14 +33,6 @@ struct SimulateOptions {
   std::optional<std::string> out;
   sim::ScanFormat format = sim::ScanFormat::kitti;
 };
-
-uint64_t frames_for(double seconds, double frame_rate) {
-  const double min_seconds = 1.0 / frame_rate;
-  if (!(seconds >= min_seconds - 1e-9 && seconds <= 3600))
-    throw UsageError(fmt::format("--seconds {}: allowed {} <= seconds <= 3600 (at least one frame)", seconds,
-                                 min_seconds));
-  return static_cast<uint64_t>(std::floor(seconds * frame_rate + 1e-9));
-}
 
 int simulate_scene(const std::string& name, sim::World& world, const sim::SensorRig& rig,
                    sim::SimulatorConfig cfg, const SimulateOptions& o) {

@@ -150,14 +150,10 @@ int cmd_sweep(int argc, char** argv) {
   if (r.count("seeds")) {
     suite.seeds.clear();
     const std::string s = r["seeds"].as<std::string>();
-    size_t a = 0;
-    while (a <= s.size()) {
-      const size_t b = std::min(s.find(',', a), s.size());
-      const std::string v = s.substr(a, b - a);
+    for (const auto& v : split_list(s)) {
       if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 18)
         throw UsageError(fmt::format("--seeds {}: '{}' is not a seed (a whole number >= 0)", s, v));
       suite.seeds.push_back(std::stoull(v));
-      a = b + 1;
     }
   }
   if (r.count("detector")) {

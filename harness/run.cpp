@@ -12,17 +12,22 @@ namespace storm::harness {
 
 double curve_threshold(int k) { return static_cast<double>(k + 1) / 20.0; }
 
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  for (size_t a = 0; a <= list.size();) {
+    const size_t b = std::min(list.find(',', a), list.size());
+    out.push_back(list.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+
 std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file) {
   std::vector<std::string> names;
   if (list == "all") {
     names = detector::available_detectors();
   } else {
-    size_t a = 0;
-    while (a <= list.size()) {
-      const size_t b = std::min(list.find(',', a), list.size());
-      names.push_back(list.substr(a, b - a));
-      a = b + 1;
-    }
+    names = split_list(list);
   }
   std::vector<DetectorSpec> out;
   for (const auto& n : names) {

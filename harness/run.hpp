@@ -29,6 +29,8 @@ struct DetectorSpec {
   detector::DetectorConfig config;
   std::string config_source;  // "defaults" or the YAML file it came from
 };
+/// "a,b,c" -> {"a", "b", "c"} (empty items kept, for the caller to reject).
+std::vector<std::string> split_list(const std::string& list);
 /// Resolves "a,b" or "all" to specs with default configs, or overrides from `config_file`
 /// (empty: none). Throws InputError naming an unknown detector and the allowed names.
 std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file = "");

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
@@ -59,13 +60,6 @@ class SimSource final : public FrameSource {
   sim::Simulator sim_;
   uint64_t frames_;
 };
-
-uint64_t frames_for(double seconds, double rate) {
-  if (!(seconds >= 1.0 / rate - 1e-9 && seconds <= 3600))
-    throw InputError(
-        fmt::format("--seconds {}: allowed {} <= seconds <= 3600 (at least one frame)", seconds, 1.0 / rate));
-  return static_cast<uint64_t>(std::floor(seconds * rate + 1e-9));
-}
 
 // ---- text files ----------------------------------------------------------------------------
 
@@ -309,6 +303,13 @@ class RecordingSource final : public FrameSource {
 };
 
 }  // namespace
+
+uint64_t frames_for(double seconds, double rate) {
+  if (!(seconds >= 1.0 / rate - 1e-9 && seconds <= 3600))
+    throw UsageError(
+        fmt::format("--seconds {}: allowed {} <= seconds <= 3600 (at least one frame)", seconds, 1.0 / rate));
+  return static_cast<uint64_t>(std::floor(seconds * rate + 1e-9));
+}
 
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
                                               double seconds, SourceInfo& info) {

@@ -56,6 +56,9 @@ struct SourceInfo {
   double burn_in = 0;            // s from the first frame's start left out of the scores
 };
 
+/// Whole frames in `seconds` at `rate` Hz; throws UsageError (a bad --seconds) unless 1 frame .. 3600 s.
+uint64_t frames_for(double seconds, double rate);
+
 /// A simulated scenario file (seed: replaces the file's), or the built-in demo room (file empty).
 /// `seconds` <= 0: the scenario's duration (5 s for the demo).
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,

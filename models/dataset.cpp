@@ -83,15 +83,15 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
   return s;
 }
 
-void make_sample(const BevConfig& c, const Sequence& s, size_t k, int history, std::vector<Pillars>& pillars,
-                 std::vector<Eigen::Vector3d>& velocities) {
+void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
+                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities) {
   pillars.clear();
   velocities.clear();
-  const Eigen::Vector2d center = grid_center(c, s.scans[k].T_world_sensor.translation());
+  const Eigen::Vector2d center = grid_center(c, scans[k].T_world_sensor.translation());
   for (int t = history - 1; t >= 0; --t) {
     const size_t j = k >= static_cast<size_t>(t) ? k - static_cast<size_t>(t) : 0;
-    pillars.push_back(pillarize(c, s.scans[j], center));
-    velocities.push_back(s.scans[j].v_body);
+    pillars.push_back(pillarize(c, scans[j], center));
+    velocities.push_back(scans[j].v_body);
   }
 }
 

@@ -23,9 +23,10 @@ Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
 std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
 
-/// Sample k of a sequence (k >= T - 1): scans k-T+1 .. k pillarised into scan k's grid.
-void make_sample(const BevConfig& c, const Sequence& s, size_t k, int history, std::vector<Pillars>& pillars,
-                 std::vector<Eigen::Vector3d>& velocities);
+/// Sample k of a scan sequence: scans k-T+1 .. k (repeating scan 0 before the start) pillarised
+/// into scan k's grid.
+void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
+                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities);
 
 /// Encodes / decodes a target grid file.
 std::string encode_target(const std::vector<uint8_t>& grid);

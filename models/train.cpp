@@ -37,7 +37,7 @@ Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::p
   std::vector<std::vector<Pillars>> pil(which.size());
   std::vector<std::vector<Eigen::Vector3d>> vel(which.size());
   for (size_t i = 0; i < which.size(); ++i)
-    make_sample(c.bev, l.seqs[which[i].first], which[i].second, c.history, pil[i], vel[i]);
+    make_sample(c.bev, l.seqs[which[i].first].scans, which[i].second, c.history, pil[i], vel[i]);
   Batch b = make_batch(c.bev, pil, vel);
   b.target.clear();
   for (const auto& [s, k] : which) {

@@ -22,14 +22,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-models::ScanInput scan_input(const sim::Scan& scan) {
-  models::ScanInput in;
-  for (const auto& p : scan.points) in.points.push_back({p.x, p.y, p.z, p.intensity});
-  in.T_world_sensor = scan.T_world_sensor;
-  in.v_body = scan.odometry.v_body;
-  return in;
-}
-
 // A small network for fast tests: 16 x 16 cells of 0.5 m.
 models::GridNetConfig tiny() {
   models::GridNetConfig c;
@@ -186,7 +178,7 @@ TEST_CASE("the shipped GridNet sees a person walking through a room", "[gridnet]
   for (uint64_t k = 0; k < 60; ++k) {
     const sim::Scan scan = simulator.scan(k);
     Vector2d center;
-    const auto prob = net.infer(scan_input(scan), center);
+    const auto prob = net.infer(detector::gridnet_input(harness::frame_from_scan(scan)), center);
     if (prob.empty() || k < 20) continue;
     ++frames;
     size_t on = 0;
@@ -253,7 +245,7 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   auto ma = models::GridNet::load(a + ".ckpt"), mb = models::GridNet::load(b + ".ckpt");
   std::vector<models::Pillars> pil;
   std::vector<Vector3d> vel;
-  models::make_sample(c, s, 9, 3, pil, vel);
+  models::make_sample(c, s.scans, 9, 3, pil, vel);
   const auto batch = models::make_batch(c, {pil}, {vel});
   CHECK(ma.predict(batch) == mb.predict(batch));
   // A seed in two splits would leak a layout from training into evaluation.
