@@ -9,6 +9,7 @@ add_library(storm_harness STATIC
   detector_config.cpp
   frame_from_scan.cpp
   progress.cpp
+  recording.cpp
   results.cpp
   run.cpp
   source.cpp
