@@ -1,5 +1,6 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  external.cpp
   cmd_models.cpp
   cmd_run.cpp
   cmd_scenario.cpp
@@ -24,3 +25,7 @@ target_link_libraries(storm PRIVATE storm::harness storm::warnings ${TCMALLOC_LI
 target_compile_definitions(storm_harness PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(storm_harness PRIVATE Threads::Threads)
+
+# The example external detector (harness/clients/): the exec protocol around a built-in detector.
+add_executable(storm-exec-client clients/builtin_client.cpp)
+target_link_libraries(storm-exec-client PRIVATE storm::detector storm::warnings ${TCMALLOC_LIB})

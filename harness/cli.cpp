@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "harness/external.hpp"
 #include "harness/source.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/io.hpp"
@@ -19,6 +20,7 @@ const std::vector<Verb>& verbs() {
       {"run", "simulate a scenario, run detectors on identical scans, score them (results.json)", cmd_run},
       {"replay", "run detectors on a recorded sequence (KITTI-style or PCD); score it if it has truth",
        cmd_replay},
+      {"score", "score detections recorded offline (CSV) on a scenario or recording, like storm run", cmd_score},
       {"suite", "run a suite: scenario x seed jobs, criteria, JUnit XML; --jobs, --shard I/N", cmd_suite},
       {"merge", "join the output folders of a suite's shards", cmd_merge},
       {"sweep", "the paper's experiments over seeds: Tables I, II and III", cmd_sweep},
@@ -88,6 +90,9 @@ int run_cli(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {  // a bad configuration value
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
       return 2;
+    } catch (const ExternalError& e) {  // an external detector failed its job
+      fmt::print(stderr, "storm {}: detector failed: {}\n", v.name, e.what());
+      return 1;
     } catch (const std::exception& e) {
       fmt::print(stderr, "storm {}: error: {}\n", v.name, e.what());
       return 3;

@@ -26,6 +26,7 @@ int run_cli(int argc, char** argv);
 int cmd_demo(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_replay(int argc, char** argv);
+int cmd_score(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);

@@ -25,10 +25,12 @@ void add_common(cxxopts::OptionAdder& add, const std::string& default_detectors)
             for (const auto& n : detector::available_detectors()) s += (s.empty() ? "" : ", ") + n;
             return s;
           }() +
-          ")",
+          ", or exec:PATH[:ARGS], an external program: harness/README.md)",
       cxxopts::value<std::string>()->default_value(default_detectors));
   add("detector-config", "YAML overrides of the detectors' configurations (detector/README.md)",
       cxxopts::value<std::string>());
+  add("exec-timeout", "s an exec:PATH[:ARGS] detector may take per frame (default 10)",
+      cxxopts::value<double>());
   add("burn-in", "s at the start left out of the scores (default: the scenario's, 2 for the demo)",
       cxxopts::value<double>());
   add("out", "write results.json and frames.csv into this folder", cxxopts::value<std::string>());
@@ -40,13 +42,27 @@ void add_common(cxxopts::OptionAdder& add, const std::string& default_detectors)
 
 /// Runs the job and prints what the flags ask; returns the exit code.
 int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult& r,
-                   const std::string& verb) {
+                   const std::string& verb, std::vector<DetectorSpec> recorded = {}) {
   if (r.count("burn-in")) info.burn_in = r["burn-in"].as<double>();
   if (!(info.burn_in >= 0 && info.burn_in < info.duration))
     throw UsageError(
         fmt::format("--burn-in {}: allowed 0 <= burn-in < the run's {} s", info.burn_in, info.duration));
-  const auto specs = detector_specs(r["detector"].as<std::string>(),
-                                    r.count("detector-config") ? r["detector-config"].as<std::string>() : "");
+  SpecOptions so;
+  if (r.count("detector-config")) so.config_file = r["detector-config"].as<std::string>();
+  if (r.count("exec-timeout")) {
+    so.exec_timeout = r["exec-timeout"].as<double>();
+    if (!(so.exec_timeout > 0 && so.exec_timeout <= 3600))
+      throw UsageError(fmt::format("--exec-timeout {}: allowed 0 < s <= 3600", so.exec_timeout));
+  }
+  std::vector<DetectorSpec> specs;
+  if (!r["detector"].as<std::string>().empty()) specs = detector_specs(r["detector"].as<std::string>(), so);
+  for (auto& s : recorded) {
+    for (const auto& b : specs)
+      if (b.name == s.name)
+        throw UsageError(fmt::format("--name {}: also a --detector; give the recorded detections another name",
+                                     s.name));
+    specs.push_back(std::move(s));
+  }
   const bool quiet = r.count("quiet") > 0;
   std::optional<std::string> out;
   if (r.count("out")) out = r["out"].as<std::string>();
@@ -66,6 +82,10 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
   }
   const RunResult res = run_job(src, info, specs, opt);
   bar.finish();
+  for (const auto& s : specs)
+    if (s.recorded && s.recorded->unused_rows())
+      fmt::print(stderr, "warning: {}: {} of {} detections have a stamp within {} s of no frame's stamp\n",
+                 s.recorded->file, s.recorded->unused_rows(), s.recorded->rows, s.stamp_tolerance);
   if (out) write_results(*out, res);
   fmt::print("{}{}: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; {} {:.2f} ms per scan",
              quiet ? "" : "\n", info.name, res.frames, info.duration, res.scored_frames, info.burn_in,
@@ -178,6 +198,77 @@ int cmd_replay(int argc, char** argv) {
   SourceInfo info;
   auto src = recorded_source(r["dir"].as<std::vector<std::string>>().front(), info);
   return run_and_report(*src, info, r, "replay");
+}
+
+int cmd_score(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm score",
+      "Score detections that your system produced offline (for example from a ROS bag of simulated\n"
+      "scans) against the ground truth, with the same matching and the same tables as storm run.\n"
+      "SOURCE is a scenario file (simulated again: same seed, same scans and truth) or a recording\n"
+      "folder with a truth.csv (storm replay's layouts). FILE.csv has a header naming at least\n"
+      "stamp,id,x,y,z (world frame; stamp = the scan's stamp, s), optionally vx,vy,vz and\n"
+      "min_x,min_y,min_z,max_x,max_y,max_z; storm run --out writes this format in detections/.\n"
+      "Repeat --detections/--name to compare several files; --detector adds built-in detectors.\n\n"
+      "examples:\n  storm run scenarios/ci/box_crossing.yaml --detector storm-ng --out out/box\n"
+      "  storm score scenarios/ci/box_crossing.yaml --detections out/box/detections/storm-ng.csv --name "
+      "mine\n");
+  auto add = opts.add_options();
+  add_common(add, "");
+  add("detections", "CSV of recorded detections (repeatable)", cxxopts::value<std::vector<std::string>>());
+  add("name", "name of each --detections file in the tables (repeatable, in the same order)",
+      cxxopts::value<std::vector<std::string>>());
+  add("stamp-tolerance", "s between a detection's stamp and its frame's (default 0.001)",
+      cxxopts::value<double>());
+  add("seconds", "simulated time, s (default: the scenario's duration)", cxxopts::value<double>());
+  add("seed", "replace the scenario's seed", cxxopts::value<uint64_t>());
+  add("source", "scenario file or recording folder", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"source"});
+  opts.positional_help("SCENARIO|RECORDING");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("source") || r["source"].as<std::vector<std::string>>().size() != 1)
+    throw UsageError("name one scenario file or recording folder");
+  if (!r.count("detections")) throw UsageError("--detections FILE.csv is required");
+  const auto files = r["detections"].as<std::vector<std::string>>();
+  const auto names = r.count("name") ? r["name"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  if (names.size() != files.size())
+    throw UsageError(fmt::format("{} --detections but {} --name: give each file a name", files.size(),
+                                 names.size()));
+  double tolerance = 1e-3;
+  if (r.count("stamp-tolerance")) {
+    tolerance = r["stamp-tolerance"].as<double>();
+    if (!(tolerance >= 0 && tolerance < 0.05))
+      throw UsageError(fmt::format("--stamp-tolerance {}: allowed 0 <= s < 0.05 (half a scan)", tolerance));
+  }
+  std::vector<DetectorSpec> recorded;
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (names[i].empty() || is_exec_name(names[i]))
+      throw UsageError(fmt::format("--name '{}': a name, not empty and not exec:...", names[i]));
+    for (size_t j = 0; j < i; ++j)
+      if (names[j] == names[i]) throw UsageError(fmt::format("--name {} given twice", names[i]));
+    DetectorSpec s;
+    s.name = names[i];
+    s.recorded = read_detections_csv(files[i]);
+    s.config_source = "recorded: " + files[i];
+    s.stamp_tolerance = tolerance;
+    recorded.push_back(std::move(s));
+  }
+  const std::string source = r["source"].as<std::vector<std::string>>().front();
+  SourceInfo info;
+  std::unique_ptr<FrameSource> src;
+  if (std::filesystem::is_directory(source)) {
+    if (r.count("seed") || r.count("seconds")) throw UsageError("--seed and --seconds are for scenario files");
+    src = recorded_source(source, info);
+    if (!src->has_truth())
+      throw InputError(fmt::format("{}: no truth.csv: nothing to score the detections against", source));
+  } else {
+    src = simulated_source(source, seed_of(r), r.count("seconds") ? r["seconds"].as<double>() : 0.0, info);
+  }
+  return run_and_report(*src, info, r, "score", std::move(recorded));
 }
 
 }  // namespace storm::harness

@@ -36,6 +36,11 @@ SuiteOptions suite_options(const cxxopts::ParseResult& r) {
   if (o.resume && o.out.empty()) throw UsageError("--resume needs --out (the folder of the interrupted run)");
   o.quiet = r.count("quiet") > 0;
   if (r.count("detector-config")) o.detector_config = r["detector-config"].as<std::string>();
+  if (r.count("exec-timeout")) {
+    o.exec_timeout = r["exec-timeout"].as<double>();
+    if (!(o.exec_timeout > 0 && o.exec_timeout <= 3600))
+      throw UsageError(fmt::format("--exec-timeout {}: allowed 0 < s <= 3600", o.exec_timeout));
+  }
   if (r.count("seconds")) {
     o.seconds = r["seconds"].as<double>();
     if (!(o.seconds >= 0.1 && o.seconds <= 3600))
@@ -52,6 +57,7 @@ void add_suite_flags(cxxopts::OptionAdder& add) {
   add("resume", "keep the jobs of --out that finished (their results.json exists), run the rest");
   add("seconds", "cut every scenario to this many seconds", cxxopts::value<double>());
   add("detector-config", "YAML overrides of the detectors' configurations", cxxopts::value<std::string>());
+  add("exec-timeout", "s an exec: detector may take per frame (default 10)", cxxopts::value<double>());
   add("quiet", "no progress bar");
   add("h,help", "show this help");
 }
@@ -143,7 +149,7 @@ int cmd_sweep(int argc, char** argv) {
     fmt::print("{}\n", opts.help());
     return 0;
   }
-  const SuiteOptions o = suite_options(r);
+  SuiteOptions o = suite_options(r);
   const std::string file = r.count("suite") ? r["suite"].as<std::vector<std::string>>().front()
                                             : data_path("scenarios/suites/paper.yaml");
   auto suite = scenarios::load_suite(file);
@@ -157,7 +163,8 @@ int cmd_sweep(int argc, char** argv) {
     }
   }
   if (r.count("detector")) {
-    const auto specs = detector_specs(r["detector"].as<std::string>());
+    const auto specs = detector_specs(r["detector"].as<std::string>(), SpecOptions{o.detector_config, {}, o.exec_timeout});
+    o.exec_base = fs::current_path();  // exec: paths on the command line are from the working folder
     suite.detectors.clear();
     for (const auto& sp : specs) suite.detectors.push_back(sp.name);
   }
@@ -169,8 +176,13 @@ int cmd_sweep(int argc, char** argv) {
                                     }),
                      j.criteria.end());
   const SuiteOutcome s = run_suite(suite, o);
+  size_t errors = 0;
   for (const auto& jo : s.jobs)
-    if (!jo.error.empty()) throw std::runtime_error(fmt::format("job {}: {}", jo.job.id, jo.error));
+    if (!jo.error.empty()) fmt::print(stderr, "error: job {}: {}\n", jo.job.id, jo.error), ++errors;
+  if (errors) {
+    fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
+    return 1;
+  }
   // Group the jobs by scenario (one clutter level), sum the counts over the seeds.
   struct Level {
     std::string scenario, actors;

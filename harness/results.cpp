@@ -1,5 +1,7 @@
 #include "harness/results.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -16,6 +18,17 @@ using json = nlohmann::ordered_json;
 namespace {
 
 std::string dist_key(double d) { return fmt::format("{:.2f}", d); }
+
+}  // namespace
+
+std::string file_name(const std::string& detector) {
+  std::string out;
+  for (const char c : detector)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  return out;
+}
+
+namespace {
 
 json metrics_json(const Metrics& m, const Counts& c) {
   return json{{"precision", m.precision},
@@ -115,6 +128,9 @@ std::string frames_csv(const RunResult& r) {
 void write_results(const std::filesystem::path& dir, const RunResult& r) {
   sim::ensure_writable_dir(dir);
   sim::write_file_atomic(dir / "frames.csv", frames_csv(r));
+  if (!r.detectors.empty()) sim::ensure_writable_dir(dir / "detections");
+  for (const auto& d : r.detectors)
+    sim::write_file_atomic(dir / "detections" / (file_name(d.name) + ".csv"), detections_csv(d.detections));
   sim::write_file_atomic(dir / "results.json", results_json(r).dump(2) + "\n");  // last: marks a finished job
 }
 
@@ -190,9 +206,11 @@ RunResult read_results(const std::filesystem::path& file) {
 
 void print_table(std::FILE* out, const std::vector<std::string>& names,
                  const std::vector<std::array<Metrics, 3>>& m) {
-  fmt::print(out, "{:<10}", "");
+  size_t w = 10;  // the method column fits the longest name (exec: names are long)
+  for (const auto& n : names) w = std::max(w, n.size());
+  fmt::print(out, "{:<{}}", "", w);
   for (double d : kTableDist) fmt::print(out, " | {:^35}", fmt::format("DistThresh = {:.2f} m", d));
-  fmt::print(out, "\n{:<10}", "Method");
+  fmt::print(out, "\n{:<{}}", "Method", w);
   for (int d = 0; d < 3; ++d)
     fmt::print(out, " | {:>10} {:>7} {:>6} {:>8}", "Precision", "Recall", "F1", "PosErr");
   fmt::print(out, "\n");
@@ -200,7 +218,7 @@ void print_table(std::FILE* out, const std::vector<std::string>& names,
     return col == 0 ? m[d][j].precision : col == 1 ? m[d][j].recall : col == 2 ? m[d][j].f1 : m[d][j].pos_err;
   };
   for (size_t d = 0; d < names.size(); ++d) {
-    fmt::print(out, "{:<10}", names[d]);
+    fmt::print(out, "{:<{}}", names[d], w);
     for (size_t j = 0; j < 3; ++j) {
       fmt::print(out, " |");
       for (int col = 0; col < 4; ++col) {

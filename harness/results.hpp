@@ -17,8 +17,11 @@ inline constexpr const char* kResultsSchema = "storm-sil/results/1";
 
 nlohmann::ordered_json results_json(const RunResult& r);
 std::string frames_csv(const RunResult& r);
-/// Writes results.json and frames.csv into `dir` (created).
+/// Writes frames.csv, detections/<detector>.csv (every frame's tracks, for storm score) and, last,
+/// results.json into `dir` (created).
 void write_results(const std::filesystem::path& dir, const RunResult& r);
+/// A detector name as a file name: characters other than letters, digits, '-', '_', '.' become '_'.
+std::string file_name(const std::string& detector);
 
 /// Reads a results.json written by write_results (rows are not in it: left empty). Throws
 /// InputError naming the file and what is wrong.

@@ -22,7 +22,13 @@ std::vector<std::string> split_list(const std::string& list) {
   return out;
 }
 
-std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file) {
+std::unique_ptr<detector::Detector> make_detector(const DetectorSpec& s) {
+  if (s.exec) return make_exec_detector(s.name, *s.exec);
+  if (s.recorded) return make_recorded_detector(s.name, s.recorded, s.stamp_tolerance);
+  return detector::make_detector(s.name, s.config);
+}
+
+std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& o) {
   std::vector<std::string> names;
   if (list == "all") {
     names = detector::available_detectors();
@@ -33,15 +39,28 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const std::str
   for (const auto& n : names) {
     if (std::count(names.begin(), names.end(), n) > 1)
       throw InputError(fmt::format("--detector {}: '{}' named twice", list, n));
+    if (is_exec_name(n)) {
+      DetectorSpec s;
+      s.name = n;
+      s.exec = parse_exec(n, o.base);
+      s.exec->frame_timeout = o.exec_timeout;
+      s.config_source = "exec: " + s.exec->program;
+      for (const auto& a : s.exec->args) s.config_source += " " + a;
+      out.push_back(std::move(s));
+      continue;
+    }
     try {
       detector::default_config(n);
     } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("--detector {}: {}", list, e.what()));
+      throw InputError(fmt::format("--detector {}: {} (or exec:PATH[:ARGS], an external program)", list, e.what()));
     }
-    DetectorSpec s{n, detector::default_config(n), "defaults"};
-    if (!config_file.empty()) {
-      s.config = load_detector_config(config_file, n);
-      s.config_source = config_file;
+    DetectorSpec s;
+    s.name = n;
+    s.config = detector::default_config(n);
+    s.config_source = "defaults";
+    if (!o.config_file.empty()) {
+      s.config = load_detector_config(o.config_file, n);
+      s.config_source = o.config_file;
     }
     if (n == "storm") try {  // its model must load before any job starts
         detector::make_detector(n, s.config);
@@ -105,7 +124,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
   res.has_truth = source.has_truth();
   std::vector<std::unique_ptr<detector::Detector>> dets;
   for (const auto& s : specs) {
-    dets.push_back(detector::make_detector(s.name, s.config));
+    dets.push_back(make_detector(s));
     DetectorResult r;
     r.name = s.name;
     r.config = s.config;
@@ -143,6 +162,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
       r.ms_total += ms;
       rep.tracks.push_back(tracks.size());
       rep.ms.push_back(ms);
+      r.detections.push_back({k, sf.frame.stamp, tracks});
       const auto& st = dets[d]->last_times();
       r.ms_preprocess += st.preprocess;
       r.ms_mos += st.mos;

@@ -4,13 +4,16 @@
 // breakdowns, curves and per-stage times that results.json carries (harness/README.md).
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "detector/detector.hpp"
+#include "harness/external.hpp"
 #include "harness/scoring.hpp"
 #include "harness/source.hpp"
 
@@ -23,17 +26,29 @@ double curve_threshold(int k);  // k = 0 .. kCurvePoints - 1
 constexpr std::array<int, 3> kTableIdx = {14, 9, 4};
 constexpr std::array<double, 3> kTableDist = {0.75, 0.5, 0.25};
 
-/// A detector to run: a built-in name with its configuration, or (later) an external process.
+/// A detector to run: a built-in name with its configuration, an external program
+/// (exec:PATH[:ARGS]) or detections recorded offline (storm score).
 struct DetectorSpec {
   std::string name;
   detector::DetectorConfig config;
-  std::string config_source;  // "defaults" or the YAML file it came from
+  std::string config_source;   // "defaults", the YAML file it came from, or "exec: <command line>"
+  std::optional<ExecSpec> exec;  // exec:PATH[:ARGS]
+  std::shared_ptr<RecordedDetections> recorded;  // storm score --detections
+  double stamp_tolerance = 1e-3;                 // s, recorded detections to a frame's stamp
+};
+/// The detector a spec names, ready for its first frame (an exec: program is started).
+std::unique_ptr<detector::Detector> make_detector(const DetectorSpec& spec);
+struct SpecOptions {
+  std::string config_file;        // YAML overrides of the built-in detectors, empty: defaults
+  std::filesystem::path base;     // relative exec: paths from here (a suite file's folder), empty: cwd
+  double exec_timeout = 10;       // s per frame for exec: detectors
 };
 /// "a,b,c" -> {"a", "b", "c"} (empty items kept, for the caller to reject).
 std::vector<std::string> split_list(const std::string& list);
 /// Resolves "a,b" or "all" to specs with default configs, or overrides from `config_file`
-/// (empty: none). Throws InputError naming an unknown detector and the allowed names.
-std::vector<DetectorSpec> detector_specs(const std::string& list, const std::string& config_file = "");
+/// (empty: none); "exec:PATH[:ARGS]" items are external programs. Throws InputError naming an unknown
+/// detector and the allowed names, or a missing program.
+std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& options = {});
 
 /// One row of the per-frame CSV: a match (both ids), a miss (no detection) or a false positive
 /// (no truth), from the one-to-one matching at the largest curve threshold (1 m). Matching at a
@@ -67,6 +82,7 @@ struct DetectorResult {
   double ms_gridnet = 0;  // storm: GridNet's thread, beside the others (not in ms_total's sum of stages)
   detector::InputWarnings warnings;
   std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
+  std::vector<FrameDetections> detections;  // every frame's tracks, as reported
   [[nodiscard]] Metrics at(double dist) const;  // dist one of the curve's thresholds
 };
 

@@ -126,7 +126,9 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   res.shard = fmt::format("{}/{}", o.shard.first, o.shard.second);
   std::string list;
   for (const auto& d : suite.detectors) list += (list.empty() ? "" : ",") + d;
-  const auto specs = detector_specs(list, o.detector_config);  // rejects unknown names up front
+  SpecOptions so{o.detector_config, o.exec_base ? *o.exec_base : fs::path(suite.file).parent_path(),
+                 o.exec_timeout};
+  const auto specs = detector_specs(list, so);  // rejects unknown names up front
   std::vector<SuiteJobSpec> mine;
   for (const auto& j : all)
     if (in_shard(j.index, o.shard)) mine.push_back(j);
@@ -162,7 +164,7 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
           if (!dir.empty()) write_results(dir, r);
         }
         jo.criteria = check_criteria(mine[i].criteria, r);
-        for (auto& d : r.detectors) d.rows = {};
+        for (auto& d : r.detectors) d.rows = {}, d.detections = {};
         jo.result = std::move(r);
       } catch (const std::exception& e) {
         jo.error = e.what();

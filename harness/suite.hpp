@@ -59,6 +59,9 @@ struct SuiteOptions {
   bool quiet = false;
   std::string detector_config;  // YAML overrides, empty: defaults
   double seconds = 0;           // > 0: cut every scenario to this long
+  double exec_timeout = 10;     // s per frame for exec: detectors
+  /// Where relative exec: paths start; none: the suite file's folder.
+  std::optional<std::filesystem::path> exec_base;
 };
 
 struct SuiteOutcome {

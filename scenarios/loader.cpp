@@ -303,8 +303,17 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
   if (const auto d = Reader::get(root, "detectors")) {
     r.require_sequence(d, "detectors");
     s.detectors.clear();
-    for (size_t i = 0; i < d.size(); ++i)
-      s.detectors.push_back(r.choice(d[i], fmt::format("detectors[{}]", i), known_detectors()));
+    for (size_t i = 0; i < d.size(); ++i) {
+      const std::string key = fmt::format("detectors[{}]", i);
+      const std::string v = r.string(d[i], key);  // exec:PATH[:ARGS]: an external program (harness)
+      if (v.rfind("exec:", 0) == 0 && v.size() > 5) {
+        s.detectors.push_back(v);
+        continue;
+      }
+      auto allowed = known_detectors();
+      allowed.push_back("exec:PATH[:ARGS]");
+      s.detectors.push_back(r.choice(d[i], key, allowed));
+    }
   }
   if (const auto sd = Reader::get(root, "seeds")) {
     r.require_sequence(sd, "seeds");
