@@ -30,6 +30,7 @@ class StormNgDetector final : public Detector {
   [[nodiscard]] std::string name() const override { return "storm-ng"; }
   [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
   [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
+  [[nodiscard]] FrameInsight insight() const override { return {impl_.dynamic_points(), {}, 0.0}; }
 
  private:
   StormNg impl_;
@@ -78,6 +79,7 @@ class DynabloxDetector final : public MosBaseline {
     return out;
   }
   [[nodiscard]] std::string name() const override { return "dynablox"; }
+  [[nodiscard]] FrameInsight insight() const override { return {dynamic_, {}, 0.0}; }
 
  private:
   static constexpr double kMaxExtent = 2.5;  // m
@@ -157,6 +159,10 @@ class StormDetector final : public Detector {
                                                                      static_cast<float>(cfg_.threshold),
                                                                      cfg_.min_cells);
       grid_ms = ms(t0, Clock::now());
+      cells_.clear();  // for views: the cells over the threshold
+      for (size_t k = 0; k < prob.size(); ++k)
+        if (prob[k] >= static_cast<float>(cfg_.threshold))
+          cells_.push_back(models::cell_center(net_.config().bev, center, static_cast<int64_t>(k)));
       return dets;
     });
     auto tracks = impl_.process(f, [&job] { return job.get(); });
@@ -166,6 +172,9 @@ class StormDetector final : public Detector {
     return tracks;
   }
   [[nodiscard]] std::string name() const override { return "storm"; }
+  [[nodiscard]] FrameInsight insight() const override {
+    return {impl_.dynamic_points(), cells_, net_.config().bev.resolution};
+  }
   [[nodiscard]] const StageTimes& last_times() const override { return times_; }
   [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
 
@@ -181,10 +190,13 @@ class StormDetector final : public Detector {
   StormNg impl_;
   models::GridNet net_;
   StageTimes times_;
+  std::vector<Eigen::Vector2d> cells_;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace
+
+std::string model_path(const std::string& path) { return resolve_model(path); }
 
 models::ScanInput gridnet_input(const Frame& f) {
   models::ScanInput in;

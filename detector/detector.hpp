@@ -16,6 +16,14 @@
 
 namespace storm::detector {
 
+/// What a detector decided in its last frame beyond its tracks, for views (storm view): the points
+/// it called dynamic (world frame) and GridNet's dynamic cells. Empty when it has none to show.
+struct FrameInsight {
+  std::vector<Vec3> dynamic_points;
+  std::vector<Eigen::Vector2d> dynamic_cells;  // cell centres, world xy
+  double cell_size = 0;                        // m
+};
+
 class Detector {
  public:
   virtual ~Detector() = default;
@@ -25,6 +33,8 @@ class Detector {
   [[nodiscard]] virtual const StageTimes& last_times() const = 0;
   /// Bad input met so far (frames skipped, points dropped), never a crash.
   [[nodiscard]] virtual const InputWarnings& warnings() const = 0;
+  /// For views; costs a copy, so the harness asks only when it draws.
+  [[nodiscard]] virtual FrameInsight insight() const { return {}; }
 };
 
 /// Every variant is configured by the same structs (MOS, clustering, tracking); each name has its
@@ -49,6 +59,10 @@ std::unique_ptr<Detector> make_detector(const std::string& name);
 std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorConfig& config);
 /// A frame as GridNet takes it (points, pose, body velocity).
 models::ScanInput gridnet_input(const Frame& frame);
+
+/// Where a GridNetUse::model path is read from: as given when it exists (or is absolute), else from
+/// the source tree.
+std::string model_path(const std::string& path);
 
 /// The names make_detector knows now.
 const std::vector<std::string>& available_detectors();

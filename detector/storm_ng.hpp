@@ -35,6 +35,8 @@ class StormNg {
   std::vector<Track> process(const Frame& frame,
                              const std::function<std::vector<Eigen::Vector2d>()>& detections_2d);
   [[nodiscard]] const StageTimes& last_times() const { return times_; }
+  /// The last frame's points called dynamic (world frame, the clusters' seeds grown), for views.
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& dynamic_points() const { return dynamic_; }
   StageTimes& mutable_times() { return times_; }
   [[nodiscard]] const InputWarnings& warnings() const { return mos_.warnings(); }
   [[nodiscard]] static std::string name() { return "storm-ng"; }

@@ -1,24 +1,28 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  cmd_report.cpp
   external.cpp
   cmd_models.cpp
   cmd_run.cpp
   cmd_scenario.cpp
   cmd_simulate.cpp
   cmd_suite.cpp
+  cmd_view.cpp
   cli.cpp
   detector_config.cpp
   frame_from_scan.cpp
   progress.cpp
   recording.cpp
+  report.cpp
   results.cpp
   run.cpp
   source.cpp
   suite.cpp
-  scoring.cpp)
+  scoring.cpp
+  sha256.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector storm::models cxxopts::cxxopts fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs storm::warnings)
+target_link_libraries(storm_harness PUBLIC storm::sim storm::scenarios storm::detector storm::models cxxopts::cxxopts fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::harness storm::warnings ${TCMALLOC_LIB})

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "harness/external.hpp"
+#include "harness/run.hpp"
 #include "harness/source.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/io.hpp"
@@ -30,6 +31,8 @@ const std::vector<Verb>& verbs() {
       {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
        cmd_simulate},
       {"scenario", "check scenario and suite files, draw a scenario's top view", cmd_scenario},
+      {"report", "a report (README.md + index.html + figures) from results.json files", cmd_report},
+      {"view", "bird's-eye views (PNG + AVI video) of detectors side by side on a scenario", cmd_view},
       {"bench", "measure per-scan times (storm bench sim)", cmd_bench},
   };
   return v;
@@ -60,6 +63,7 @@ int run_cli(int argc, char** argv) {
     return 2;
   }
   const std::string first = argv[1];
+  set_command_line(argc, argv);
   if (first == "--help" || first == "-h" || first == "help") {
     print_help();
     return 0;

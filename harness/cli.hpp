@@ -27,6 +27,8 @@ int cmd_demo(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_replay(int argc, char** argv);
 int cmd_score(int argc, char** argv);
+int cmd_report(int argc, char** argv);
+int cmd_view(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);

@@ -8,6 +8,7 @@
 #include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
+#include "harness/report.hpp"
 #include "harness/results.hpp"
 #include "harness/suite.hpp"
 #include "scenarios/loader.hpp"
@@ -183,66 +184,26 @@ int cmd_sweep(int argc, char** argv) {
     fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
     return 1;
   }
-  // Group the jobs by scenario (one clutter level), sum the counts over the seeds.
-  struct Level {
-    std::string scenario, actors;
-    int obstacles = 0;
-    std::vector<std::string> seeds;
-    std::map<std::string, std::array<Counts, kCurvePoints>> counts;
-    std::map<std::string, std::array<double, 6>>
-        ms;  // preprocess, mos, clustering, fusion, total, gridnet (sums)
-    size_t runs = 0;
-  };
-  std::vector<Level> levels;
-  for (const auto& jo : s.jobs) {
-    auto it = std::find_if(levels.begin(), levels.end(),
-                           [&](const Level& l) { return l.scenario == jo.job.scenario_file; });
-    if (it == levels.end()) {
-      const auto spec = scenarios::load_scenario(jo.job.scenario_file);
-      Level l;
-      l.scenario = jo.job.scenario_file;
-      l.obstacles = spec.obstacles.random.count + static_cast<int>(spec.obstacles.fixed.size());
-      for (const auto& a : spec.actors)
-        if (l.actors.find(a.kind) == std::string::npos) l.actors += (l.actors.empty() ? "" : "+") + a.kind;
-      levels.push_back(l);
-      it = levels.end() - 1;
-    }
-    it->seeds.push_back(std::to_string(jo.job.seed));
-    ++it->runs;
-    for (const auto& d : jo.result.detectors) {
-      auto& c = it->counts[d.name];
-      for (int k = 0; k < kCurvePoints; ++k) c[static_cast<size_t>(k)] += d.curve[static_cast<size_t>(k)];
-      auto& m = it->ms[d.name];
-      m[0] += d.ms_preprocess, m[1] += d.ms_mos, m[2] += d.ms_clustering, m[3] += d.ms_fusion,
-          m[4] += d.ms_total, m[5] += d.ms_gridnet;
-    }
-  }
-  std::map<std::string, std::vector<const Level*>> by_actor;
-  std::vector<std::string> actor_order;
-  for (const auto& l : levels) {
-    if (!by_actor.count(l.actors)) actor_order.push_back(l.actors);
-    by_actor[l.actors].push_back(&l);
-  }
-  int table = 1;
-  for (const auto& actors : actor_order) {
-    auto& ls = by_actor[actors];
-    std::sort(ls.begin(), ls.end(),
-              [](const Level* a, const Level* b) { return a->obstacles < b->obstacles; });
-    fmt::print("\nTable {}: {} among static obstacles (counts summed over seeds)\n",
-               table == 1   ? "I"
-               : table == 2 ? "II"
-                            : std::to_string(table),
-               actors);
+  // One clutter level per scenario file, counts summed over the seeds (harness/report.hpp).
+  std::vector<RunResult> runs;
+  for (const auto& jo : s.jobs) runs.push_back(jo.result);
+  const ReportData data = collect_report(runs);
+  int table = 0;
+  for (size_t i = 0; i < data.levels.size();) {
+    const std::string actors = data.levels[i].actors;
     ++table;
-    for (const Level* l : ls) {
+    fmt::print("\nTable {}: {} among static obstacles (counts summed over seeds)\n",
+               table == 1 ? "I" : table == 2 ? "II" : std::to_string(table), actors);
+    for (; i < data.levels.size() && data.levels[i].actors == actors; ++i) {
+      const LevelResult& l = data.levels[i];
       std::string seeds;
-      for (const auto& sd : l->seeds) seeds += (seeds.empty() ? "" : ",") + sd;
-      fmt::print("\n# Obs {}  ({}, seeds {})\n", l->obstacles, l->scenario, seeds);
+      for (const auto sd : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(sd);
+      fmt::print("\n# Obs {}  ({}, seeds {})\n", l.obstacles, l.scenario, seeds);
       std::vector<std::string> names;
       std::vector<std::array<Metrics, 3>> m;
-      for (const auto& d : suite.detectors) {
-        const auto it = l->counts.find(d);
-        if (it == l->counts.end()) continue;
+      for (const auto& d : data.methods) {
+        const auto it = l.counts.find(d);
+        if (it == l.counts.end()) continue;
         names.push_back(d);
         std::array<Metrics, 3> row;
         for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
@@ -254,25 +215,19 @@ int cmd_sweep(int argc, char** argv) {
   fmt::print("\nTable III: runtime, ms per scan (mean over all jobs, this machine, one thread per job)\n");
   fmt::print("{:<10} {:>11} {:>8} {:>11} {:>8} {:>8}\n", "Method", "Pre-process", "MOS", "Clustering",
              "Fusion", "Total");
-  for (const auto& d : suite.detectors) {
-    std::array<double, 6> sum{};
-    size_t n = 0;
-    for (const auto& l : levels)
-      if (const auto it = l.ms.find(d); it != l.ms.end()) {
-        for (size_t k = 0; k < 6; ++k) sum[k] += it->second[k];
-        n += l.runs;
-      }
-    if (!n) continue;
-    for (auto& v : sum) v /= static_cast<double>(n);
-    fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, sum[0], sum[1], sum[2], sum[3],
-               sum[4]);
-    if (sum[5] > 0)
+  for (const auto& d : data.methods) {
+    const StageMeans& t = data.times.at(d);
+    fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, t.preprocess, t.mos, t.clustering,
+               t.fusion, t.total);
+    if (t.gridnet > 0)
       fmt::print(
           "{:<10} {:>11} {:>8.2f} {:>11} {:>8} {:>8.2f}  (GridNet, in its own thread beside the OGM "
           "pipeline)\n",
-          "  GridNet", "-", sum[5], "-", "-", sum[5]);
+          "  GridNet", "-", t.gridnet, "-", "-", t.gridnet);
   }
-  if (!o.out.empty()) fmt::print("\nwritten: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());
+  if (!o.out.empty())
+    fmt::print("\nwritten: {0}/suite.json, {0}/junit.xml, {0}/jobs/ (storm report {0} --out DIR makes the report)\n",
+               o.out.string());
   return 0;
 }
 

@@ -47,11 +47,14 @@ json results_json(const RunResult& r) {
   json j;
   j["schema"] = kResultsSchema;
   j["storm_version"] = STORM_VERSION;
+  j["command"] = r.command;
   j["source"] = {{"name", r.source.name},
                  {"file", r.source.file},
                  {"seed", r.source.seed ? json(*r.source.seed) : json(nullptr)},
                  {"duration", r.source.duration},
-                 {"burn_in", r.source.burn_in}};
+                 {"burn_in", r.source.burn_in},
+                 {"obstacles", r.source.obstacles >= 0 ? json(r.source.obstacles) : json(nullptr)},
+                 {"actors", r.source.actors}};
   j["frames"] = r.frames;
   j["scored_frames"] = r.scored_frames;
   j["has_truth"] = r.has_truth;
@@ -61,6 +64,9 @@ json results_json(const RunResult& r) {
     json dj;
     dj["name"] = d.name;
     dj["config"] = d.config_source;
+    dj["config_text"] = d.config_text;
+    dj["model"] = d.model_file.empty() ? json(nullptr)
+                                       : json{{"file", d.model_file}, {"sha256", d.model_sha256}};
     json mj;
     for (size_t t = 0; t < 3; ++t) {
       const auto& c = d.curve[static_cast<size_t>(kTableIdx[t])];
@@ -156,6 +162,10 @@ RunResult read_results(const std::filesystem::path& file) {
     if (!s.at("seed").is_null()) r.source.seed = s.at("seed").get<uint64_t>();
     r.source.duration = s.at("duration").get<double>();
     r.source.burn_in = s.at("burn_in").get<double>();
+    r.command = j.value("command", std::string());
+    r.version = j.value("storm_version", std::string());
+    if (s.contains("obstacles") && !s.at("obstacles").is_null()) r.source.obstacles = s.at("obstacles").get<int>();
+    r.source.actors = s.value("actors", std::string());
     r.frames = j.at("frames").get<uint64_t>();
     r.scored_frames = j.at("scored_frames").get<uint64_t>();
     r.has_truth = j.at("has_truth").get<bool>();
@@ -164,6 +174,11 @@ RunResult read_results(const std::filesystem::path& file) {
       DetectorResult d;
       d.name = dj.at("name").get<std::string>();
       d.config_source = dj.at("config").get<std::string>();
+      d.config_text = dj.value("config_text", std::string());
+      if (dj.contains("model") && dj.at("model").is_object()) {
+        d.model_file = dj.at("model").at("file").get<std::string>();
+        d.model_sha256 = dj.at("model").at("sha256").get<std::string>();
+      }
       const auto& curve = dj.at("curve");
       if (curve.size() != static_cast<size_t>(kCurvePoints))
         throw InputError(fmt::format("{}: detector {}: {} curve points, expected {}", file.string(), d.name,

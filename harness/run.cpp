@@ -3,12 +3,35 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include <fmt/format.h>
 
 #include "harness/detector_config.hpp"
+#include "harness/sha256.hpp"
+#include "storm_version.hpp"
 
 namespace storm::harness {
+
+namespace {
+std::string& command_line_storage() {
+  static std::string s;
+  return s;
+}
+}  // namespace
+
+const std::string& command_line() { return command_line_storage(); }
+void set_command_line(int argc, char** argv) {
+  std::string s = "storm";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool plain = !a.empty() && a.find_first_not_of(
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_./:,=+@%") == std::string::npos;
+    s += " " + (plain ? a : "'" + a + "'");
+  }
+  command_line_storage() = s;
+}
 
 double curve_threshold(int k) { return static_cast<double>(k + 1) / 20.0; }
 
@@ -61,9 +84,13 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOpti
     if (!o.config_file.empty()) {
       s.config = load_detector_config(o.config_file, n);
       s.config_source = o.config_file;
+      std::ifstream in(o.config_file, std::ios::binary);
+      s.config_text.assign(std::istreambuf_iterator<char>(in), {});
     }
     if (n == "storm") try {  // its model must load before any job starts
         detector::make_detector(n, s.config);
+        s.model_file = detector::model_path(s.config.gridnet.model);
+        s.model_sha256 = sha256_file(s.model_file);
       } catch (const std::invalid_argument& e) {
         throw InputError(e.what());
       }
@@ -119,6 +146,8 @@ using Clock = std::chrono::steady_clock;
 RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector<DetectorSpec>& specs,
                   const RunOptions& o) {
   RunResult res;
+  res.command = command_line();
+  res.version = STORM_VERSION;
   res.source = info;
   res.frames = source.frames();
   res.has_truth = source.has_truth();
@@ -129,6 +158,9 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     r.name = s.name;
     r.config = s.config;
     r.config_source = s.config_source;
+    r.config_text = s.config_text;
+    r.model_file = s.model_file;
+    r.model_sha256 = s.model_sha256;
     res.detectors.push_back(std::move(r));
   }
   // attribute -> bin -> counts, per detector, while running (ordered at the end)

@@ -35,6 +35,8 @@ struct DetectorSpec {
   std::optional<ExecSpec> exec;  // exec:PATH[:ARGS]
   std::shared_ptr<RecordedDetections> recorded;  // storm score --detections
   double stamp_tolerance = 1e-3;                 // s, recorded detections to a frame's stamp
+  std::string config_text;                       // the --detector-config file's text (empty: defaults)
+  std::string model_file, model_sha256;          // storm: the GridNet model it loads
 };
 /// The detector a spec names, ready for its first frame (an exec: program is started).
 std::unique_ptr<detector::Detector> make_detector(const DetectorSpec& spec);
@@ -72,7 +74,7 @@ struct BinCounts {
 };
 
 struct DetectorResult {
-  std::string name, config_source;
+  std::string name, config_source, config_text, model_file, model_sha256;
   detector::DetectorConfig config;
   std::array<Counts, kCurvePoints> curve;  // summed over the scored frames
   /// attribute ("kind", "speed", "visibility", "proximity") -> bin label -> counts (bins in order)
@@ -87,6 +89,8 @@ struct DetectorResult {
 };
 
 struct RunResult {
+  std::string command;  // the command line that ran it (harness::command_line())
+  std::string version;  // storm-sil's version that ran it
   SourceInfo source;
   uint64_t frames = 0, scored_frames = 0;
   bool has_truth = true;
@@ -111,6 +115,10 @@ struct RunOptions {
   std::function<void(uint64_t, uint64_t)> progress;
   std::function<void(const FrameReport&)> on_frame;
 };
+
+/// The storm command line of this process (set by run_cli), recorded in results.json.
+const std::string& command_line();
+void set_command_line(int argc, char** argv);
 
 /// Whether an actor at `center` counts as ground truth for a sensor at T_world_sensor: within
 /// range and the vertical field of view, occluded or not (as motion capture sees it).

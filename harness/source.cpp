@@ -67,7 +67,7 @@ uint64_t frames_for(double seconds, double rate) {
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
                                               double seconds, SourceInfo& info) {
   if (scenario_file.empty()) {
-    info = {"demo", "", seed.value_or(1), seconds > 0 ? seconds : 5.0, 2.0};
+    info = {"demo", "", seed.value_or(1), seconds > 0 ? seconds : 5.0, 2.0, -1, "box"};
     const uint64_t frames = frames_for(info.duration, 10.0);
     sim::SimulatorConfig cfg;
     cfg.seed = *info.seed;
@@ -76,7 +76,11 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
   }
   auto built = std::make_unique<scenarios::BuiltScenario>(
       scenarios::build_scenario(scenarios::load_scenario(scenario_file), seed));
-  info = {built->spec.name, scenario_file, built->spec.seed, built->spec.duration, built->spec.burn_in};
+  info = {built->spec.name, scenario_file, built->spec.seed, built->spec.duration, built->spec.burn_in, -1, ""};
+  info.obstacles = built->spec.obstacles.random.count + static_cast<int>(built->spec.obstacles.fixed.size());
+  for (const auto& a : built->spec.actors)
+    if (("+" + info.actors + "+").find("+" + a.kind + "+") == std::string::npos)
+      info.actors += (info.actors.empty() ? "" : "+") + a.kind;
   if (seconds > 0) {
     if (seconds > built->spec.duration + 1e-9)
       throw InputError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", seconds,

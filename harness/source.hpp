@@ -54,6 +54,8 @@ struct SourceInfo {
   std::optional<uint64_t> seed;  // simulated only
   double duration = 0;           // s of frames
   double burn_in = 0;            // s from the first frame's start left out of the scores
+  int obstacles = -1;            // static obstacles of the scenario (its clutter level); -1: unknown
+  std::string actors;            // the actors' kinds, "person+quadcopter", in order of appearance
 };
 
 /// Whole frames in `seconds` at `rate` Hz; throws UsageError (a bad --seconds) unless 1 frame .. 3600 s.

@@ -15,12 +15,13 @@ add_executable(storm_tests
   test_harness.cpp
   test_lvdot.cpp
   test_mid360.cpp
+  test_report.cpp
   test_motion_segmenter.cpp
   test_scenarios.cpp
   test_storm_ng.cpp
   test_simulator.cpp
   test_writers.cpp)
-target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness Catch2::Catch2 storm::warnings ${TCMALLOC_LIB})
+target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness Catch2::Catch2 storm::warnings opencv_videoio opencv_core ${TCMALLOC_LIB})
 target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>" STORM_EXEC_CLIENT="$<TARGET_FILE:storm-exec-client>" STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(storm_tests storm storm-exec-client)
 catch_discover_tests(storm_tests)
@@ -30,7 +31,7 @@ add_test(NAME cli.help COMMAND storm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: storm <verb>")
 add_test(NAME cli.version COMMAND storm --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^storm ${PROJECT_VERSION}")
-foreach(verb demo run replay score suite merge sweep dataset train simulate scenario bench)
+foreach(verb demo run replay score report view suite merge sweep dataset train simulate scenario bench)
   add_test(NAME cli.${verb}.help COMMAND storm ${verb} --help)
   set_tests_properties(cli.${verb}.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 endforeach()
