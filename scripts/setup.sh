@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
   libembree-dev libeigen3-dev libfmt-dev libcxxopts-dev catch2 libyaml-cpp-dev libopencv-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libtcmalloc-minimal4
+  python3 python3-matplotlib
 )
 
 missing=()
