@@ -16,6 +16,20 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(STORM_BUILD_TESTS "Build the Catch2 tests" ON)
+# Sanitizer and fuzzing builds (scripts/sanitize.sh): clang, -fsanitize=address,undefined on every
+# target, libFuzzer targets under tests/fuzz. tcmalloc is left out there (it fights ASan's allocator).
+option(STORM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(STORM_FUZZ "Build the libFuzzer targets (tests/fuzz, clang only)" OFF)
+if(STORM_SANITIZE OR STORM_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STORM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STORM_FUZZ needs clang (CXX=clang++ CC=clang), libFuzzer: libclang-rt-14-dev")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Only Debian 12 packages; nothing is downloaded during the build (scripts/setup.sh installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -28,7 +42,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); BLAS: libopenblas0-openmp via alternatives
 # tcmalloc: glibc malloc made LibTorch training 4-10x slower here (libtcmalloc-minimal4 ships no
 # dev symlink, so the library is linked by its path).
-find_library(TCMALLOC_LIB NAMES tcmalloc_minimal libtcmalloc_minimal.so.4 REQUIRED)
+if(STORM_SANITIZE OR STORM_FUZZ)
+  set(TCMALLOC_LIB "")
+else()
+  find_library(TCMALLOC_LIB NAMES tcmalloc_minimal libtcmalloc_minimal.so.4 REQUIRED)
+endif()
 
 # Warnings live in one INTERFACE target that every project target links privately.
 add_library(storm_warnings INTERFACE)
@@ -47,4 +65,7 @@ add_subdirectory(harness)
 if(STORM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(STORM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -6,6 +6,7 @@ add_library(storm_harness STATIC
   cmd_run.cpp
   cmd_scenario.cpp
   cmd_simulate.cpp
+  cmd_soak.cpp
   cmd_suite.cpp
   cmd_view.cpp
   cli.cpp

@@ -5,9 +5,11 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "harness/external.hpp"
 #include "harness/run.hpp"
+#include "models/gridnet.hpp"
 #include "harness/source.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/io.hpp"
@@ -34,6 +36,7 @@ const std::vector<Verb>& verbs() {
       {"report", "a report (README.md + index.html + figures) from results.json files", cmd_report},
       {"view", "bird's-eye views (PNG + AVI video) of detectors side by side on a scenario", cmd_view},
       {"bench", "measure per-scan times (storm bench sim)", cmd_bench},
+      {"soak", "simulate and detect for an hour (or --minutes): memory and per-scan time per minute", cmd_soak},
   };
   return v;
 }
@@ -90,6 +93,12 @@ int run_cli(int argc, char** argv) {
       return 2;
     } catch (const sim::OutputError& e) {
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
+    } catch (const models::ModelError& e) {  // a missing, truncated or foreign model file
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
+    } catch (const std::filesystem::filesystem_error& e) {  // an unreadable file or folder
+      fmt::print(stderr, "storm {}: cannot read or write '{}': {}\n", v.name, e.path1().string(), e.code().message());
       return 2;
     } catch (const std::invalid_argument& e) {  // a bad configuration value
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());

@@ -29,6 +29,7 @@ int cmd_replay(int argc, char** argv);
 int cmd_score(int argc, char** argv);
 int cmd_report(int argc, char** argv);
 int cmd_view(int argc, char** argv);
+int cmd_soak(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);

@@ -99,6 +99,7 @@ int cmd_dataset(int argc, char** argv) {
   auto add = opts.add_options();
   add("out", "dataset folder", cxxopts::value<std::string>());
   add("seconds", "cut every sequence to this long (default: the recipe's)", cxxopts::value<double>());
+  add("resume", "keep the complete sequences of an interrupted run (always done; accepted for scripts)");
   add("quiet", "no progress bar");
   add("h,help", "show this help");
   add("recipe", "recipe file", cxxopts::value<std::vector<std::string>>());
@@ -116,6 +117,7 @@ int cmd_dataset(int argc, char** argv) {
   const Recipe rec = load_recipe(recipe_file);
   const fs::path out = r["out"].as<std::string>();
   sim::ensure_writable_dir(out);
+  sim::remove_stale_temporaries(out);  // a killed run's half-written files, never under final names
   const models::BevConfig bev;
   double seconds = r.count("seconds") ? r["seconds"].as<double>() : rec.seconds;
   size_t kept = 0, written = 0;
@@ -222,6 +224,15 @@ int cmd_train(int argc, char** argv) {
   const std::string out = r["out"].as<std::string>();
   if (!fs::is_directory(fs::path(dataset) / "train"))
     throw InputError(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
+  {  // the model's folder must be writable before hours of training, not after the first epoch
+    const fs::path parent = fs::path(out).parent_path();
+    sim::ensure_writable_dir(parent.empty() ? fs::path(".") : parent);
+  }
+  if (o.resume) {  // a killed run's half-written model or checkpoint (never under the final names)
+    const fs::path dir = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+    sim::remove_stale_temporaries(dir, fs::path(out).filename().string());
+    sim::remove_stale_temporaries(dir, fs::path(out).filename().string() + ".ckpt");
+  }
   std::unique_ptr<Progress> bar;
   int epoch = 0;
   o.log = [&](const std::string& line) {

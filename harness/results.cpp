@@ -47,7 +47,6 @@ json results_json(const RunResult& r) {
   json j;
   j["schema"] = kResultsSchema;
   j["storm_version"] = STORM_VERSION;
-  j["command"] = r.command;
   j["source"] = {{"name", r.source.name},
                  {"file", r.source.file},
                  {"seed", r.source.seed ? json(*r.source.seed) : json(nullptr)},
@@ -58,7 +57,6 @@ json results_json(const RunResult& r) {
   j["frames"] = r.frames;
   j["scored_frames"] = r.scored_frames;
   j["has_truth"] = r.has_truth;
-  j["sim_ms_per_scan"] = r.sim_ms;
   json dets = json::array();
   for (const auto& d : r.detectors) {
     json dj;
@@ -96,14 +94,30 @@ json results_json(const RunResult& r) {
       bj[attr] = arr;
     }
     dj["breakdown"] = bj;
-    dj["ms_per_scan"] = {{"total", d.ms_total},   {"preprocess", d.ms_preprocess},
-                         {"mos", d.ms_mos},       {"clustering", d.ms_clustering},
-                         {"fusion", d.ms_fusion}, {"gridnet", d.ms_gridnet}};
     dj["warnings"] = {{"rejected_frames", d.warnings.rejected_frames},
                       {"dropped_points", d.warnings.dropped_points},
                       {"last", d.warnings.last}};
     dets.push_back(dj);
   }
+  j["detectors"] = dets;
+  return j;
+}
+
+json run_json(const RunResult& r) {
+  json j;
+  j["schema"] = kRunSchema;
+  j["command"] = r.command;
+  j["sim_ms_per_scan"] = r.sim_ms;
+  json dets = json::array();
+  for (const auto& d : r.detectors)
+    dets.push_back({{"name", d.name},
+                    {"ms_per_scan",
+                     {{"total", d.ms_total},
+                      {"preprocess", d.ms_preprocess},
+                      {"mos", d.ms_mos},
+                      {"clustering", d.ms_clustering},
+                      {"fusion", d.ms_fusion},
+                      {"gridnet", d.ms_gridnet}}}});
   j["detectors"] = dets;
   return j;
 }
@@ -137,8 +151,44 @@ void write_results(const std::filesystem::path& dir, const RunResult& r) {
   if (!r.detectors.empty()) sim::ensure_writable_dir(dir / "detections");
   for (const auto& d : r.detectors)
     sim::write_file_atomic(dir / "detections" / (file_name(d.name) + ".csv"), detections_csv(d.detections));
+  sim::write_file_atomic(dir / "run.json", run_json(r).dump(2) + "\n");
   sim::write_file_atomic(dir / "results.json", results_json(r).dump(2) + "\n");  // last: marks a finished job
 }
+
+namespace {
+
+/// Timing and the command line (run.json beside results.json): absent is fine (nothing timed).
+void read_run_info(const std::filesystem::path& file, RunResult& r) {
+  if (!std::filesystem::exists(file)) return;
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    const json j = json::parse(ss.str());
+    if (j.value("schema", std::string()) != kRunSchema)
+      throw InputError(fmt::format("{}: schema '{}': expected '{}'", file.string(),
+                                   j.value("schema", std::string("(none)")), kRunSchema));
+    r.command = j.at("command").get<std::string>();
+    r.sim_ms = j.at("sim_ms_per_scan").get<double>();
+    for (const auto& dj : j.at("detectors")) {
+      const std::string name = dj.at("name").get<std::string>();
+      for (auto& d : r.detectors) {
+        if (d.name != name) continue;
+        const auto& m = dj.at("ms_per_scan");
+        d.ms_total = m.at("total").get<double>();
+        d.ms_preprocess = m.at("preprocess").get<double>();
+        d.ms_mos = m.at("mos").get<double>();
+        d.ms_clustering = m.at("clustering").get<double>();
+        d.ms_fusion = m.at("fusion").get<double>();
+        d.ms_gridnet = m.value("gridnet", 0.0);
+      }
+    }
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: not a run.json of storm run: {}", file.string(), e.what()));
+  }
+}
+
+}  // namespace
 
 RunResult read_results(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -162,14 +212,12 @@ RunResult read_results(const std::filesystem::path& file) {
     if (!s.at("seed").is_null()) r.source.seed = s.at("seed").get<uint64_t>();
     r.source.duration = s.at("duration").get<double>();
     r.source.burn_in = s.at("burn_in").get<double>();
-    r.command = j.value("command", std::string());
     r.version = j.value("storm_version", std::string());
     if (s.contains("obstacles") && !s.at("obstacles").is_null()) r.source.obstacles = s.at("obstacles").get<int>();
     r.source.actors = s.value("actors", std::string());
     r.frames = j.at("frames").get<uint64_t>();
     r.scored_frames = j.at("scored_frames").get<uint64_t>();
     r.has_truth = j.at("has_truth").get<bool>();
-    r.sim_ms = j.at("sim_ms_per_scan").get<double>();
     for (const auto& dj : j.at("detectors")) {
       DetectorResult d;
       d.name = dj.at("name").get<std::string>();
@@ -200,19 +248,13 @@ RunResult read_results(const std::filesystem::path& file) {
           out.emplace_back(b.at("bin").get<std::string>(), c);
         }
       }
-      const auto& m = dj.at("ms_per_scan");
-      d.ms_total = m.at("total").get<double>();
-      d.ms_preprocess = m.at("preprocess").get<double>();
-      d.ms_mos = m.at("mos").get<double>();
-      d.ms_clustering = m.at("clustering").get<double>();
-      d.ms_fusion = m.at("fusion").get<double>();
-      d.ms_gridnet = m.value("gridnet", 0.0);
       const auto& w = dj.at("warnings");
       d.warnings.rejected_frames = w.at("rejected_frames").get<size_t>();
       d.warnings.dropped_points = w.at("dropped_points").get<size_t>();
       d.warnings.last = w.at("last").get<std::string>();
       r.detectors.push_back(std::move(d));
     }
+    read_run_info(file.parent_path() / "run.json", r);
     return r;
   } catch (const json::exception& e) {
     throw InputError(fmt::format("{}: not a results.json of storm run: {}", file.string(), e.what()));

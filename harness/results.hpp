@@ -14,16 +14,21 @@
 namespace storm::harness {
 
 inline constexpr const char* kResultsSchema = "storm-sil/results/1";
+inline constexpr const char* kRunSchema = "storm-sil/run/1";
 
+/// The scores: the same bytes for the same inputs and seeds, however many jobs ran beside.
 nlohmann::ordered_json results_json(const RunResult& r);
+/// What varies between identical runs: per-scan times and the command line (run.json).
+nlohmann::ordered_json run_json(const RunResult& r);
 std::string frames_csv(const RunResult& r);
-/// Writes frames.csv, detections/<detector>.csv (every frame's tracks, for storm score) and, last,
-/// results.json into `dir` (created).
+/// Writes frames.csv, detections/<detector>.csv (every frame's tracks, for storm score), run.json
+/// and, last, results.json into `dir` (created).
 void write_results(const std::filesystem::path& dir, const RunResult& r);
 /// A detector name as a file name: characters other than letters, digits, '-', '_', '.' become '_'.
 std::string file_name(const std::string& detector);
 
-/// Reads a results.json written by write_results (rows are not in it: left empty). Throws
+/// Reads a results.json written by write_results, with the run.json beside it when there is one
+/// (rows are not in it: left empty). Throws
 /// InputError naming the file and what is wrong.
 RunResult read_results(const std::filesystem::path& file);
 

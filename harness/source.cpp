@@ -65,7 +65,7 @@ uint64_t frames_for(double seconds, double rate) {
 }
 
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
-                                              double seconds, SourceInfo& info) {
+                                              double seconds, SourceInfo& info, double duration) {
   if (scenario_file.empty()) {
     info = {"demo", "", seed.value_or(1), seconds > 0 ? seconds : 5.0, 2.0, -1, "box"};
     const uint64_t frames = frames_for(info.duration, 10.0);
@@ -74,8 +74,9 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
     return std::make_unique<SimSource>(
         nullptr, std::make_unique<sim::BuiltinScene>(sim::make_demo_scene(info.duration + 0.2)), cfg, frames);
   }
-  auto built = std::make_unique<scenarios::BuiltScenario>(
-      scenarios::build_scenario(scenarios::load_scenario(scenario_file), seed));
+  auto spec = scenarios::load_scenario(scenario_file);
+  if (duration > 0) spec.duration = duration;
+  auto built = std::make_unique<scenarios::BuiltScenario>(scenarios::build_scenario(spec, seed));
   info = {built->spec.name, scenario_file, built->spec.seed, built->spec.duration, built->spec.burn_in, -1, ""};
   info.obstacles = built->spec.obstacles.random.count + static_cast<int>(built->spec.obstacles.fixed.size());
   for (const auto& a : built->spec.actors)

@@ -63,8 +63,10 @@ uint64_t frames_for(double seconds, double rate);
 
 /// A simulated scenario file (seed: replaces the file's), or the built-in demo room (file empty).
 /// `seconds` <= 0: the scenario's duration (5 s for the demo).
+/// `duration` > 0 replaces the scenario's duration before it is built (storm soak: an hour of a
+/// one-minute scenario; people and quadcopters plan their paths for it).
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
-                                              double seconds, SourceInfo& info);
+                                              double seconds, SourceInfo& info, double duration = 0);
 
 /// A recorded sequence: `dir` holds velodyne/*.bin + poses.txt + times.txt (+ odometry.csv,
 /// truth.csv), or *.pcd + a poses CSV (odometry.csv or poses.csv: columns stamp,x,y,z,qw,qx,qy,qz,

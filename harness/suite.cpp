@@ -133,6 +133,7 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   for (const auto& j : all)
     if (in_shard(j.index, o.shard)) mine.push_back(j);
   if (!o.out.empty()) sim::ensure_writable_dir(o.out / "jobs");
+  if (o.resume && !o.out.empty()) sim::remove_stale_temporaries(o.out);  // left by a killed run
   // Frames of every job, for the progress bar.
   uint64_t total_frames = 0;
   std::vector<double> durations(mine.size());
@@ -381,12 +382,20 @@ SuiteOutcome merge_suites(const std::vector<fs::path>& dirs, const fs::path& out
     const fs::path src = from[idx] / "jobs" / j.job.id, dst = out / "jobs" / j.job.id;
     if (fs::exists(src) && fs::weakly_canonical(src) != fs::weakly_canonical(dst)) {
       fs::create_directories(dst);
-      for (const char* f : {"frames.csv", "results.json"}) {
-        std::ifstream in(src / f, std::ios::binary);
-        if (!in) continue;
+      for (const auto& e : fs::recursive_directory_iterator(src)) {  // results.json last: it marks the job done
+        if (!e.is_regular_file() || e.path().filename() == "results.json") continue;
+        const fs::path to = dst / fs::relative(e.path(), src);
+        fs::create_directories(to.parent_path());
+        std::ifstream in(e.path(), std::ios::binary);
         std::stringstream ss;
         ss << in.rdbuf();
-        sim::write_file_atomic(dst / f, ss.str());
+        sim::write_file_atomic(to, ss.str());
+      }
+      if (fs::exists(src / "results.json")) {
+        std::ifstream in(src / "results.json", std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        sim::write_file_atomic(dst / "results.json", ss.str());
       }
     }
     merged.jobs.push_back(std::move(j));

@@ -3,9 +3,13 @@
 
 #include <torch/torch.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -274,12 +278,20 @@ void GridNet::save(const std::string& path, const std::string& card, bool with_o
   }
   ar.write("storm_config", c10::IValue(config_string(impl_->cfg)));
   ar.write("storm_card", c10::IValue(card));
-  const std::string tmp = path + ".tmp";
-  try {
-    ar.save_to(tmp);
-  } catch (const c10::Error& e) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(fmt::format("cannot write '{}': {}", path, e.what_without_backtrace()));
+  // Through memory: a zip written to a path names its records after the file, so the same weights
+  // would give different bytes under different names.
+  std::ostringstream bytes;
+  ar.save_to(bytes);
+  const std::string data = bytes.str();
+  const std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());  // sim::write_file_atomic's pattern
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(data.data(), static_cast<std::streamsize>(data.size()));
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+    }
   }
   std::filesystem::rename(tmp, path);
   impl_->card = card;

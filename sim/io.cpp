@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,29 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
     ::unlink(tmp.c_str());
     throw OutputError(fmt::format("cannot write '{}': {}", path.string(), std::strerror(e)));
   }
+}
+
+bool is_temporary_name(const std::string& name) {
+  const size_t at = name.rfind(".tmp.");
+  return at != std::string::npos && at > 0 && at + 5 < name.size() &&
+         name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
+size_t remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!it->is_regular_file(ec) || !is_temporary_name(name)) continue;
+    if (!prefix.empty() && name.rfind(prefix + ".tmp.", 0) != 0) continue;
+    stale.push_back(it->path());
+  }
+  size_t n = 0;
+  for (const auto& p : stale) n += fs::remove(p, ec);
+  return n;
 }
 
 void ensure_writable_dir(const std::filesystem::path& dir) {

@@ -2,6 +2,7 @@
 // Crash-safe file output: a file appears under its final name only once it is complete.
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace storm::sim {
@@ -18,5 +19,10 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
 /// Creates the folder (and parents); throws OutputError naming it if it cannot be made or
 /// is not writable.
 void ensure_writable_dir(const std::filesystem::path& dir);
+/// Whether a file name is a temporary of write_file_atomic: "<final name>.tmp.<pid>".
+bool is_temporary_name(const std::string& file_name);
+/// Removes the temporaries a killed writer left under `dir` (recursively), only names of
+/// write_file_atomic's pattern; with `prefix`, only "<prefix>.tmp.<pid>". Returns how many.
+size_t remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix = "");
 
 }  // namespace storm::sim

@@ -4,6 +4,7 @@ include(Catch)
 add_executable(storm_tests
   main.cpp
   sim_helpers.cpp
+  test_bad_input.cpp
   test_cli.cpp
   test_mesh_trajectory.cpp
   test_scoring.cpp
@@ -12,6 +13,7 @@ add_executable(storm_tests
   test_dubins_ekf.cpp
   test_external.cpp
   test_gridnet.cpp
+  test_hardening.cpp
   test_harness.cpp
   test_lvdot.cpp
   test_mid360.cpp
@@ -31,7 +33,7 @@ add_test(NAME cli.help COMMAND storm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: storm <verb>")
 add_test(NAME cli.version COMMAND storm --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^storm ${PROJECT_VERSION}")
-foreach(verb demo run replay score report view suite merge sweep dataset train simulate scenario bench)
+foreach(verb demo run replay score report view soak suite merge sweep dataset train simulate scenario bench)
   add_test(NAME cli.${verb}.help COMMAND storm ${verb} --help)
   set_tests_properties(cli.${verb}.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 endforeach()

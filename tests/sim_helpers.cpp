@@ -10,6 +10,8 @@
 #include <limits>
 #include <sstream>
 
+#include <fmt/format.h>
+
 namespace storm::test {
 
 double ray_to_room(const sim::Vec3& o, const sim::Vec3& d, const sim::Vec3& room) {
@@ -39,6 +41,26 @@ std::pair<int, std::string> shell(const std::string& args) {
   while (size_t n = std::fread(buf.data(), 1, buf.size(), f)) out.append(buf.data(), n);
   const int status = ::pclose(f);
   return {WEXITSTATUS(status), out};
+}
+
+bool kill_after(const std::string& args, double seconds) {
+  const std::string cmd = fmt::format(
+      "bash -c '( exec {} {} >/dev/null 2>&1 ) & p=$!; sleep {}; if kill -9 $p 2>/dev/null; then echo killed; fi; "
+      "wait $p 2>/dev/null; true'",
+      STORM_BINARY, args, seconds);
+  FILE* f = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 256> buf{};
+  while (size_t n = std::fread(buf.data(), 1, buf.size(), f)) out.append(buf.data(), n);
+  ::pclose(f);
+  return out.find("killed") != std::string::npos;
+}
+
+std::map<std::string, std::string> tree(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[std::filesystem::relative(e.path(), dir).string()] = read_file(e.path());
+  return out;
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {

@@ -1,6 +1,7 @@
 #pragma once
 // Tiny analytic scenes and exact answers for the simulator's tests.
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "sim/simulator.hpp"
@@ -17,6 +18,10 @@ sim::Vec3 world_point(const sim::Scan& scan, const sim::Point& p);
 std::filesystem::path temp_dir(const std::string& name);
 /// Runs the storm binary with `args` through the shell: exit code and stdout + stderr.
 std::pair<int, std::string> shell(const std::string& args);
+/// Starts the storm binary with `args`, SIGKILLs it after `seconds`; true when it was still running.
+bool kill_after(const std::string& args, double seconds);
+/// Every regular file under `dir`: relative path -> bytes.
+std::map<std::string, std::string> tree(const std::filesystem::path& dir);
 /// Writes `text` to `path`.
 void write_text(const std::filesystem::path& path, const std::string& text);
 /// Whole file as bytes.

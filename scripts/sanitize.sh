@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The hardening run (CI calls it after the tests): a clang build with AddressSanitizer +
+# UndefinedBehaviorSanitizer (and libFuzzer's coverage) of everything; the unit tests in it; then
+# every libFuzzer target (tests/fuzz) on its seed corpus and its saved crash inputs, briefly.
+#   FUZZ_SECONDS=12 (per target)   STORM_ASAN_DIR=build-asan   SANITIZE_TESTS=<ctest -R regex>
+set -euo pipefail
+cd "$(dirname "$0")/.."
+need=()
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if ((${#need[@]})); then
+  echo "sanitize: installing ${need[*]}"
+  if [[ $(id -u) -ne 0 ]]; then echo "sanitize: run as root to install packages" >&2; exit 2; fi
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${need[@]}" >/dev/null
+fi
+BUILD=${STORM_ASAN_DIR:-build-asan}
+FUZZ_SECONDS=${FUZZ_SECONDS:-12}
+CC=clang CXX=clang++ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTORM_FUZZ=ON >/dev/null
+cmake --build "$BUILD" -j2
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Unit tests under the sanitizers: all but the GridNet training ones (minutes under ASan; the
+# Release run covers them) and the timing-bound soak/hardening kills.
+(cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} \
+  -E "storm dataset writes|storm train|killed|the same suite and seeds")
+# Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
+# saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.
+for t in scenario detector_config recording detections model; do
+  work=$(mktemp -d)
+  cp -r "tests/fuzz/corpus/$t/." "$work/"
+  echo "fuzz_$t: ${FUZZ_SECONDS} s"
+  rc=0
+  "$BUILD/tests/fuzz/fuzz_$t" "$work" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=3000 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$work/" >"$work.log" 2>&1 || rc=$?
+  grep -E "^stat::(number_of_executed_units|peak_rss_mb)" "$work.log" | tr '\n' ' '; echo
+  if ((rc != 0)); then
+    tail -40 "$work.log" >&2
+    echo "fuzz_$t failed (exit $rc); the input is saved as $work/crash-* (keep it in tests/fuzz/regressions/$t/)" >&2
+    exit 1
+  fi
+  rm -rf "$work" "$work.log"
+  if compgen -G "tests/fuzz/regressions/$t/*" >/dev/null; then
+    "$BUILD/tests/fuzz/fuzz_$t" tests/fuzz/regressions/$t/* 2>&1 | tail -1
+  fi
+done
+echo "sanitize: ASan + UBSan unit tests and fuzz targets clean"

@@ -1,0 +1,62 @@
+# Detector configuration overrides for `storm demo --detector-config FILE`: one section per
+# detector name; any key left out keeps that detector's default (shown here for storm-ng).
+storm-ng:
+  mos:
+    tau_u: 1.0          # s unoccupied (no occupied neighbour) before a voxel is free space
+    tau_o: 0.5          # s occupied before a free voxel stops being free
+    free_margin: 0.3    # m before each point where its ray stops marking free space
+    min_range: 0.3      # m
+    max_range: 11.0     # m
+    resolution: 0.2     # m voxel
+    radius: 11.0        # m, the grid's horizontal half extent
+    z_min: -1.0         # m, world z range of the grid
+    z_max: 4.0
+    static_spreads: false
+  cluster:
+    voxel: 0.2          # m, 26-neighbour connectivity
+    min_points: 3
+    min_density: 30     # points per m^3 of the cluster's box
+    nn_radius: 0.2      # m
+    max_touching: 0.6   # share of points within nn_radius of a static point
+    nn_check: true
+  tracker:
+    gate: 0.75          # m, Algorithm 1's distance tolerance
+    confirm_hits: 3
+    max_coast: 0.5      # s
+    max_2d_only: 1.0    # s a track may live on 2D cells alone (storm)
+    min_speed_2d: 0.3   # m/s: slower tracks are not recovered by 2D cells (storm)
+    explained_2d: false # true: a 2D cell near a 3D detection recovers nothing (storm)
+    sigma_meas: 0.08    # m
+    sigma_accel: 4.0    # m/s^2
+    sigma_turn: 2.0     # rad/s
+    sigma_climb: 1.0    # rad/s
+  grow: true            # grow dynamic points one voxel before clustering
+dynablox:
+  cluster: {min_points: 20}
+lvdot-nc:              # its own section: it has no occupancy grid (defaults shown)
+  lvdot:
+    z_floor: 0.15        # m, world: points at or below are the floor
+    z_ceiling: 2.8       # m, world: points above are the ceiling
+    max_range: 11.0      # m
+    downsample: 0.1      # m voxel, one mean point each
+    eps: 0.3             # m, DBSCAN neighbourhood
+    min_neighbours: 4    # DBSCAN core point
+    min_points: 6        # downsampled points per cluster
+    history: 5           # frames back for the motion test
+    point_speed: 0.4     # m/s: a point moved when nothing of the old cluster is this close per second
+    moving_share: 0.5    # share of moved points for a dynamic-looking cluster
+    consecutive: 3       # motion tests in a row to switch a track's status
+    gate: 1.0            # m, association distance
+    max_size_change: 0.5 # m per box side between frames
+    max_extent_xy: 1.2   # m, person-size gate
+    max_height: 2.2      # m
+    min_height: 0.6      # m
+    sigma_meas: 0.1      # m, Kalman measurement noise
+    sigma_jerk: 10.0     # m/s^3, process noise
+    max_coast: 0.3       # s
+storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
+  gridnet:
+    model: models/gridnet.pt   # relative: from the working folder, then the source tree
+    threshold: 0.7             # dynamic probability of a cell
+    min_cells: 2               # cells of a component to make a 2D detection
+    threads: 1                 # LibTorch threads of the GridNet thread

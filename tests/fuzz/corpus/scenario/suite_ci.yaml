@@ -1,0 +1,53 @@
+# The CI regression suite (run by .ci/run): short scenarios plus two of the paper's, the three
+# built detectors, two seeds. Thresholds sit a margin below what each detector measured here
+# (storm suite scenarios/suites/ci.yaml, 2026-12-13; the worst seed of two), so a regression
+# fails and noise does not. Upper bounds pin the baselines' known failure modes (the paper's):
+# LV-DOT's person-tuned filters never report a quadcopter; Dynablox's point-count filter loses
+# the sparse quadcopter among obstacles. storm (with the shipped GridNet) is held to its own
+# measured figures, not the paper's: here it does not beat storm-ng (models/README.md); its
+# precision floors sit no more than 0.1 below storm-ng's measured precision.
+name: ci
+detectors: [storm, storm-ng, dynablox, lvdot-nc]
+seeds: [1, 2]
+jobs:
+  - scenario: ../ci/box_crossing.yaml          # measured: every detector P 1.00 R 1.00
+    criteria:
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.9}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.9}
+      - {detector: lvdot-nc, metric: recall, dist: 0.5, min: 0.9}
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.9}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
+  - scenario: ../ci/human_04_short.yaml        # measured: every detector P 1.00 R 1.00, err 0.12-0.14
+    criteria:
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.85}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: storm-ng, metric: pos_err, dist: 0.5, max: 0.25}
+      - {detector: storm-ng, metric: ms_per_scan, max: 100}
+      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.85}
+      - {detector: lvdot-nc, metric: recall, dist: 0.5, min: 0.8}
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.85}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: storm, metric: ms_per_scan, max: 200}
+  - scenario: ../ci/quad_11_short.yaml         # measured: storm-ng R 0.52/0.92 P 0.95/1.00
+    criteria:
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.4}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.05}
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.4}
+  - scenario: ../paper/humans_16.yaml          # measured: storm-ng R 0.74/0.98 P 0.88/0.99, storm R 0.75/0.98 P 0.80/0.98
+    criteria:
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.65}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.8}
+      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.65}
+      - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.65}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.72}
+  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.54/0.84, storm R 0.54/0.85, dynablox R 0.04/0.21
+    criteria:
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: dynablox, metric: recall, dist: 0.5, max: 0.35}
+      - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.05}

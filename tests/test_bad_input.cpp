@@ -1,0 +1,135 @@
+// The bad-input inventory (docs/bad-input.md): one test per bad input named in the issues, through
+// the storm command line as a user meets it, each asserting the message and the exit code.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "sim_helpers.hpp"
+
+namespace fs = std::filesystem;
+namespace test = storm::test;
+
+namespace {
+
+const std::string kSrc = STORM_SOURCE_DIR;
+const std::string kBox = kSrc + "/scenarios/ci/box_crossing.yaml";
+
+/// A 5-scan KITTI-style recording of the box crossing, with its truth, for each test to spoil.
+fs::path recording(const std::string& name) {
+  const auto dir = test::temp_dir("bad_" + name);
+  const auto [rc, log] = test::shell(fmt::format("simulate {} --seconds 0.5 --quiet --out {}", kBox, (dir / "rec").string()));
+  REQUIRE(rc == 0);
+  return dir / "rec";
+}
+
+/// Exit code and output of a storm command; checks the code and that the output names `what`.
+void expect(const std::string& args, int code, const std::string& what) {
+  const auto [rc, out] = test::shell(args);
+  INFO("storm " << args << "\n" << out);
+  CHECK(rc == code);
+  CHECK_THAT(out, Catch::Contains(what));
+}
+
+std::string scenario_with(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(kBox);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  REQUIRE(s.find(from) != std::string::npos);
+  s.replace(s.find(from), from.size(), to);
+  const auto dir = test::temp_dir("bad_" + name);
+  test::write_text(dir / "s.yaml", s);
+  return (dir / "s.yaml").string();
+}
+
+}  // namespace
+
+TEST_CASE("bad input: a typo in a scenario key names file:line and the key it meant", "[bad-input]") {
+  const auto f = scenario_with("typo", "speed: 1.5", "speeed: 1.5");
+  expect("run " + f, 2, "s.yaml:10: unknown key 'speeed' in actors[0] (did you mean 'speed'?)");
+}
+
+TEST_CASE("bad input: an out-of-range scenario value names file:line and the allowed range", "[bad-input]") {
+  const auto f = scenario_with("range", "size: [10.0, 10.0, 3.0]", "size: [10.0, -2.0, 3.0]");
+  expect("run " + f, 2, "s.yaml:6: room.size[1] = -2: allowed");
+}
+
+TEST_CASE("bad input: NaN points in a recording are dropped, counted and reported, the rest is scored",
+          "[bad-input]") {
+  // Real drivers emit NaN for lost returns: a scan is not rejected for them (exit 0), each is left
+  // out and the run ends with a warning that counts them.
+  const auto rec = recording("nan");
+  const auto bin = rec / "velodyne" / "000002.bin";
+  std::string b = test::read_file(bin);
+  const float nan = std::nanf("");
+  for (int i = 0; i < 3; ++i) std::memcpy(b.data() + 16 * i, &nan, sizeof nan);  // x of points 0..2
+  test::write_text(bin, b);
+  expect("replay " + rec.string() + " --burn-in 0 --detector storm-ng,lvdot-nc --quiet", 0,
+         "warning: storm-ng: 0 frames rejected, 3 points dropped");
+}
+
+TEST_CASE("bad input: a recording without scans, and an empty scan", "[bad-input]") {
+  const auto rec = recording("empty");
+  for (const char* f : {"poses.txt", "times.txt"}) test::write_text(rec / f, "");
+  for (const auto& e : fs::directory_iterator(rec / "velodyne")) fs::remove(e.path());
+  for (const auto& e : fs::directory_iterator(rec / "labels")) fs::remove(e.path());
+  fs::remove(rec / "truth.csv");
+  fs::remove(rec / "odometry.csv");
+  expect("replay " + rec.string(), 2, "the recording has no scans");
+  // A scan with no points at all is a scan: processed (nothing detected in it), exit 0.
+  const auto rec2 = recording("empty_scan");
+  test::write_text(rec2 / "velodyne" / "000003.bin", "");
+  test::write_text(rec2 / "labels" / "000003.label", "");
+  expect("replay " + rec2.string() + " --burn-in 0 --quiet", 0, "5 scans");
+}
+
+TEST_CASE("bad input: scans out of order in a recording name the scans and their times", "[bad-input]") {
+  const auto rec = recording("order");
+  test::write_text(rec / "times.txt", "0.099995\n0.299995\n0.199995\n0.399995\n0.499995\n");
+  expect("replay " + rec.string(), 2, "times not increasing: scan 2 at 0.199995 s follows scan 1 at 0.299995 s");
+}
+
+TEST_CASE("bad input: an unknown detector lists the allowed names", "[bad-input]") {
+  expect("run " + kBox + " --detector storm-ng,yolo", 2,
+         "--detector storm-ng,yolo: detector 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc");
+}
+
+TEST_CASE("bad input: a bad shard spec says what I/N must be", "[bad-input]") {
+  expect("suite " + kSrc + "/scenarios/suites/ci.yaml --shard 2/2", 2, "--shard 2/2: expected I/N with 0 <= I < N");
+  expect("suite " + kSrc + "/scenarios/suites/ci.yaml --shard x", 2, "--shard x: expected I/N");
+}
+
+TEST_CASE("bad input: an unreadable replay folder", "[bad-input]") {
+  const auto dir = test::temp_dir("bad_unreadable");
+  expect("replay " + (dir / "none").string(), 2, "none: not a folder (expected a recording");
+  const auto rec = recording("noposes");
+  fs::remove(rec / "poses.txt");
+  expect("replay " + rec.string(), 2, "poses.txt: cannot read the file");
+  if (::geteuid() != 0) {  // root reads anything: the permission case only means something for users
+    fs::permissions(rec, fs::perms::none);
+    expect("replay " + rec.string(), 2, "Permission denied");
+    fs::permissions(rec, fs::perms::owner_all);
+  }
+}
+
+TEST_CASE("bad input: a truncated model file names the file before any job starts", "[bad-input]") {
+  const auto dir = test::temp_dir("bad_model");
+  const std::string model = test::read_file(kSrc + "/models/gridnet.pt");
+  test::write_text(dir / "cut.pt", model.substr(0, model.size() / 3));
+  test::write_text(dir / "cfg.yaml", "storm:\n  gridnet:\n    model: " + (dir / "cut.pt").string() + "\n");
+  expect("run " + kBox + " --detector storm --detector-config " + (dir / "cfg.yaml").string(), 2,
+         "cut.pt: not a GridNet model file (truncated or another format)");
+  expect("bench gridnet --model " + (dir / "cut.pt").string(), 2, "cut.pt: not a GridNet model file");
+}
+
+TEST_CASE("bad input: an unwritable output folder is refused before the work", "[bad-input]") {
+  const auto dir = test::temp_dir("bad_out");
+  test::write_text(dir / "file", "x");
+  expect("run " + kBox + " --seconds 1 --burn-in 0 --out /proc/forbidden/out", 2, "cannot create folder '/proc/forbidden/out'");
+  expect("suite " + kSrc + "/scenarios/suites/ci.yaml --out " + (dir / "file" / "sub").string(), 2, "cannot create folder");
+  expect("simulate " + kBox + " --out " + (dir / "file").string(), 2, "cannot create folder");
+}
