@@ -29,8 +29,15 @@ void GridNetConfig::validate() const {
     throw std::invalid_argument(fmt::format("gridnet: history = {}: allowed 1 .. 16 scans", history));
   if (bev.max_points < 1 || bev.max_points > 256)
     throw std::invalid_argument(fmt::format("gridnet: max_points = {}: allowed 1 .. 256", bev.max_points));
-  if (pfn_channels < 1 || latent_channels < 1 || velocity_features < 1 || lstm_hidden < 1)
-    throw std::invalid_argument("gridnet: channel counts must be >= 1");
+  if (pfn_channels < 1 || latent_channels < 1 || velocity_features < 1 || lstm_hidden < 1 ||
+      pfn_channels > 1024 || latent_channels > 1024 || velocity_features > 1024 || lstm_hidden > 4096)
+    throw std::invalid_argument(
+        "gridnet: channel counts: allowed 1 .. 1024 (pfn, latent, velocity), 1 .. 4096 (lstm_hidden)");
+  const double lstm_weights = 4.0 * lstm_hidden * (latent_channels * std::pow(bev.cells / 8.0, 2) + lstm_hidden);
+  if (lstm_weights > 2e8)  // 0.8 GB of LSTM weights; the shipped model has 3.3 M
+    throw std::invalid_argument(fmt::format(
+        "gridnet: an LSTM of {:.0f} M weights (latent {} x {} cells, hidden {}): allowed up to 200 M",
+        lstm_weights / 1e6, latent_channels, bev.cells / 8, lstm_hidden));
 }
 
 std::string torch_config() { return at::show_config(); }
@@ -125,6 +132,8 @@ GridNetConfig parse_config(const std::string& s, const std::string& file) {
     if (eq == std::string::npos) throw ModelError(fmt::format("{}: bad configuration entry '{}'", file, kv));
     const std::string k = kv.substr(0, eq);
     const double v = std::atof(kv.c_str() + eq + 1);
+    if (!(std::abs(v) <= 1e6))  // a damaged file: no integer conversion of huge or NaN values
+      throw ModelError(fmt::format("{}: configuration entry '{}': not a number within +-1e6", file, kv.substr(0, 60)));
     if (k == "resolution")
       c.bev.resolution = v;
     else if (k == "cells")

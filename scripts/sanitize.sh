@@ -31,6 +31,9 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 for t in scenario detector_config recording detections model; do
   work=$(mktemp -d)
   cp -r "tests/fuzz/corpus/$t/." "$work/"
+  if [[ $t == model ]]; then  # a tiny valid model, written by the target itself
+    STORM_FUZZ_SEED_OUT="$work/tiny.pt" "$BUILD/tests/fuzz/fuzz_model" -runs=0 >/dev/null 2>&1
+  fi
   echo "fuzz_$t: ${FUZZ_SECONDS} s"
   rc=0
   "$BUILD/tests/fuzz/fuzz_$t" "$work" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=3000 \
