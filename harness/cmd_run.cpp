@@ -46,7 +46,7 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
   if (r.count("burn-in")) info.burn_in = r["burn-in"].as<double>();
   if (!(info.burn_in >= 0 && info.burn_in < info.duration))
     throw UsageError(
-        fmt::format("--burn-in {}: allowed 0 <= burn-in < the run's {} s", info.burn_in, info.duration));
+        fmt::format("--burn-in {}: allowed 0 <= burn-in < the run's {:.6g} s", info.burn_in, info.duration));
   SpecOptions so;
   if (r.count("detector-config")) so.config_file = r["detector-config"].as<std::string>();
   if (r.count("exec-timeout")) {

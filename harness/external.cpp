@@ -463,7 +463,9 @@ std::shared_ptr<RecordedDetections> read_detections_csv(const std::string& file)
     if (line.empty() || line == "\r" || line[0] == '#') continue;
     const auto f = split_csv(line);
     if (col.empty()) {
-      for (size_t i = 0; i < f.size(); ++i) col.emplace(std::string(f[i]), i);
+      for (size_t i = 0; i < f.size(); ++i)
+        if (!col.emplace(std::string(f[i]), i).second)
+          throw InputError(fmt::format("{}:{}: the header names column '{}' twice", file, lineno, f[i]));
       for (const char* c : required)
         if (!col.count(c))
           throw InputError(fmt::format("{}:{}: the header has no column '{}' (needed: stamp,id,x,y,z; optional: "

@@ -147,9 +147,9 @@ void read_pcd(const fs::path& file, std::vector<detector::FramePoint>& out) {
     if (key == "FIELDS") fields = vals;
     if (key == "TYPE") types = vals;
     if (key == "SIZE")
-      for (const auto& v : vals) sizes.push_back(std::atoi(v.c_str()));
+      for (const auto& v : vals) sizes.push_back(static_cast<int>(std::clamp(std::strtol(v.c_str(), nullptr, 10), -1L, 1000000L)));
     if (key == "COUNT")
-      for (const auto& v : vals) counts.push_back(std::atoi(v.c_str()));
+      for (const auto& v : vals) counts.push_back(static_cast<int>(std::clamp(std::strtol(v.c_str(), nullptr, 10), -1L, 1000000L)));
     if (key == "POINTS" && !vals.empty()) points = std::strtoull(vals[0].c_str(), nullptr, 10);
     if (key == "DATA") {
       data = vals.empty() ? "" : vals[0];
@@ -160,6 +160,12 @@ void read_pcd(const fs::path& file, std::vector<detector::FramePoint>& out) {
     throw InputError(
         fmt::format("{}: not a PCD file (needs FIELDS, SIZE, TYPE and DATA lines)", file.string()));
   if (counts.empty()) counts.assign(fields.size(), 1);
+  if (counts.size() != fields.size())
+    throw InputError(fmt::format("{}: COUNT has {} values for {} FIELDS", file.string(), counts.size(), fields.size()));
+  for (size_t i = 0; i < fields.size(); ++i)
+    if (sizes[i] < 1 || sizes[i] > 8 || counts[i] < 1 || counts[i] > 1024)
+      throw InputError(fmt::format("{}: field {}: SIZE {} COUNT {}: allowed SIZE 1 .. 8, COUNT 1 .. 1024",
+                                   file.string(), fields[i], sizes[i], counts[i]));
   if (data != "binary" && data != "ascii")
     throw InputError(fmt::format("{}:{}: DATA {}: allowed ascii, binary", file.string(), line_no, data));
   std::map<std::string, std::pair<size_t, size_t>> at;  // field -> (byte offset, value index)
@@ -177,6 +183,15 @@ void read_pcd(const fs::path& file, std::vector<detector::FramePoint>& out) {
   for (const char* f : {"x", "y", "z"})
     if (!at.count(f))
       throw InputError(fmt::format("{}: no field {} (FIELDS must have x y z)", file.string(), f));
+  // The announced points must fit in what the file holds (no allocation from a damaged header).
+  const auto here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto rest = static_cast<size_t>(std::max<std::streamoff>(0, in.tellg() - here));
+  in.seekg(here);
+  const size_t min_bytes = data == "binary" ? stride : 2 * values;  // ascii: a digit and a separator each
+  if (points > rest / std::max<size_t>(1, min_bytes))
+    throw InputError(fmt::format("{}: truncated: {} points announced, the file has {} bytes of data", file.string(),
+                                 points, rest));
   out.clear();
   out.reserve(points);
   const auto get = [&](const std::string& name, const auto& read) -> float {

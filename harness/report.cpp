@@ -105,7 +105,8 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
       for (const auto& [attr, bins] : det.breakdown) {
         auto& into = bd[attr];
         for (const auto& [bin, c] : bins) {
-          auto it = std::find_if(into.begin(), into.end(), [&](const auto& e) { return e.first == bin; });
+          const std::string& label = bin;  // a structured binding cannot be captured in C++17 (clang)
+          auto it = std::find_if(into.begin(), into.end(), [&](const auto& e) { return e.first == label; });
           if (it == into.end()) it = into.insert(into.end(), {bin, BinCounts{}});
           it->second.truth += c.truth;
           for (size_t j = 0; j < 3; ++j) it->second.found[j] += c.found[j];

@@ -88,7 +88,8 @@ std::optional<std::vector<Vec2>> FreeSpace::plan(const Vec2& a, const Vec2& b) c
   std::vector<int> parent(free_.size(), -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  auto h = [&](int c) { return std::hypot(c % nx_ - bx, c / nx_ - by); };
+  const int gx = bx, gy = by;  // structured bindings cannot be captured in C++17 (clang)
+  auto h = [&](int c) { return std::hypot(c % nx_ - gx, c / nx_ - gy); };
   g[static_cast<size_t>(start)] = 0;
   open.push({h(start), start});
   while (!open.empty()) {

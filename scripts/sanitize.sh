@@ -22,10 +22,18 @@ cmake --build "$BUILD" -j2
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# Unit tests under the sanitizers: all but the GridNet training ones (minutes under ASan; the
-# Release run covers them) and the timing-bound soak/hardening kills.
-(cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} \
-  -E "storm dataset writes|storm train|killed|the same suite and seeds")
+# Unit tests under the sanitizers (ASan makes them 3-10x slower): all but the long integration
+# tests, which run whole scenarios through every detector (the Release run has them; every parser
+# they exercise is fuzzed below), the training ones and the timed SIGKILL ones. About 3 minutes.
+slow="a sharded suite merged|procedural placement|storm report writes every file|replay: a recorded sequence"
+slow+="|storm report rejects|storm run writes results|recorded detections written by a run|STORM NG: a person"
+slow+="|storm demo prints|frames.csv sums|storm, the full detector|the baselines: Dynablox|every file under scenarios"
+slow+="|example client wrapping|the shipped GridNet sees|NaN points, empty scans|replay and run: bad input"
+slow+="|people never walk into|an unwritable output folder|lvdot-nc: a static room|storm scenario check and show"
+slow+="|moving box is tracked|MOS: a static room stays|a recording without scans|an unreadable replay folder"
+slow+="|the Python example client|MOS: a hovering sensor|scans out of order|NaN points in a recording"
+slow+="|storm dataset writes|killed|the same suite and seeds"
+(cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.
 for t in scenario detector_config recording detections model; do

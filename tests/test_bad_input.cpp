@@ -133,3 +133,21 @@ TEST_CASE("bad input: an unwritable output folder is refused before the work", "
   expect("suite " + kSrc + "/scenarios/suites/ci.yaml --out " + (dir / "file" / "sub").string(), 2, "cannot create folder");
   expect("simulate " + kBox + " --out " + (dir / "file").string(), 2, "cannot create folder");
 }
+
+TEST_CASE("bad input: a damaged PCD header is an error naming the file, never a read past the data",
+          "[bad-input]") {
+  // Found by fuzz_recording: a COUNT line with fewer values than FIELDS read past its array.
+  const auto dir = test::temp_dir("bad_pcd");
+  REQUIRE(test::shell(fmt::format("simulate {} --seconds 0.3 --format pcd --quiet --out {}", kBox, (dir / "rec").string()))
+              .first == 0);
+  const auto pcd = dir / "rec" / "000001.pcd";
+  std::string p = test::read_file(pcd);
+  const std::string count = "COUNT 1 1 1 1 1 1";
+  REQUIRE(p.find(count) != std::string::npos);
+  test::write_text(pcd, std::string(p).replace(p.find(count), count.size(), "COUNT 1 1"));
+  expect("replay " + (dir / "rec").string() + " --burn-in 0", 2, "000001.pcd: COUNT has 2 values for 6 FIELDS");
+  const std::string points = "POINTS 20000";
+  REQUIRE(p.find(points) != std::string::npos);
+  test::write_text(pcd, std::string(p).replace(p.find(points), points.size(), "POINTS 900000000"));
+  expect("replay " + (dir / "rec").string() + " --burn-in 0", 2, "000001.pcd: truncated: 900000000 points announced");
+}

@@ -147,10 +147,11 @@ TEST_CASE("recorded detections written by a run and scored again reproduce its n
     CHECK(s.recorded->unused_rows() == 0);
   }
   // And through the CLI: the same table.
-  const auto [rc, out] = test::shell("score " + scen + " --seconds 6 --quiet --detections " +
-                                     (dir / "detections" / "storm-ng.csv").string() + " --name mine --detector storm-ng");
+  const auto shell = test::shell("score " + scen + " --seconds 6 --quiet --detections " +
+                                 (dir / "detections" / "storm-ng.csv").string() + " --name mine --detector storm-ng");
+  const std::string& out = shell.second;
   INFO(out);
-  REQUIRE(rc == 0);
+  REQUIRE(shell.first == 0);
   const auto row = [&](const std::string& name) {
     const size_t a = out.find("\n" + name + " ");
     REQUIRE(a != std::string::npos);
@@ -178,6 +179,7 @@ TEST_CASE("bad recorded-detection files are rejected naming the file, line and c
   CHECK_THAT(bad("stamp,id,x,y,z\n0.1,1,0,0\n"), Catch::Contains("d.csv:2: 4 fields, the header has 5"));
   CHECK_THAT(bad("stamp,id,x,y,z\n0.1,-1,0,0,0\n"), Catch::Contains("column 'id': -1 is not an integer"));
   CHECK_THAT(bad(""), Catch::Contains("empty"));
+  CHECK_THAT(bad("stamp,id,x,y,z,x\n0.1,1,0,0,0,0\n"), Catch::Contains("d.csv:1: the header names column 'x' twice"));  // fuzz_detections found it
   CHECK_THAT(bad("stamp,id,x,y,z,min_x\n"), Catch::Contains("'min_y' is missing"));
   CHECK_THROWS_WITH(read_detections_csv((dir / "none.csv").string()), Catch::Contains("cannot read"));
 
