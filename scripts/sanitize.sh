@@ -54,7 +54,10 @@ for t in scenario detector_config recording detections model; do
   fi
   rm -rf "$work" "$work.log"
   if compgen -G "tests/fuzz/regressions/$t/*" >/dev/null; then
-    "$BUILD/tests/fuzz/fuzz_$t" tests/fuzz/regressions/$t/* 2>&1 | tail -1
+    "$BUILD/tests/fuzz/fuzz_$t" tests/fuzz/regressions/$t/* >"$work.log" 2>&1 ||
+      { tail -40 "$work.log" >&2; echo "fuzz_$t: a saved regression input fails again" >&2; exit 1; }
+    echo "fuzz_$t: $(ls tests/fuzz/regressions/$t | wc -l) saved regression inputs replayed clean"
+    rm -f "$work.log"
   fi
 done
 echo "sanitize: ASan + UBSan unit tests and fuzz targets clean"
