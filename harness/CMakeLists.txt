@@ -13,6 +13,7 @@ add_library(storm_harness STATIC
   detector_config.cpp
   frame_from_scan.cpp
   progress.cpp
+  recorded.cpp
   recording.cpp
   report.cpp
   results.cpp

@@ -334,9 +334,10 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
     if (!sc) r.fail_at(j, where + ".scenario is required (a path relative to the suite file)");
     job.scenario = r.string(sc, where + ".scenario");
     job.scenario_path = (dir / job.scenario).lexically_normal().string();
-    if (!std::filesystem::exists(job.scenario_path))
-      r.fail_at(sc,
-                fmt::format("{}.scenario = '{}': no such file ({})", where, job.scenario, job.scenario_path));
+    std::error_code ec;  // a path the system refuses (too long, no permission) is an error of the file
+    if (!std::filesystem::exists(job.scenario_path, ec))
+      r.fail_at(sc, fmt::format("{}.scenario = '{}': no such file ({}){}", where, job.scenario.substr(0, 200),
+                                job.scenario_path.substr(0, 200), ec ? ": " + ec.message() : ""));
     if (const auto cr = Reader::get(j, "criteria")) {
       r.require_sequence(cr, where + ".criteria");
       for (size_t k = 0; k < cr.size(); ++k) {

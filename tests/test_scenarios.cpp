@@ -217,6 +217,10 @@ TEST_CASE("suite files: detectors, metrics and scenario paths are checked", "[sc
                              dir));
   CHECK_THROWS_WITH(scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/nope.yaml\n", dir),
                     Catch::Contains("x.yaml:3: jobs[0].scenario = '../ci/nope.yaml': no such file"));
+  // A path the system refuses (longer than PATH_MAX) is the file's error, not an exception of the
+  // file system (found by fuzz_scenario).
+  CHECK_THROWS_WITH(scenarios::parse_suite("name: s\njobs:\n  - scenario: ../" + std::string(5000, 'o') + "\n", dir),
+                    Catch::Contains(":3: jobs[0].scenario = '../ooo") && Catch::Contains("no such file"));
   CHECK_THROWS_WITH(scenarios::parse_suite("name: s\ndetectors: [storm, yolo]\njobs: []\n", dir),
                     Catch::Contains("detectors[1] = 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc"));
   CHECK_THROWS_WITH(
