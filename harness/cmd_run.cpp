@@ -49,11 +49,7 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
         fmt::format("--burn-in {}: allowed 0 <= burn-in < the run's {:.6g} s", info.burn_in, info.duration));
   SpecOptions so;
   if (r.count("detector-config")) so.config_file = r["detector-config"].as<std::string>();
-  if (r.count("exec-timeout")) {
-    so.exec_timeout = r["exec-timeout"].as<double>();
-    if (!(so.exec_timeout > 0 && so.exec_timeout <= 3600))
-      throw UsageError(fmt::format("--exec-timeout {}: allowed 0 < s <= 3600", so.exec_timeout));
-  }
+  if (r.count("exec-timeout")) so.exec_timeout = exec_timeout_flag(r["exec-timeout"].as<double>());
   std::vector<DetectorSpec> specs;
   if (!r["detector"].as<std::string>().empty()) specs = detector_specs(r["detector"].as<std::string>(), so);
   for (auto& s : recorded) {

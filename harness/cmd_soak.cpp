@@ -24,11 +24,6 @@ double rss_mb() {
   return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-std::string data_file(const std::string& rel) {
-  if (std::filesystem::exists(rel)) return rel;
-  return (std::filesystem::path(STORM_SOURCE_DIR) / rel).string();
-}
-
 }  // namespace
 
 int cmd_soak(int argc, char** argv) {
@@ -60,7 +55,7 @@ int cmd_soak(int argc, char** argv) {
   if (r.count("seed")) seed = r["seed"].as<uint64_t>();
   const auto specs = detector_specs(r["detector"].as<std::string>());
   SourceInfo info;
-  auto src = simulated_source(data_file(r["scenario"].as<std::string>()), seed, minutes * 60, info, minutes * 60 + 1);
+  auto src = simulated_source(data_path(r["scenario"].as<std::string>()), seed, minutes * 60, info, minutes * 60 + 1);
   std::vector<std::unique_ptr<detector::Detector>> dets;
   for (const auto& s : specs) dets.push_back(make_detector(s));
   const uint64_t per_minute = frames_for(60.0, 10.0);

@@ -37,11 +37,7 @@ SuiteOptions suite_options(const cxxopts::ParseResult& r) {
   if (o.resume && o.out.empty()) throw UsageError("--resume needs --out (the folder of the interrupted run)");
   o.quiet = r.count("quiet") > 0;
   if (r.count("detector-config")) o.detector_config = r["detector-config"].as<std::string>();
-  if (r.count("exec-timeout")) {
-    o.exec_timeout = r["exec-timeout"].as<double>();
-    if (!(o.exec_timeout > 0 && o.exec_timeout <= 3600))
-      throw UsageError(fmt::format("--exec-timeout {}: allowed 0 < s <= 3600", o.exec_timeout));
-  }
+  if (r.count("exec-timeout")) o.exec_timeout = exec_timeout_flag(r["exec-timeout"].as<double>());
   if (r.count("seconds")) {
     o.seconds = r["seconds"].as<double>();
     if (!(o.seconds >= 0.1 && o.seconds <= 3600))
@@ -63,10 +59,6 @@ void add_suite_flags(cxxopts::OptionAdder& add) {
   add("h,help", "show this help");
 }
 
-std::string data_path(const std::string& rel) {
-  if (fs::exists(rel)) return rel;
-  return (fs::path(STORM_SOURCE_DIR) / rel).string();
-}
 
 }  // namespace
 

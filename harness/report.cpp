@@ -86,11 +86,8 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
       l.obstacles = r.source.obstacles;
       l.actors = r.source.actors;
       if (l.obstacles < 0 && !r.source.file.empty() && fs::is_regular_file(r.source.file)) try {
-          const auto spec = scenarios::load_scenario(r.source.file);  // results.json of before these fields
-          l.obstacles = spec.obstacles.random.count + static_cast<int>(spec.obstacles.fixed.size());
-          for (const auto& a : spec.actors)
-            if (("+" + l.actors + "+").find("+" + a.kind + "+") == std::string::npos)
-              l.actors += (l.actors.empty() ? "" : "+") + a.kind;
+          // results.json of before these fields
+          describe_clutter(scenarios::load_scenario(r.source.file), l.obstacles, l.actors);
         } catch (const std::exception&) {
         }
       if (l.actors.empty()) l.actors = "objects";
@@ -363,8 +360,7 @@ std::vector<std::pair<std::string, std::string>> run_plots(const ReportOptions& 
   std::string python = o.python;
   if (python.empty()) python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string script = o.plots_script;
-  if (script.empty())
-    script = fs::exists("reports/plots.py") ? "reports/plots.py" : (fs::path(STORM_SOURCE_DIR) / "reports/plots.py").string();
+  if (script.empty()) script = data_path("reports/plots.py");
   const std::string cmd = fmt::format("{} {} {} {}", shell_quote(python), shell_quote(script),
                                       shell_quote(data.string()), shell_quote(o.out.string()));
   std::FILE* p = popen(cmd.c_str(), "r");

@@ -51,6 +51,11 @@ std::unique_ptr<detector::Detector> make_detector(const DetectorSpec& s) {
   return detector::make_detector(s.name, s.config);
 }
 
+double exec_timeout_flag(double s) {
+  if (!(s > 0 && s <= 3600)) throw InputError(fmt::format("--exec-timeout {}: allowed 0 < s <= 3600", s));
+  return s;
+}
+
 std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& o) {
   std::vector<std::string> names;
   if (list == "all") {

@@ -40,6 +40,8 @@ struct DetectorSpec {
 };
 /// The detector a spec names, ready for its first frame (an exec: program is started).
 std::unique_ptr<detector::Detector> make_detector(const DetectorSpec& spec);
+/// --exec-timeout's value checked (0 < s <= 3600); throws InputError naming it otherwise.
+double exec_timeout_flag(double seconds);
 struct SpecOptions {
   std::string config_file;        // YAML overrides of the built-in detectors, empty: defaults
   std::filesystem::path base;     // relative exec: paths from here (a suite file's folder), empty: cwd

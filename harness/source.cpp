@@ -64,6 +64,19 @@ uint64_t frames_for(double seconds, double rate) {
   return static_cast<uint64_t>(std::floor(seconds * rate + 1e-9));
 }
 
+std::string data_path(const std::string& rel) {
+  if (std::filesystem::exists(rel)) return rel;
+  return (std::filesystem::path(STORM_SOURCE_DIR) / rel).string();
+}
+
+void describe_clutter(const scenarios::ScenarioSpec& spec, int& obstacles, std::string& actors) {
+  obstacles = spec.obstacles.random.count + static_cast<int>(spec.obstacles.fixed.size());
+  actors.clear();
+  for (const auto& a : spec.actors)
+    if (("+" + actors + "+").find("+" + a.kind + "+") == std::string::npos)
+      actors += (actors.empty() ? "" : "+") + a.kind;
+}
+
 std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, std::optional<uint64_t> seed,
                                               double seconds, SourceInfo& info, double duration) {
   if (scenario_file.empty()) {
@@ -78,10 +91,7 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
   if (duration > 0) spec.duration = duration;
   auto built = std::make_unique<scenarios::BuiltScenario>(scenarios::build_scenario(spec, seed));
   info = {built->spec.name, scenario_file, built->spec.seed, built->spec.duration, built->spec.burn_in, -1, ""};
-  info.obstacles = built->spec.obstacles.random.count + static_cast<int>(built->spec.obstacles.fixed.size());
-  for (const auto& a : built->spec.actors)
-    if (("+" + info.actors + "+").find("+" + a.kind + "+") == std::string::npos)
-      info.actors += (info.actors.empty() ? "" : "+") + a.kind;
+  describe_clutter(built->spec, info.obstacles, info.actors);
   if (seconds > 0) {
     if (seconds > built->spec.duration + 1e-9)
       throw InputError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", seconds,

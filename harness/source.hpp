@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "detector/frame.hpp"
+#include "scenarios/spec.hpp"
 
 namespace storm::harness {
 
@@ -57,6 +58,12 @@ struct SourceInfo {
   int obstacles = -1;            // static obstacles of the scenario (its clutter level); -1: unknown
   std::string actors;            // the actors' kinds, "person+quadcopter", in order of appearance
 };
+
+/// A shipped file (scenarios/..., reports/plots.py): from the working folder when it is there, else
+/// from the source tree.
+std::string data_path(const std::string& rel);
+/// A scenario's clutter level and actor kinds, as SourceInfo and reports carry them.
+void describe_clutter(const scenarios::ScenarioSpec& spec, int& obstacles, std::string& actors);
 
 /// Whole frames in `seconds` at `rate` Hz; throws UsageError (a bad --seconds) unless 1 frame .. 3600 s.
 uint64_t frames_for(double seconds, double rate);
