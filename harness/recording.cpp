@@ -285,6 +285,14 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
   const int vx = csv.column("vx"), vy = csv.column("vy"), vz = csv.column("vz");
   const int c_ret = csv.column("returns"), c_prox = csv.column("proximity");
   std::vector<std::vector<TruthObject>> out(frames);
+  // ids and return counts: whole numbers that fit a uint32 (a cast of anything else is undefined).
+  const auto whole = [&](size_t r, int col, const char* name) {
+    const double v = csv.number(r, col);
+    if (!(v >= 0 && v <= 4294967295.0 && v == std::floor(v)))
+      throw InputError(fmt::format("{}:{}: {} = {}: allowed a whole number 0 .. 4294967295", file.string(), r + 2,
+                                   name, csv.rows[r][static_cast<size_t>(col)]));
+    return static_cast<uint32_t>(v);
+  };
   for (size_t r = 0; r < csv.rows.size(); ++r) {
     const double fr = csv.number(r, c_frame);
     if (!(fr >= 0 && fr < static_cast<double>(frames) && fr == std::floor(fr)))
@@ -292,13 +300,13 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
                                    file.string(), r + 2, csv.rows[r][static_cast<size_t>(c_frame)],
                                    frames - 1));
     TruthObject t;
-    t.id = static_cast<uint32_t>(csv.number(r, c_id));
+    t.id = whole(r, c_id, "id");
     t.kind = csv.rows[r][static_cast<size_t>(c_kind)];
     t.center = {csv.number(r, cx), csv.number(r, cy), csv.number(r, cz)};
     if (!t.center.allFinite())
       throw InputError(fmt::format("{}:{}: the centre is not finite", file.string(), r + 2));
     if (vx >= 0 && vy >= 0 && vz >= 0) t.velocity = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
-    if (c_ret >= 0) t.returns = static_cast<uint32_t>(csv.number(r, c_ret));
+    if (c_ret >= 0) t.returns = whole(r, c_ret, "returns");
     t.proximity = c_prox >= 0 ? csv.number(r, c_prox) : std::numeric_limits<double>::infinity();
     out[static_cast<size_t>(fr)].push_back(std::move(t));
   }

@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -13,11 +15,16 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "sim/sha256.hpp"
 
 namespace storm::models {
 
 namespace nn = torch::nn;
 using torch::Tensor;
+
+constexpr const char* kFileMagic = "STORM-GRIDNET-FILE 1";
 
 void GridNetConfig::validate() const {
   if (bev.cells % 8 != 0 || bev.cells < 16 || bev.cells > 1024)
@@ -30,9 +37,11 @@ void GridNetConfig::validate() const {
   if (bev.max_points < 1 || bev.max_points > 256)
     throw std::invalid_argument(fmt::format("gridnet: max_points = {}: allowed 1 .. 256", bev.max_points));
   if (pfn_channels < 1 || latent_channels < 1 || velocity_features < 1 || lstm_hidden < 1 ||
-      pfn_channels > 1024 || latent_channels > 1024 || velocity_features > 1024 || lstm_hidden > 4096)
+      pfn_channels > 1024 || latent_channels > 1024 || velocity_features > 1024 || lstm_hidden > 4096 ||
+      width < 2 || width > 256)
     throw std::invalid_argument(
-        "gridnet: channel counts: allowed 1 .. 1024 (pfn, latent, velocity), 1 .. 4096 (lstm_hidden)");
+        "gridnet: channel counts: allowed 1 .. 1024 (pfn, latent, velocity), 1 .. 4096 (lstm_hidden), 2 .. 256 "
+        "(width)");
   const double lstm_weights = 4.0 * lstm_hidden * (latent_channels * std::pow(bev.cells / 8.0, 2) + lstm_hidden);
   if (lstm_weights > 2e8)  // 0.8 GB of LSTM weights; the shipped model has 3.3 M
     throw std::invalid_argument(fmt::format(
@@ -53,11 +62,11 @@ struct NetImpl : nn::Module {
   nn::ConvTranspose2d d3{nullptr}, d2{nullptr}, d1{nullptr};
 
   explicit NetImpl(const GridNetConfig& cfg) : c(cfg), g(cfg.bev.cells), g8(cfg.bev.cells / 8) {
-    const int C = c.pfn_channels, L = c.latent_channels, T = c.history;
+    const int C = c.pfn_channels, L = c.latent_channels, T = c.history, W = c.width;
     pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, C, 1)));
-    e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, 32, 3).stride(2).padding(1)));
-    e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(32, 64, 3).stride(2).padding(1)));
-    e3 = register_module("e3", nn::Conv2d(nn::Conv2dOptions(64, L, 3).stride(2).padding(1)));
+    e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, W, 3).stride(2).padding(1)));
+    e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(W, 2 * W, 3).stride(2).padding(1)));
+    e3 = register_module("e3", nn::Conv2d(nn::Conv2dOptions(2 * W, L, 3).stride(2).padding(1)));
     vel1 = register_module("vel1", nn::Linear(3, c.velocity_features));
     vel2 = register_module("vel2", nn::Linear(c.velocity_features, c.velocity_features));
     lstm = register_module(
@@ -65,19 +74,19 @@ struct NetImpl : nn::Module {
         nn::LSTM(nn::LSTMOptions(L * g8 * g8 + c.velocity_features, c.lstm_hidden).batch_first(true)));
     fc = register_module("fc", nn::Linear(c.lstm_hidden, L * g8 * g8));
     d3 = register_module(
-        "d3", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(L + T * L, 32, 4).stride(2).padding(1)));
+        "d3", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(L + T * L, W, 4).stride(2).padding(1)));
     d2 = register_module(
-        "d2", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(32 + T * 64, 32, 4).stride(2).padding(1)));
+        "d2", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(W + T * 2 * W, W, 4).stride(2).padding(1)));
     d1 = register_module(
-        "d1", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(32 + T * 32, 16, 4).stride(2).padding(1)));
+        "d1", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(W + T * W, W / 2, 4).stride(2).padding(1)));
     // Full resolution: the decoder's output with every scan's pillar canvas (1x1: per-cell
     // differences between the aligned scans, where a walker moves a cell in 0.2 s).
-    fuse = register_module("fuse", nn::Conv2d(nn::Conv2dOptions(16 + T * C, 32, 1)));
-    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(32, 1, 1)));
+    fuse = register_module("fuse", nn::Conv2d(nn::Conv2dOptions(W / 2 + T * C, W, 1)));
+    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(W, 1, 1)));
   }
 
   struct Enc {
-    Tensor canvas, a, b, z;  // [n, C, g, g], [n, 32, g/2, g/2], [n, 64, g/4, g/4], [n, L, g/8, g/8]
+    Tensor canvas, a, b, z;  // [n, C, g, g], [n, W, g/2, g/2], [n, 2W, g/4, g/4], [n, L, g/8, g/8]
   };
   // feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding)
   Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells) {
@@ -96,15 +105,15 @@ struct NetImpl : nn::Module {
   }
   // Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] -> logits [B, g*g].
   Tensor decode(const Enc& e, const Tensor& vel, int64_t B) {
-    const int64_t T = c.history, L = c.latent_channels;
+    const int64_t T = c.history, L = c.latent_channels, W = c.width;
     const Tensor lat = e.z.reshape({B, T, -1});
     const Tensor v = torch::relu(vel2->forward(torch::relu(vel1->forward(vel))));
     const Tensor out = std::get<0>(lstm->forward(torch::cat({lat, v}, 2)));
     const Tensor h = out.select(1, T - 1);
     Tensor x = torch::relu(fc->forward(h)).view({B, L, g8, g8});
     x = torch::relu(d3->forward(torch::cat({x, e.z.reshape({B, T * L, g8, g8})}, 1)));
-    x = torch::relu(d2->forward(torch::cat({x, e.b.reshape({B, T * 64, 2 * g8, 2 * g8})}, 1)));
-    x = torch::relu(d1->forward(torch::cat({x, e.a.reshape({B, T * 32, 4 * g8, 4 * g8})}, 1)));
+    x = torch::relu(d2->forward(torch::cat({x, e.b.reshape({B, T * 2 * W, 2 * g8, 2 * g8})}, 1)));
+    x = torch::relu(d1->forward(torch::cat({x, e.a.reshape({B, T * W, 4 * g8, 4 * g8})}, 1)));
     x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, T * c.pfn_channels, g, g})}, 1)));
     return head->forward(x).view({B, static_cast<int64_t>(g) * g});
   }
@@ -115,9 +124,9 @@ std::string config_string(const GridNetConfig& c) {
   return fmt::format(
       "storm-gridnet/2 resolution={} cells={} max_points={} z_min={} z_max={} min_range={} radius={} "
       "history={} "
-      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={}",
+      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={} width={}",
       c.bev.resolution, c.bev.cells, c.bev.max_points, c.bev.z_min, c.bev.z_max, c.bev.min_range,
-      c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden);
+      c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden, c.width);
 }
 
 GridNetConfig parse_config(const std::string& s, const std::string& file) {
@@ -158,6 +167,8 @@ GridNetConfig parse_config(const std::string& s, const std::string& file) {
       c.velocity_features = static_cast<int>(v);
     else if (k == "lstm_hidden")
       c.lstm_hidden = static_cast<int>(v);
+    else if (k == "width")  // absent in files before it existed: 32, their size
+      c.width = static_cast<int>(v);
     else
       throw ModelError(fmt::format("{}: unknown configuration key '{}'", file, k));
   }
@@ -277,7 +288,7 @@ int64_t GridNet::parameters() const {
   return n;
 }
 
-void GridNet::save(const std::string& path, const std::string& card, bool with_optimizer) const {
+std::string GridNet::archive(const std::string& card, bool with_optimizer) const {
   torch::serialize::OutputArchive ar;
   impl_->net->save(ar);
   if (with_optimizer && impl_->adam) {  // Adam's moments: a resumed training continues exactly
@@ -285,13 +296,23 @@ void GridNet::save(const std::string& path, const std::string& card, bool with_o
     impl_->adam->save(oa);
     ar.write("storm_optimizer", oa);
   }
-  ar.write("storm_config", c10::IValue(config_string(impl_->cfg)));
   ar.write("storm_card", c10::IValue(card));
   // Through memory: a zip written to a path names its records after the file, so the same weights
   // would give different bytes under different names.
   std::ostringstream bytes;
   ar.save_to(bytes);
-  const std::string data = bytes.str();
+  return bytes.str();
+}
+
+std::string model_file(const std::string& config_text, std::string_view archive) {
+  std::string out = fmt::format("{}\nconfig {}\narchive-bytes {}\nsha256 {}\n", kFileMagic, config_text,
+                                archive.size(), sim::sha256_hex(config_text + "\n" + std::string(archive)));
+  out += archive;
+  return out;
+}
+
+void GridNet::save(const std::string& path, const std::string& card, bool with_optimizer) const {
+  const std::string data = model_file(config_string(impl_->cfg), archive(card, with_optimizer));
   const std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());  // sim::write_file_atomic's pattern
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -306,27 +327,110 @@ void GridNet::save(const std::string& path, const std::string& card, bool with_o
   impl_->card = card;
 }
 
+namespace {
+// What LibTorch says about a damaged file, on one line of at most 200 characters. Its reader
+// throws c10::Error, and torch::jit::ErrorReport (a std::exception) when the archive's code is
+// damaged.
+std::string torch_message(const std::exception& e) {
+  const auto* c10 = dynamic_cast<const c10::Error*>(&e);
+  const std::string all = c10 ? c10->what_without_backtrace() : e.what();
+  std::string out;
+  for (const char ch : all) {
+    if (out.size() >= 200) break;
+    const bool space = std::isspace(static_cast<unsigned char>(ch)) != 0;
+    if (space && (out.empty() || out.back() == ' ')) continue;
+    out += space ? ' ' : ch;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+// A model file: a header (format, configuration, checksum), then the LibTorch archive with the
+// weights. storm hands LibTorch only bytes whose SHA-256 matches, because LibTorch's archive reader
+// is not robust against damaged input (fuzz_model crashed it inside its TorchScript parser). A
+// file crafted with a correct checksum is still trusted: load only model files you trust, as with
+// any PyTorch model.
+struct CheckedFile {
+  std::string config, archive;
+};
+CheckedFile checked_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string all;
+  if (in) all.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) throw ModelError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
+  if (all.rfind("PK\x03\x04", 0) == 0)
+    throw ModelError(fmt::format(
+        "{}: a bare LibTorch archive without storm-sil's header (a model written before 2026-12-14, or by "
+        "another program): not loaded; models/README.md shows how to add the header to a file you trust",
+        path));
+  const auto bad = [&](const std::string& what) {
+    return ModelError(fmt::format("{}: not a GridNet model file (truncated or another format): {}", path, what));
+  };
+  // Four lines, at most 8 KB in all: the magic, "config TEXT", "archive-bytes N", "sha256 HEX".
+  std::vector<std::string_view> lines;
+  size_t at = 0;
+  while (lines.size() < 4) {
+    const size_t nl = all.find('\n', at);
+    if (nl == std::string::npos || nl > 8192) break;
+    lines.emplace_back(all.data() + at, nl - at);
+    at = nl + 1;
+  }
+  if (lines.empty() || lines[0] != kFileMagic) throw bad(fmt::format("no '{}' header", kFileMagic));
+  const auto value = [&](size_t i, std::string_view key) -> std::string_view {
+    if (lines.size() <= i || lines[i].substr(0, key.size() + 1) != std::string(key) + " ")
+      throw bad(fmt::format("a damaged header: line {} is not '{} ...'", i + 1, key));
+    return lines[i].substr(key.size() + 1);
+  };
+  const std::string config(value(1, "config"));
+  const std::string_view bytes_text = value(2, "archive-bytes"), sha = value(3, "sha256");
+  uint64_t bytes = 0;
+  const auto r = std::from_chars(bytes_text.data(), bytes_text.data() + bytes_text.size(), bytes);
+  if (r.ec != std::errc() || r.ptr != bytes_text.data() + bytes_text.size())
+    throw bad(fmt::format("a damaged header: archive-bytes '{}' is not a byte count", bytes_text.substr(0, 40)));
+  const size_t have = all.size() - at;
+  if (have != bytes)
+    throw bad(fmt::format("the header announces {} bytes of weights, the file holds {}", bytes, have));
+  std::string archive = all.substr(at);
+  const std::string digest = sim::sha256_hex(config + "\n" + archive);
+  if (digest != sha)
+    throw ModelError(fmt::format("{}: a damaged model file: its SHA-256 is {}, the header says {}", path, digest,
+                                 sha.substr(0, 64)));
+  return {config, std::move(archive)};
+}
+}  // namespace
+
 GridNet GridNet::load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw ModelError(
         fmt::format("{}: no such model file (train one with storm train, or use models/gridnet.pt)", path));
+  CheckedFile file = checked_file(path);
+  const GridNetConfig cfg = parse_config(file.config, path);
+  std::istringstream archive(std::move(file.archive));
   torch::serialize::InputArchive ar;
   try {
-    ar.load_from(path);
-  } catch (const c10::Error& e) {
-    throw ModelError(fmt::format("{}: not a GridNet model file (truncated or another format): {}", path,
-                                 std::string(e.what_without_backtrace()).substr(0, 200)));
+    ar.load_from(archive);
+  } catch (const std::exception& e) {
+    throw ModelError(fmt::format("{}: not a GridNet model file (truncated or another format): {}", path, torch_message(e)));
   }
   c10::IValue v;
-  if (!ar.try_read("storm_config", v) || !v.isString())
-    throw ModelError(fmt::format("{}: no storm_config entry: not a model written by storm train", path));
-  const GridNetConfig cfg = parse_config(v.toStringRef(), path);
   auto impl = std::make_unique<Impl>(cfg);
+  // Module::load takes each tensor's shape from the file, so the shapes are compared here: weights
+  // of another configuration would otherwise fail only inside the first inference.
+  std::vector<std::pair<std::string, std::vector<int64_t>>> shapes;
+  for (const auto& p : impl->net->named_parameters()) shapes.emplace_back(p.key(), p.value().sizes().vec());
   try {
     impl->net->load(ar);
-  } catch (const c10::Error& e) {
+  } catch (const std::exception& e) {
     throw ModelError(fmt::format("{}: weights do not match the configuration ({}): {}", path,
-                                 config_string(cfg), std::string(e.what_without_backtrace()).substr(0, 200)));
+                                 config_string(cfg), torch_message(e)));
+  }
+  const auto params = impl->net->named_parameters();
+  for (const auto& [name, shape] : shapes) {
+    const auto now = params[name].sizes().vec();
+    if (now != shape)
+      throw ModelError(fmt::format("{}: weights do not match the configuration ({}): {} is [{}] in the file, [{}] "
+                                   "for the configuration",
+                                   path, config_string(cfg), name, fmt::join(now, ","), fmt::join(shape, ",")));
   }
   if (ar.try_read("storm_card", v) && v.isString()) impl->card = v.toStringRef();
   torch::serialize::InputArchive oa;
@@ -335,9 +439,9 @@ GridNet GridNet::load(const std::string& path) {
         std::make_unique<torch::optim::Adam>(impl->net->parameters(), torch::optim::AdamOptions(1e-3));
     try {
       impl->adam->load(oa);
-    } catch (const c10::Error& e) {
+    } catch (const std::exception& e) {
       throw ModelError(fmt::format("{}: the optimizer state does not match the weights: {}", path,
-                                   std::string(e.what_without_backtrace()).substr(0, 200)));
+                                   torch_message(e)));
     }
   }
   return GridNet(std::move(impl));

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/bev.hpp"
@@ -24,6 +25,7 @@ struct GridNetConfig {
   int latent_channels = 16;
   int velocity_features = 32;
   int lstm_hidden = 256;
+  int width = 32;  // encoder/decoder channels: W, 2W at 1/2 and 1/4 resolution, W and W/2 back up
   void validate() const;
 };
 
@@ -50,6 +52,11 @@ struct TrainStats {
   double loss = 0, bce = 0, dice = 0;
 };
 
+/// A model file's bytes, what GridNet::save writes: a four-line header (format, the configuration
+/// text, the archive's size, the SHA-256 of configuration and archive), then the archive. Tests and
+/// the model fuzzer build damaged files with it.
+std::string model_file(const std::string& config_text, std::string_view archive);
+
 class GridNet {
  public:
   /// A new network with weights drawn from `seed`.
@@ -62,6 +69,9 @@ class GridNet {
   /// Writes the weights and the configuration (and `card`, free text) through a temporary name;
   /// `with_optimizer` adds Adam's state (training checkpoints: a resumed run continues exactly).
   void save(const std::string& path, const std::string& card = "", bool with_optimizer = false) const;
+  /// The LibTorch archive of the weights (and `card`, and Adam's state): the part of the model
+  /// file after the header (model_file).
+  [[nodiscard]] std::string archive(const std::string& card = "", bool with_optimizer = false) const;
 
   [[nodiscard]] const GridNetConfig& config() const;
   [[nodiscard]] int64_t parameters() const;

@@ -93,6 +93,20 @@ TEST_CASE("bad input: scans out of order in a recording name the scans and their
   expect("replay " + rec.string(), 2, "times not increasing: scan 2 at 0.199995 s follows scan 1 at 0.299995 s");
 }
 
+TEST_CASE("bad input: a truth.csv id or return count that is not a whole uint32 names file:line", "[bad-input]") {
+  // Found by fuzz_recording: returns = -43 was cast to uint32 (undefined behaviour).
+  const auto rec = recording("truth");
+  // The header sim/writers.cpp writes, with one row of a person in scan 1.
+  const auto row = [](const std::string& id, const std::string& returns) {
+    return "frame,stamp,id,name,kind,cx,cy,cz,min_x,min_y,min_z,max_x,max_y,max_z,vx,vy,vz,returns,proximity\n"
+           "1,0.2," + id + ",p,person,1,1,1,0.8,0.8,0,1.2,1.2,1.8,0,0,0," + returns + ",2\n";
+  };
+  test::write_text(rec / "truth.csv", row("7", "-43"));
+  expect("replay " + rec.string(), 2, "truth.csv:2: returns = -43: allowed a whole number 0 .. 4294967295");
+  test::write_text(rec / "truth.csv", row("1e12", "5"));
+  expect("replay " + rec.string(), 2, "truth.csv:2: id = 1e12: allowed a whole number 0 .. 4294967295");
+}
+
 TEST_CASE("bad input: an unknown detector lists the allowed names", "[bad-input]") {
   expect("run " + kBox + " --detector storm-ng,yolo", 2,
          "--detector storm-ng,yolo: detector 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc");

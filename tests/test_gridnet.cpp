@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+
 #include "detector/detector.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "models/bev.hpp"
@@ -159,6 +160,58 @@ TEST_CASE("model files: missing, truncated or foreign files are clear errors", "
                     Catch::Contains("not a GridNet model file"));
   test::write_text(dir / "text.pt", "hello");
   CHECK_THROWS_AS(models::GridNet::load((dir / "text.pt").string()), models::ModelError);
+  // A damaged configuration entry, and one that does not match the weights (cells 24, not 16).
+  const auto with_config = [&](const std::string& name, const std::string& text) {
+    test::write_text(dir / name, models::model_file(text, net.archive()));
+    return (dir / name).string();
+  };
+  const std::string good =
+      "resolution=0.5 cells=16 max_points=4 z_min=-0.5 z_max=2.5 min_range=0.5 radius=4 history=3 "
+      "pfn_channels=8 latent_channels=4 velocity_features=4 lstm_hidden=16";
+  CHECK(models::GridNet::load(with_config("same.pt", "storm-gridnet/2 " + good)).parameters() == net.parameters());
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("v9.pt", "storm-gridnet/9 " + good)),
+                    Catch::Contains("v9.pt: format 'storm-gridnet/9': expected storm-gridnet/2"));
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("key.pt", "storm-gridnet/2 cells=16 colour=3")),
+                    Catch::Contains("key.pt: unknown configuration key 'colour'"));
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("eq.pt", "storm-gridnet/2 cells")),
+                    Catch::Contains("eq.pt: bad configuration entry 'cells'"));
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("nan.pt", "storm-gridnet/2 cells=nan")),
+                    Catch::Contains("nan.pt: configuration entry 'cells=nan': not a number within +-1e6"));
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("odd.pt", "storm-gridnet/2 cells=20")),
+                    Catch::Contains("odd.pt: gridnet: cells = 20: allowed a multiple of 8"));
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("big.pt", "storm-gridnet/2 cells=1024 lstm_hidden=4096")),
+                    Catch::Contains("allowed up to 200 M"));
+  std::string other = "storm-gridnet/2 " + good;
+  other.replace(other.find("cells=16"), 8, "cells=24");
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("shape.pt", other)),
+                    Catch::Contains("shape.pt: weights do not match the configuration"));
+  // The header guards the archive: truncation, a flipped byte, another header are caught before
+  // LibTorch reads anything.
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "cut.pt").string()),
+                    Catch::Contains("the header announces") && Catch::Contains("the file holds"));
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x10);
+  test::write_text(dir / "flip.pt", flipped);
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "flip.pt").string()),
+                    Catch::Contains("flip.pt: a damaged model file: its SHA-256 is"));
+  test::write_text(dir / "v2.pt", "STORM-GRIDNET-FILE 2" + bytes.substr(bytes.find('\n')));
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "v2.pt").string()), Catch::Contains("no 'STORM-GRIDNET-FILE 1' header"));
+  // A changed configuration (resolution 0.5 -> 0.6: same shapes, other metres) fails the checksum.
+  std::string res = bytes;
+  res.replace(res.find("resolution=0.5"), 14, "resolution=0.6");
+  test::write_text(dir / "res.pt", res);
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "res.pt").string()), Catch::Contains("res.pt: a damaged model file"));
+  // Found by fuzz_model (tests/fuzz/regressions/model): archives with damaged TorchScript code.
+  // One made LibTorch throw torch::jit::ErrorReport (not a c10::Error, so it escaped load and
+  // ended the program), the other crashed LibTorch's parser (SEGV). Without the header neither
+  // reaches LibTorch now; sealed with a correct header (a crafted file), the first is a ModelError.
+  const std::string regressions = std::string(STORM_SOURCE_DIR) + "/tests/fuzz/regressions/model/";
+  for (const char* name : {"damaged_code_crash-dda3042a", "torch_segv_crash-78016758"})
+    CHECK_THROWS_WITH(models::GridNet::load(regressions + name), Catch::Contains("a bare LibTorch archive"));
+  const std::string code = test::read_file(regressions + "damaged_code_crash-dda3042a");
+  test::write_text(dir / "sealed.pt", models::model_file("storm-gridnet/2 " + good, code));
+  CHECK_THROWS_WITH(models::GridNet::load((dir / "sealed.pt").string()),
+                    Catch::Contains("sealed.pt: not a GridNet model file") && Catch::Contains("Unknown type name"));
   // --detector storm without a usable model is an error, never a silent storm-ng.
   detector::DetectorConfig cfg = detector::default_config("storm");
   cfg.gridnet.model = (dir / "cut.pt").string();

@@ -5,3 +5,6 @@ foreach(target scenario detector_config recording model detections)
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# fuzz_model turns off LibTorch's backtraces (c10/util/Logging.h).
+target_include_directories(fuzz_model SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(fuzz_model PRIVATE ${TORCH_LIBRARIES})
