@@ -9,6 +9,7 @@
 
 #include "harness/external.hpp"
 #include "harness/run.hpp"
+#include "models/dataset.hpp"
 #include "models/gridnet.hpp"
 #include "harness/source.hpp"
 #include "scenarios/loader.hpp"
@@ -60,6 +61,11 @@ void print_help() {
 }
 }  // namespace
 
+double seconds_flag(double s) {
+  if (!(s >= 0.1 && s <= 3600)) throw UsageError(fmt::format("--seconds {}: allowed 0.1 <= seconds <= 3600 (at least one frame)", s));
+  return s;
+}
+
 int run_cli(int argc, char** argv) {
   if (argc < 2) {
     print_help();
@@ -92,6 +98,9 @@ int run_cli(int argc, char** argv) {
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
       return 2;
     } catch (const sim::OutputError& e) {
+      fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
+      return 2;
+    } catch (const models::DatasetError& e) {  // training data missing, damaged or of another grid
       fmt::print(stderr, "storm {}: {}\n", v.name, e.what());
       return 2;
     } catch (const models::ModelError& e) {  // a missing, truncated or foreign model file

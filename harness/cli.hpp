@@ -19,6 +19,9 @@ struct Verb {
   std::function<int(int argc, char** argv)> run;  // argv[0] is the verb
 };
 
+/// --seconds's value checked (0.1 .. 3600 s of simulated time); throws UsageError otherwise.
+double seconds_flag(double seconds);
+
 const std::vector<Verb>& verbs();
 /// Runs the CLI: returns the process exit code; errors are printed to stderr.
 int run_cli(int argc, char** argv);

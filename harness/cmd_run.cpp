@@ -140,7 +140,7 @@ int cmd_run(int argc, char** argv) {
     throw UsageError("name one scenario file (storm demo runs the built-in one)");
   SourceInfo info;
   auto src = simulated_source(r["scenario"].as<std::vector<std::string>>().front(), seed_of(r),
-                              r.count("seconds") ? r["seconds"].as<double>() : 0.0, info);
+                              r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 0.0, info);
   return run_and_report(*src, info, r, "run");
 }
 
@@ -165,7 +165,7 @@ int cmd_demo(int argc, char** argv) {
   }
   SourceInfo info;
   auto src = simulated_source(r.count("scenario") ? r["scenario"].as<std::string>() : "", seed_of(r),
-                              r.count("seconds") ? r["seconds"].as<double>() : 0.0, info);
+                              r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 0.0, info);
   return run_and_report(*src, info, r, "demo");
 }
 
@@ -262,7 +262,7 @@ int cmd_score(int argc, char** argv) {
     if (!src->has_truth())
       throw InputError(fmt::format("{}: no truth.csv: nothing to score the detections against", source));
   } else {
-    src = simulated_source(source, seed_of(r), r.count("seconds") ? r["seconds"].as<double>() : 0.0, info);
+    src = simulated_source(source, seed_of(r), r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 0.0, info);
   }
   return run_and_report(*src, info, r, "score", std::move(recorded));
 }

@@ -133,7 +133,7 @@ int cmd_simulate(int argc, char** argv) {
     throw UsageError(e.what());
   }
   if (demo) {
-    o.seconds = r.count("seconds") ? r["seconds"].as<double>() : 5.0;
+    o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 5.0;
     frames_for(o.seconds, 10.0);  // reject a bad --seconds before building anything
     auto scene = sim::make_demo_scene(o.seconds + 0.2);
     sim::SimulatorConfig cfg;
@@ -141,7 +141,7 @@ int cmd_simulate(int argc, char** argv) {
     return simulate_scene(scene.name, scene.world, scene.rig, cfg, o);
   }
   auto built = scenarios::build_scenario(scenarios::load_scenario(files.front()), o.seed);
-  o.seconds = r.count("seconds") ? r["seconds"].as<double>() : built.spec.duration;
+  o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : built.spec.duration;
   if (o.seconds > built.spec.duration + 1e-9)
     throw UsageError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", o.seconds,
                                  built.spec.duration));

@@ -39,9 +39,7 @@ SuiteOptions suite_options(const cxxopts::ParseResult& r) {
   if (r.count("detector-config")) o.detector_config = r["detector-config"].as<std::string>();
   if (r.count("exec-timeout")) o.exec_timeout = exec_timeout_flag(r["exec-timeout"].as<double>());
   if (r.count("seconds")) {
-    o.seconds = r["seconds"].as<double>();
-    if (!(o.seconds >= 0.1 && o.seconds <= 3600))
-      throw UsageError(fmt::format("--seconds {}: allowed 0.1 .. 3600", o.seconds));
+    o.seconds = seconds_flag(r["seconds"].as<double>());
   }
   return o;
 }

@@ -213,7 +213,7 @@ int cmd_view(int argc, char** argv) {
   const auto specs = detector_specs(r["detector"].as<std::string>(), so);
   const auto built = scenarios::build_scenario(scenarios::load_scenario(file), seed);  // the room and obstacles
   SourceInfo info;
-  auto src = simulated_source(file, seed, r.count("seconds") ? r["seconds"].as<double>() : 0.0, info);
+  auto src = simulated_source(file, seed, r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 0.0, info);
   const auto [first, last] =
       r.count("frames") ? parse_frames(r["frames"].as<std::string>(), src->frames()) : std::pair<uint64_t, uint64_t>{0, src->frames() - 1};
   const double rx = built.spec.room.size[0], ry = built.spec.room.size[1], rz = built.spec.room.size[2];

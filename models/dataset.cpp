@@ -17,7 +17,7 @@ namespace {
 
 std::string read_all(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot read the file", f.string()));
+  if (!in) throw DatasetError(fmt::format("{}: cannot read the file", f.string()));
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
@@ -49,8 +49,8 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
   const auto odo = lines_of(dir / "odometry.csv");
   const size_t n = poses.size();
   if (odo.size() != n + 1)
-    throw std::runtime_error(
-        fmt::format("{}: {} rows for {} poses", (dir / "odometry.csv").string(), odo.size() - 1, n));
+    throw DatasetError(
+        fmt::format("{}: {} rows for {} poses", (dir / "odometry.csv").string(), odo.empty() ? 0 : odo.size() - 1, n));
   const size_t cells = static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells);
   for (size_t k = 0; k < n; ++k) {
     ScanInput in;
@@ -58,24 +58,25 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
     for (int i = 0; i < 12; ++i)
       if (!(ps >> M(i / 4, i % 4)))
-        throw std::runtime_error(
+        throw DatasetError(
             fmt::format("{}:{}: expected 12 numbers", (dir / "poses.txt").string(), k + 1));
     in.T_world_sensor.matrix() = M;
     std::vector<double> row;
     std::istringstream os(odo[k + 1]);
     for (std::string cell; std::getline(os, cell, ',');) row.push_back(std::atof(cell.c_str()));
     if (row.size() < 12)
-      throw std::runtime_error(fmt::format("{}:{}: short row", (dir / "odometry.csv").string(), k + 2));
+      throw DatasetError(fmt::format("{}:{}: short row", (dir / "odometry.csv").string(), k + 2));
     in.v_body = {row[9], row[10], row[11]};
     const std::string stem = fmt::format("{:06d}", k);
     const std::string bin = read_all(dir / "velodyne" / (stem + ".bin"));
-    if (bin.size() % 16) throw std::runtime_error(fmt::format("{}: not whole float32 x4 points", stem));
+    if (bin.size() % 16) throw DatasetError(
+          fmt::format("{}: not whole float32 x4 points", (dir / "velodyne" / (stem + ".bin")).string()));
     in.points.resize(bin.size() / 16);
     std::memcpy(in.points.data(), bin.data(), bin.size());
     for (auto& p : in.points) p[3] *= 255.f;
     std::string t = read_all(dir / "bev" / (stem + ".bin"));
     if (t.size() != cells)
-      throw std::runtime_error(fmt::format("{}: {} bytes, expected {} (cells^2): a dataset of another grid?",
+      throw DatasetError(fmt::format("{}: {} bytes, expected {} (cells^2): a dataset of another grid?",
                                            (dir / "bev" / (stem + ".bin")).string(), t.size(), cells));
     s.targets.emplace_back(t.begin(), t.end());
     s.scans.push_back(std::move(in));

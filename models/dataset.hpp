@@ -4,6 +4,7 @@
 // truth.csv) plus bev/NNNNNN.bin: the target grid (uint8, cells x cells, row-major, 1 = a moving
 // actor's column) of each scan, in the grid centred on that scan's snapped sensor position.
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,19 @@
 
 namespace storm::models {
 
+/// Training data that cannot be used (missing, damaged or of another grid): the message names the
+/// file (and line) and what is wrong. The CLI exits 2.
+struct DatasetError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct Sequence {
   std::string name;
   std::vector<ScanInput> scans;
   std::vector<std::vector<uint8_t>> targets;  // per scan, cells^2
 };
 
-/// Reads one complete sequence (poses.txt marks it complete). Throws std::runtime_error naming
+/// Reads one complete sequence (poses.txt marks it complete). Throws DatasetError naming
 /// the file on anything missing or inconsistent.
 Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config);
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.

@@ -87,11 +87,11 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path root(dataset);
   if (!fs::is_directory(root / "train"))
-    throw std::runtime_error(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
+    throw DatasetError(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
   const Loaded train = load_split(root / "train", config);
   const Loaded val = load_split(root / "val", config);
   if (train.samples.empty())
-    throw std::runtime_error(fmt::format("{}/train: no complete sequences", dataset));
+    throw DatasetError(fmt::format("{}/train: no complete sequences", dataset));
   GridNet model(config, o.seed);
   TrainReport rep;
   rep.parameters = model.parameters();

@@ -107,6 +107,25 @@ TEST_CASE("bad input: a truth.csv id or return count that is not a whole uint32 
   expect("replay " + rec.string(), 2, "truth.csv:2: id = 1e12: allowed a whole number 0 .. 4294967295");
 }
 
+TEST_CASE("bad input: --seconds 0 or negative is an error in every verb, not the default duration", "[bad-input]") {
+  const auto csv = test::temp_dir("bad_seconds") / "none.csv";
+  test::write_text(csv, "stamp,id,x,y,z\n");  // a detector that found nothing
+  const std::vector<std::string> verbs = {"run " + kBox, "demo",
+                                         "score " + kBox + " --detections " + csv.string() + " --name none",
+                                         "suite " + kSrc + "/scenarios/suites/ci.yaml --out /tmp/never"};
+  for (const auto& verb : verbs)
+    for (const char* s : {"0", "-5"})
+      expect(verb + " --seconds " + s, 2, std::string("--seconds ") + s + ": allowed 0.1 <= seconds <= 3600");
+}
+
+TEST_CASE("bad input: storm train on a folder that is not a dataset, or has no complete sequence", "[bad-input]") {
+  const auto dir = test::temp_dir("bad_train");
+  expect("train " + dir.string() + " --out " + (dir / "m.pt").string(), 2, "no train/ folder: not a dataset of storm dataset");
+  fs::create_directories(dir / "train" / "seq_a");  // a sequence without poses.txt: never completed
+  expect("train " + dir.string() + " --out " + (dir / "m.pt").string(), 2, "/train: no complete sequences");
+  CHECK_FALSE(fs::exists(dir / "m.pt"));
+}
+
 TEST_CASE("bad input: an unknown detector lists the allowed names", "[bad-input]") {
   expect("run " + kBox + " --detector storm-ng,yolo", 2,
          "--detector storm-ng,yolo: detector 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc");
