@@ -70,6 +70,15 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     }
     return c;
   }
+  // Values that contradict each other (z_min above z_max, ...) are checked by the section's
+  // validate(): named at the section's line.
+  const auto validated = [&](const YAML::Node& at, const auto& section, const std::string& where) {
+    try {
+      section.validate();
+    } catch (const std::invalid_argument& e) {
+      r.fail_at(at, fmt::format("{}: {}", where, e.what()));
+    }
+  };
   if (name == "storm") {
     r.only_keys(sec, {"mos", "cluster", "tracker", "grow", "gridnet"}, w);
     if (const auto m = Reader::get(sec, "gridnet")) {
@@ -111,7 +120,7 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     o.grid.z_max = r.number(m, "z_max", p + ".z_max", o.grid.z_max, -100.0, 100.0, "m");
     if (const auto b = Reader::get(m, "static_spreads"))
       o.static_spreads = r.boolean(b, p + ".static_spreads");
-    o.validate();
+    validated(m, o, p);
   }
   if (const auto m = Reader::get(sec, "cluster")) {
     const std::string p = w + ".cluster";
@@ -124,7 +133,7 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     o.nn_radius = r.number(m, "nn_radius", p + ".nn_radius", o.nn_radius, 0.0, 2.0, "m", true);
     o.max_touching = r.number(m, "max_touching", p + ".max_touching", o.max_touching, 0.0, 1.0, "");
     if (const auto b = Reader::get(m, "nn_check")) o.nn_check = r.boolean(b, p + ".nn_check");
-    o.validate();
+    validated(m, o, p);
   }
   if (const auto m = Reader::get(sec, "tracker")) {
     const std::string p = w + ".tracker";
@@ -147,7 +156,7 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
         r.number(m, "sigma_turn", p + ".sigma_turn", o.ekf.sigma_turn, 0.0, 100.0, "rad/s", true);
     o.ekf.sigma_climb =
         r.number(m, "sigma_climb", p + ".sigma_climb", o.ekf.sigma_climb, 0.0, 100.0, "rad/s", true);
-    o.validate();
+    validated(m, o, p);
   }
   if (const auto b = Reader::get(sec, "grow")) c.grow = r.boolean(b, w + ".grow");
   return c;

@@ -27,6 +27,10 @@ TEST_CASE("detector config: defaults per variant, overrides, errors with file:li
       Catch::Contains("storm-ng.tracker.gate = -1"));
   CHECK_THROWS_WITH(harness::parse_detector_config("storm-ng:\n  mos: {tau_u: fast}\n", "c.yaml", "storm-ng"),
                     Catch::Contains("c.yaml:2: storm-ng.mos.tau_u = 'fast': expected a number"));
+  // Values that contradict each other are named at their section's line too.
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("storm-ng:\n  grow: true\n  mos:\n    z_min: 2.0\n    z_max: 1.0\n", "c.yaml", "storm-ng"),
+      Catch::Contains("c.yaml:4: storm-ng.mos: ") && Catch::Contains("z_max"));
   // The shipped example loads for every detector.
   for (const auto& name : detector::available_detectors())
     CHECK_NOTHROW(harness::load_detector_config(
