@@ -105,7 +105,9 @@ TEST_CASE("a faulty client fails its own job with a message naming the frame, th
     CHECK(s.failed() == 1);
   };
   SECTION("crash") { check(faulty_suite("crash"), "the program exited with status 3"); }
-  SECTION("hang") { check(faulty_suite("hang", 0.5), "no answer within 0.5 s"); }
+  // 2 s: the healthy job's frames must stay well inside it on a loaded machine (0.5 s failed once
+  // under ASan with three fuzzers beside it).
+  SECTION("hang") { check(faulty_suite("hang", 2.0), "no answer within 2 s"); }
   SECTION("garbage") {
     check(faulty_suite("garbage"), "expected the line 'detections 10 ");
     CHECK(faulty_suite("garbage").jobs[1].error.find("got 'hello world'") != std::string::npos);
