@@ -4,6 +4,7 @@ add_library(storm_models STATIC
   bev.cpp
   dataset.cpp
   gridnet.cpp
+  model_file.cpp
   train.cpp)
 add_library(storm::models ALIAS storm_models)
 target_include_directories(storm_models PUBLIC ${PROJECT_SOURCE_DIR})
