@@ -19,6 +19,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// 2 when a job's scenario does not build (bad input, as for storm run), else 1 when a job failed.
+int suite_exit(const SuiteOutcome& s) {
+  if (s.bad_input()) {
+    fmt::print(stderr, "{} of {} jobs have a scenario that does not build (storm scenario check names them)\n",
+               s.bad_input(), s.jobs.size());
+    return 2;
+  }
+  return s.failed() ? 1 : 0;
+}
+
 size_t jobs_flag(const cxxopts::ParseResult& r) {
   if (!r.count("jobs")) return 1;
   const int n = r["jobs"].as<int>();
@@ -87,7 +97,7 @@ int cmd_suite(int argc, char** argv) {
   const SuiteOutcome s = run_suite(suite, o);
   print_summary(stdout, s);
   if (!o.out.empty()) fmt::print("written: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());
-  return s.failed() ? 1 : 0;
+  return suite_exit(s);
 }
 
 int cmd_merge(int argc, char** argv) {
@@ -115,7 +125,7 @@ int cmd_merge(int argc, char** argv) {
   print_summary(stdout, s);
   if (s.jobs.size() != s.total_jobs)
     fmt::print("note: {} of the suite's {} jobs are here: a shard is missing\n", s.jobs.size(), s.total_jobs);
-  return s.failed() ? 1 : 0;
+  return suite_exit(s);
 }
 
 int cmd_sweep(int argc, char** argv) {
@@ -172,7 +182,7 @@ int cmd_sweep(int argc, char** argv) {
     if (!jo.error.empty()) fmt::print(stderr, "error: job {}: {}\n", jo.job.id, jo.error), ++errors;
   if (errors) {
     fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
-    return 1;
+    return s.bad_input() ? 2 : 1;
   }
   // One clutter level per scenario file, counts summed over the seeds (harness/report.hpp).
   std::vector<RunResult> runs;

@@ -93,6 +93,11 @@ size_t SuiteOutcome::failed() const {
       std::count_if(jobs.begin(), jobs.end(), [](const JobOutcome& j) { return !j.pass(); }));
 }
 
+size_t SuiteOutcome::bad_input() const {
+  return static_cast<size_t>(
+      std::count_if(jobs.begin(), jobs.end(), [](const JobOutcome& j) { return j.bad_input; }));
+}
+
 std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criterion>& criteria,
                                             const RunResult& r) {
   std::vector<CriterionResult> out;
@@ -167,6 +172,9 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
         jo.criteria = check_criteria(mine[i].criteria, r);
         for (auto& d : r.detectors) d.rows = {}, d.detections = {};
         jo.result = std::move(r);
+      } catch (const scenarios::ScenarioError& e) {  // parses, but does not build: bad input
+        jo.error = e.what();
+        jo.bad_input = true;
       } catch (const std::exception& e) {
         jo.error = e.what();
       }
@@ -202,6 +210,7 @@ json suite_json(const SuiteOutcome& s) {
     jj["results"] = fmt::format("jobs/{}/results.json", jo.job.id);
     jj["pass"] = jo.pass();
     jj["error"] = jo.error;
+    jj["bad_input"] = jo.bad_input;
     jj["wall_s"] = jo.wall_s;
     json cs = json::array();
     for (const auto& c : jo.criteria) {
@@ -327,6 +336,7 @@ SuiteOutcome read_suite(const fs::path& file) {
       jo.job.scenario_file = jj.at("scenario").get<std::string>();
       jo.job.seed = jj.at("seed").get<uint64_t>();
       jo.error = jj.at("error").get<std::string>();
+      jo.bad_input = jj.value("bad_input", false);
       jo.wall_s = jj.value("wall_s", 0.0);
       for (const auto& cj : jj.at("criteria")) {
         CriterionResult c;

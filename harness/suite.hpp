@@ -42,6 +42,7 @@ struct JobOutcome {
   SuiteJobSpec job;
   std::vector<CriterionResult> criteria;
   std::string error;  // the job did not finish (its message)
+  bool bad_input = false;  // ... because its scenario does not build (a ScenarioError: file:line)
   double wall_s = 0;
   RunResult result;  // without the per-frame rows; empty after read_suite
   [[nodiscard]] bool pass() const;
@@ -70,6 +71,7 @@ struct SuiteOutcome {
   std::string shard;      // "I/N", or "merged"
   std::vector<JobOutcome> jobs;
   [[nodiscard]] size_t failed() const;
+  [[nodiscard]] size_t bad_input() const;  // jobs whose scenario does not build
 };
 
 SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& options);
