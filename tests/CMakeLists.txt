@@ -5,6 +5,7 @@ add_executable(storm_tests
   main.cpp
   sim_helpers.cpp
   test_bad_input.cpp
+  test_bad_input_rows.cpp
   test_cli.cpp
   test_mesh_trajectory.cpp
   test_scoring.cpp

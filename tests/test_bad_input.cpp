@@ -10,43 +10,12 @@
 
 #include <fmt/format.h>
 
-#include "sim_helpers.hpp"
+#include "bad_input_helpers.hpp"
 
 namespace fs = std::filesystem;
 namespace test = storm::test;
 
-namespace {
-
-const std::string kSrc = STORM_SOURCE_DIR;
-const std::string kBox = kSrc + "/scenarios/ci/box_crossing.yaml";
-
-/// A 5-scan KITTI-style recording of the box crossing, with its truth, for each test to spoil.
-fs::path recording(const std::string& name) {
-  const auto dir = test::temp_dir("bad_" + name);
-  const auto [rc, log] = test::shell(fmt::format("simulate {} --seconds 0.5 --quiet --out {}", kBox, (dir / "rec").string()));
-  REQUIRE(rc == 0);
-  return dir / "rec";
-}
-
-/// Exit code and output of a storm command; checks the code and that the output names `what`.
-void expect(const std::string& args, int code, const std::string& what) {
-  const auto [rc, out] = test::shell(args);
-  INFO("storm " << args << "\n" << out);
-  CHECK(rc == code);
-  CHECK_THAT(out, Catch::Contains(what));
-}
-
-std::string scenario_with(const std::string& name, const std::string& from, const std::string& to) {
-  std::ifstream in(kBox);
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  REQUIRE(s.find(from) != std::string::npos);
-  s.replace(s.find(from), from.size(), to);
-  const auto dir = test::temp_dir("bad_" + name);
-  test::write_text(dir / "s.yaml", s);
-  return (dir / "s.yaml").string();
-}
-
-}  // namespace
+using namespace storm::test::bad;
 
 TEST_CASE("bad input: a typo in a scenario key names file:line and the key it meant", "[bad-input]") {
   const auto f = scenario_with("typo", "speed: 1.5", "speeed: 1.5");
