@@ -263,6 +263,14 @@ TEST_CASE("bad input rows: PCD recordings and their poses CSV", "[bad-input]") {
   expect("replay " + r, 2, "000001.pcd: not a PCD file (needs FIELDS, SIZE, TYPE and DATA lines)");
   replaced("TYPE F", "TYPE U");
   expect("replay " + r, 2, "000001.pcd: field x must be float32 (TYPE F, SIZE 4)");
+  // An ASCII PCD reads (exit 0); a NaN in it is not a number to the ASCII reader (exit 2).
+  const std::string ascii =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z intensity t label\nSIZE 4 4 4 4 4 4\nTYPE F F F F F U\n"
+      "COUNT 1 1 1 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n";
+  test::write_text(pcd, ascii + "1 2 0.5 10 0 0\n2 1 0.5 10 0.001 0\n");
+  expect("replay " + r + " --quiet", 0, "5 scans");
+  test::write_text(pcd, ascii + "1 2 0.5 10 0 0\n2 nan 0.5 10 0.001 0\n");
+  expect("replay " + r, 2, "000001.pcd:13: expected 6 numbers");
 }
 
 TEST_CASE("bad input rows: recorded detections: names, tolerance, stamps of no frame", "[bad-input]") {
@@ -282,7 +290,7 @@ TEST_CASE("bad input rows: recorded detections: names, tolerance, stamps of no f
   expect(score + " --name a", 0, "1 of 1 detections have a stamp within 0.001 s of no frame's stamp");
 }
 
-TEST_CASE("bad input rows: training recipes", "[bad-input]") {
+TEST_CASE("bad input rows: training recipes, and a damaged checkpoint", "[bad-input]") {
   const auto dir = test::temp_dir("rows_recipe");
   test::write_text(dir / "r.yaml", "name: r\nsplits:\n  train:\n    - {scenario: nope.yaml, seeds: [1]}\n");
   expect("dataset " + (dir / "r.yaml").string() + " --out " + (dir / "d").string(), 2,
@@ -291,6 +299,14 @@ TEST_CASE("bad input rows: training recipes", "[bad-input]") {
   expect("dataset " + (dir / "r.yaml").string() + " --out " + (dir / "d").string(), 2,
          "r.yaml:2: unknown key 'split' in the recipe (did you mean 'splits'?); allowed: name, description, seconds, splits");
   CHECK_FALSE(fs::exists(dir / "d"));
+  // storm train --resume with a cut checkpoint (a disk that filled up): named, before any epoch.
+  test::write_text(dir / "r.yaml", "name: r\nseconds: 0.5\nsplits:\n  train:\n    - {scenario: " + kBox + ", seeds: [1]}\n");
+  REQUIRE(test::shell("dataset " + (dir / "r.yaml").string() + " --out " + (dir / "d").string()).first == 0);
+  const std::string model = test::read_file(kSrc + "/models/gridnet.pt");
+  test::write_text(dir / "m.pt.ckpt", model.substr(0, model.size() / 2));
+  expect("train " + (dir / "d").string() + " --out " + (dir / "m.pt").string() + " --resume --epochs 1", 2,
+         "m.pt.ckpt: not a GridNet model file (truncated or another format)");
+  CHECK_FALSE(fs::exists(dir / "m.pt"));
 }
 
 TEST_CASE("bad input rows: output folders that cannot be made", "[bad-input]") {
@@ -303,6 +319,9 @@ TEST_CASE("bad input rows: output folders that cannot be made", "[bad-input]") {
   REQUIRE(test::shell("run " + kBox + " --seconds 0.5 --burn-in 0 --quiet --out " + (dir / "res").string()).first == 0);
   expect("report " + (dir / "res").string() + " --out " + under_file, 2, "cannot create folder '" + under_file);
   expect("scenario show " + kBox + " --png " + under_file + "/top.png", 2, "cannot write '" + under_file + "/top.png'");
+  const std::string one = "name: one\ndetectors: [storm-ng]\nseeds: [1]\njobs:\n  - scenario: " + kBox + "\n";
+  REQUIRE(test::shell("suite " + suite_file("out1", one) + " --seconds 0.5 --quiet --out " + (dir / "suite").string()).first == 0);
+  expect("merge --out " + under_file + " " + (dir / "suite").string(), 2, "cannot create folder '" + under_file);
   fs::create_directories(dir / "ds" / "train");  // the dataset is checked first
   expect("train " + (dir / "ds").string() + " --out " + under_file + "/m.pt", 2, "cannot create folder '" + under_file);
   expect("dataset " + kSrc + "/models/recipe.yaml --out " + (dir / "file").string(), 2,

@@ -170,6 +170,11 @@ TEST_CASE("bad input: NaN points, empty scans, stale stamps, bent poses are surv
     bent.sensor_poses.poses.clear();
     CHECK(det->process(bent).empty());
     CHECK(det->warnings().rejected_frames == 2);
+    detector::Frame endless = harness::frame_from_scan(simulator.scan(31));
+    endless.stamp = std::numeric_limits<double>::infinity();  // after every stamp, but not a time
+    CHECK(det->process(endless).empty());
+    CHECK(det->warnings().rejected_frames == 3);
+    CHECK(det->warnings().last.find("frame stamp inf or start") != std::string::npos);
     detector::Frame empty = harness::frame_from_scan(simulator.scan(32));
     empty.points.clear();
     CHECK_NOTHROW(det->process(empty));
