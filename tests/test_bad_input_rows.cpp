@@ -318,6 +318,7 @@ TEST_CASE("bad input rows: output folders that cannot be made", "[bad-input]") {
   expect("dataset " + kSrc + "/models/recipe.yaml --out " + under_file, 2, "cannot create folder '" + under_file);
   REQUIRE(test::shell("run " + kBox + " --seconds 0.5 --burn-in 0 --quiet --out " + (dir / "res").string()).first == 0);
   expect("report " + (dir / "res").string() + " --out " + under_file, 2, "cannot create folder '" + under_file);
+  expect("view " + kBox + " --seconds 0.5 --out " + under_file, 2, "cannot create folder '" + under_file);
   expect("scenario show " + kBox + " --png " + under_file + "/top.png", 2, "cannot write '" + under_file + "/top.png'");
   const std::string one = "name: one\ndetectors: [storm-ng]\nseeds: [1]\njobs:\n  - scenario: " + kBox + "\n";
   REQUIRE(test::shell("suite " + suite_file("out1", one) + " --seconds 0.5 --quiet --out " + (dir / "suite").string()).first == 0);
