@@ -4,8 +4,8 @@
 # corpus; a crash input is left as $LOG/<target>-crash-<sha1>.
 #   bash tests/fuzz/long_run.sh [target...]      (default: all five)
 #   RUNS=1000000  STORM_ASAN_DIR=build-asan  LOG=/tmp/storm-fuzz-long
-# Prints one line per target: executions, seconds, exit status (0: clean). About 25-30 min per
-# target on one core of the 2-core CI machine (600-800 executions/s).
+# Prints one line per target: executions, seconds, exit status (0: clean). Measured on one core of
+# the 2-core CI machine: 6 min (detections) to 40-140 min (recording, model, detector_config, scenario).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=${STORM_ASAN_DIR:-build-asan}
