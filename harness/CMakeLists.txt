@@ -20,6 +20,7 @@ add_library(storm_harness STATIC
   run.cpp
   source.cpp
   suite.cpp
+  suite_output.cpp
   scoring.cpp
   sha256.cpp)
 add_library(storm::harness ALIAS storm_harness)
