@@ -238,11 +238,9 @@ TEST_CASE("bad input rows: PCD recordings and their poses CSV", "[bad-input]") {
   test::write_text(rec / "odometry.csv", odometry);
   set_line(rec / "odometry.csv", 5, "");
   expect("replay " + r, 2, "odometry.csv: 4 poses for 5 PCD files: they must agree");
-  auto lines = lines_of(odometry);
-  auto spoil = [&](size_t index, const std::string& line) {
-    auto l = lines;
-    l[index] = line;
-    test::write_text(rec / "odometry.csv", joined(l));
+  const auto spoil = [&](size_t index, const std::string& line) {  // one line of the original
+    test::write_text(rec / "odometry.csv", odometry);
+    set_line(rec / "odometry.csv", index, line);
   };
   spoil(0, "frame,stamp,x,y,z,qw,qx,qy,q,vx_body,vy_body,vz_body,wx_body,wy_body,wz_body");
   expect("replay " + r, 2, "odometry.csv:1: no column 'qz' (the header has: frame,stamp,x,y,z,qw,qx,qy,q,vx_body");
