@@ -3,6 +3,11 @@ add_library(storm_detector STATIC
   clustering.cpp
   detector.cpp
   dubins_ekf.cpp
+  dynablox/clustering.cpp
+  dynablox/dynablox.cpp
+  dynablox/ever_free.cpp
+  dynablox/projective_integrator.cpp
+  dynablox/tsdf_layer.cpp
   lvdot_nc.cpp
   motion_segmenter.cpp
   occupancy_grid.cpp

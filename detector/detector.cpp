@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "detector/clustering.hpp"
+#include "detector/dynablox/dynablox.hpp"
 #include "detector/motion_segmenter.hpp"
 #include "models/bev.hpp"
 #include "models/gridnet.hpp"
@@ -36,83 +37,18 @@ class StormNgDetector final : public Detector {
   StormNg impl_;
 };
 
-// The baselines' common part: the free-space MOS, their clustering settings and timing.
-class MosBaseline : public Detector {
+// The original Dynablox (Schmid et al. 2023), followed step by step: detector/dynablox/dynablox.hpp.
+class DynabloxDetector final : public Detector {
  public:
-  explicit MosBaseline(const DetectorConfig& c) : mos_(c.mos), cluster_(c.cluster) { cluster_.validate(); }
-  [[nodiscard]] const InputWarnings& warnings() const override { return mos_.warnings(); }
-  [[nodiscard]] const StageTimes& last_times() const override { return times_; }
-
- protected:
-  /// The frame through the MOS, timed into times_.mos; nullptr when the frame was rejected.
-  const MosResult* segment(const Frame& f) {
-    const auto t0 = Clock::now();
-    const MosResult& r = mos_.process(f);
-    times_ = {0.0, ms(t0, Clock::now()), 0.0, 0.0};
-    return mos_.last_rejected() ? nullptr : &r;
-  }
-  MotionSegmenter mos_;
-  ClusterConfig cluster_;
-  StageTimes times_;
-};
-
-// Dynablox's rules (Schmid et al. 2023), re-implemented on our grid: a voxel becomes ever-free
-// after 5 frames (0.5 s) unoccupied with no occupied neighbour, and loses the status with its
-// neighbours after 150 occupied frames (15 s); clusters are seeded by the points in ever-free
-// voxels and grown one voxel into the occupied voxels around them; clusters need >= 20 points and
-// at most 2.5 m of extent; tracking is greedy nearest neighbour within 1 m, without a filter.
-class DynabloxDetector final : public MosBaseline {
- public:
-  explicit DynabloxDetector(const DetectorConfig& c) : MosBaseline(c), gate_(c.tracker.gate) {}
-  std::vector<Track> process(const Frame& f) override {
-    const MosResult* r = segment(f);
-    if (!r) return {};
-    const auto t1 = Clock::now();
-    split_points(*r, *mos_.grid(), true, dynamic_, statics_);  // seeds grown one voxel
-    std::vector<Detection> dets;
-    for (const auto& d : cluster_detections(dynamic_, statics_, cluster_))
-      if ((d.max - d.min).maxCoeff() <= kMaxExtent) dets.push_back(d);
-    const auto t2 = Clock::now();
-    auto out = track(f.stamp, dets);
-    times_.clustering = ms(t1, t2);
-    times_.fusion = ms(t2, Clock::now());
-    return out;
-  }
+  explicit DynabloxDetector(const DetectorConfig& c) : impl_(c.dynablox) {}
+  std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
   [[nodiscard]] std::string name() const override { return "dynablox"; }
-  [[nodiscard]] FrameInsight insight() const override { return {dynamic_, {}, 0.0}; }
+  [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
+  [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
+  [[nodiscard]] FrameInsight insight() const override { return {impl_.dynamic_points(), {}, 0.0}; }
 
  private:
-  static constexpr double kMaxExtent = 2.5;  // m
-  // Greedy nearest-neighbour association within the gate; positions are the detections'.
-  std::vector<Track> track(double stamp, const std::vector<Detection>& dets) {
-    std::vector<Track> out;
-    std::vector<bool> taken(last_.size(), false);
-    for (const auto& d : dets) {
-      size_t best = last_.size();
-      double best_d = gate_;
-      for (size_t k = 0; k < last_.size(); ++k) {
-        const double dist = (last_[k].position - d.centroid).norm();
-        if (!taken[k] && dist < best_d) best_d = dist, best = k;
-      }
-      Track t{0, d.centroid, Eigen::Vector3d::Zero(), d.min, d.max, Source::detection_3d};
-      if (best < last_.size()) {
-        taken[best] = true;
-        t.id = last_[best].id;
-        if (stamp > last_stamp_) t.velocity = (d.centroid - last_[best].position) / (stamp - last_stamp_);
-      } else {
-        t.id = next_id_++;
-      }
-      out.push_back(t);
-    }
-    last_ = out;
-    last_stamp_ = stamp;
-    return out;
-  }
-  double gate_;
-  std::vector<Eigen::Vector3d> dynamic_, statics_;
-  std::vector<Track> last_;
-  double last_stamp_ = 0;
-  uint32_t next_id_ = 1;
+  dynablox::Dynablox impl_;
 };
 
 // LV-DOT without its camera (detector/lvdot_nc.hpp): DBSCAN first, then motion against the
@@ -215,15 +151,7 @@ const std::vector<std::string>& available_detectors() {
 DetectorConfig default_config(const std::string& name) {
   DetectorConfig c;
   if (name == "storm-ng") return c;
-  if (name == "dynablox") {  // 5 frames to become ever-free, 150 to lose it, >= 20 points, 1 m gate
-    c.mos.tau_u = 0.5;
-    c.mos.tau_o = 15.0;
-    c.mos.static_spreads = true;
-    c.cluster.min_points = 20;
-    c.cluster.min_density = 0;
-    c.tracker.gate = 1.0;
-    return c;
-  }
+  if (name == "dynablox") return c;  // its own section, `dynablox` (the original's defaults)
   if (name == "lvdot-nc") return c;  // its own section, `lvdot`
   if (name == "storm") return c;     // STORM NG's defaults plus gridnet
   throw std::invalid_argument(

@@ -1,7 +1,6 @@
 #pragma once
 // The detector variants behind one interface (ARCHITECTURE.md): `storm-ng` (the OGM pipeline with
-// tracking), `dynablox` (our re-implementation of Dynablox's rules: the same free-space MOS, then
-// clusters filtered by point count, reported as they are, untracked), `lvdot-nc` (LiDAR-only,
+// tracking), `dynablox` (the original Dynablox's pipeline on its own TSDF map: detector/dynablox/), `lvdot-nc` (LiDAR-only,
 // LV-DOT-style: DBSCAN clusters first, each called dynamic by its motion against five frames
 // earlier, planar Kalman filter, person-size gate), `storm` (STORM NG plus GridNet's 2D cells in
 // Algorithm 1's second loop, GridNet in its own thread beside the OGM pipeline).
@@ -9,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "detector/dynablox/config.hpp"
 #include "detector/frame.hpp"
 #include "detector/lvdot_nc.hpp"
 #include "detector/storm_ng.hpp"
@@ -48,7 +48,8 @@ struct GridNetUse {
 };
 
 struct DetectorConfig : StormNgConfig {
-  LvdotConfig lvdot;   // lvdot-nc only: it has no occupancy grid
+  LvdotConfig lvdot;         // lvdot-nc only: it has no occupancy grid
+  dynablox::Config dynablox; // dynablox only: the original's TSDF map and rules
   GridNetUse gridnet;  // storm only
 };
 /// The defaults of a variant. Throws std::invalid_argument naming the allowed names.

@@ -70,6 +70,81 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     }
     return c;
   }
+  if (name == "dynablox") {  // the original's own names (detector/dynablox/config.hpp)
+    r.only_keys(sec, {"tsdf", "ever_free", "clustering", "tracking"}, w);
+    auto& o = c.dynablox;
+    const auto num = [&](const YAML::Node& m, const std::string& p, const char* key, double& v, double lo, double hi,
+                         const char* unit, bool open_lo) {
+      v = r.number(m, key, p + "." + key, v, lo, hi, unit, open_lo);
+    };
+    const auto integer = [&](const YAML::Node& m, const std::string& p, const char* key, int& v, int64_t lo,
+                             int64_t hi) {
+      if (const auto n = Reader::get(m, key)) v = static_cast<int>(r.integer(n, p + "." + key, lo, hi));
+    };
+    const auto flag = [&](const YAML::Node& m, const std::string& p, const char* key, bool& v) {
+      if (const auto n = Reader::get(m, key)) v = r.boolean(n, p + "." + key);
+    };
+    if (const auto m = Reader::get(sec, "tsdf")) {
+      const std::string p = w + ".tsdf";
+      r.only_keys(m,
+                  {"voxel_size", "voxels_per_side", "truncation_distance", "max_weight", "min_ray_length",
+                   "max_ray_length", "use_weight_dropoff", "horizontal_resolution", "vertical_resolution",
+                   "vertical_fov"},
+                  p);
+      auto& t = o.tsdf;
+      num(m, p, "voxel_size", t.voxel_size, 0.02, 2.0, "m", false);
+      integer(m, p, "voxels_per_side", t.voxels_per_side, 2, 64);
+      num(m, p, "truncation_distance", t.truncation_distance, 0.0, 10.0, "m", true);
+      num(m, p, "max_weight", t.max_weight, 0.0, 1e9, "", true);
+      num(m, p, "min_ray_length", t.min_ray_length, 0.0, 1000.0, "m", false);
+      num(m, p, "max_ray_length", t.max_ray_length, 0.0, 1000.0, "m", true);
+      flag(m, p, "use_weight_dropoff", t.use_weight_dropoff);
+      integer(m, p, "horizontal_resolution", t.horizontal_resolution, 4, 100000);
+      integer(m, p, "vertical_resolution", t.vertical_resolution, 2, 100000);
+      num(m, p, "vertical_fov", t.vertical_fov, 0.0, 180.0, "deg", true);
+    }
+    if (const auto m = Reader::get(sec, "ever_free")) {
+      const std::string p = w + ".ever_free";
+      r.only_keys(m,
+                  {"counter_to_reset", "temporal_buffer", "burn_in_period", "tsdf_occupancy_threshold",
+                   "neighbor_connectivity"},
+                  p);
+      auto& e = o.ever_free;
+      integer(m, p, "counter_to_reset", e.counter_to_reset, 1, 1000000);
+      integer(m, p, "temporal_buffer", e.temporal_buffer, 0, 1000000);
+      integer(m, p, "burn_in_period", e.burn_in_period, 0, 1000000);
+      num(m, p, "tsdf_occupancy_threshold", e.tsdf_occupancy_threshold, -10.0, 10.0, "m", false);
+      integer(m, p, "neighbor_connectivity", e.neighbor_connectivity, 6, 26);
+    }
+    if (const auto m = Reader::get(sec, "clustering")) {
+      const std::string p = w + ".clustering";
+      r.only_keys(m,
+                  {"min_cluster_size", "max_cluster_size", "min_extent", "max_extent", "grow_clusters_twice",
+                   "min_cluster_separation", "check_cluster_separation_exact", "neighbor_connectivity"},
+                  p);
+      auto& k = o.clustering;
+      integer(m, p, "min_cluster_size", k.min_cluster_size, 0, 100000000);
+      integer(m, p, "max_cluster_size", k.max_cluster_size, 1, 100000000);
+      num(m, p, "min_extent", k.min_extent, 0.0, 1e9, "m", false);
+      num(m, p, "max_extent", k.max_extent, 0.0, 1e9, "m", true);
+      flag(m, p, "grow_clusters_twice", k.grow_clusters_twice);
+      num(m, p, "min_cluster_separation", k.min_cluster_separation, 0.0, 10.0, "m", false);
+      flag(m, p, "check_cluster_separation_exact", k.check_cluster_separation_exact);
+      integer(m, p, "neighbor_connectivity", k.neighbor_connectivity, 6, 26);
+    }
+    if (const auto m = Reader::get(sec, "tracking")) {
+      const std::string p = w + ".tracking";
+      r.only_keys(m, {"min_track_duration", "max_tracking_distance"}, p);
+      integer(m, p, "min_track_duration", o.tracking.min_track_duration, 0, 1000000);
+      num(m, p, "max_tracking_distance", o.tracking.max_tracking_distance, 0.0, 100.0, "m", false);
+    }
+    try {
+      o.validate();
+    } catch (const std::invalid_argument& e) {
+      r.fail_at(sec, fmt::format("{}: {}", w, e.what()));
+    }
+    return c;
+  }
   // Values that contradict each other (z_min above z_max, ...) are checked by the section's
   // validate(): named at the section's line.
   const auto validated = [&](const YAML::Node& at, const auto& section, const std::string& where) {

@@ -12,6 +12,7 @@ add_executable(storm_tests
   test_clustering.cpp
   test_detector_config.cpp
   test_dubins_ekf.cpp
+  test_dynablox.cpp
   test_external.cpp
   test_gridnet.cpp
   test_hardening.cpp

@@ -8,8 +8,20 @@ using namespace storm;
 
 TEST_CASE("detector config: defaults per variant, overrides, errors with file:line", "[detector][config]") {
   const auto dyn = harness::parse_detector_config("", "c.yaml", "dynablox");
-  CHECK(dyn.mos.tau_u == 0.5);  // Dynablox's 5 frames
-  CHECK(dyn.cluster.min_points == 20);
+  CHECK(dyn.dynablox.ever_free.burn_in_period == 5);  // Dynablox's default.yaml
+  CHECK(dyn.dynablox.ever_free.counter_to_reset == 150);
+  CHECK(dyn.dynablox.clustering.min_cluster_size == 20);
+  CHECK(dyn.dynablox.tsdf.voxel_size == 0.2);  // the paper's grid
+  const auto dyn2 = harness::parse_detector_config(
+      "dynablox:\n  ever_free: {burn_in_period: 8}\n  clustering:\n    min_cluster_size: 10\n", "c.yaml", "dynablox");
+  CHECK(dyn2.dynablox.ever_free.burn_in_period == 8);
+  CHECK(dyn2.dynablox.ever_free.temporal_buffer == 2);  // untouched
+  CHECK(dyn2.dynablox.clustering.min_cluster_size == 10);
+  CHECK_THROWS_WITH(harness::parse_detector_config("dynablox:\n  mos: {tau_u: 1}\n", "c.yaml", "dynablox"),
+                    Catch::Contains("c.yaml:2: unknown key 'mos' in dynablox"));
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("dynablox:\n  ever_free: {neighbor_connectivity: 10}\n", "c.yaml", "dynablox"),
+      Catch::Contains("c.yaml:2: dynablox: ever_free.neighbor_connectivity = 10: allowed 6, 18, 26"));
   const auto ng = harness::parse_detector_config(
       "storm-ng:\n  mos: {tau_u: 2.5}\n  cluster:\n    min_points: 7\n", "c.yaml", "storm-ng");
   CHECK(ng.mos.tau_u == 2.5);

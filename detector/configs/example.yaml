@@ -31,8 +31,36 @@ storm-ng:
     sigma_turn: 2.0     # rad/s
     sigma_climb: 1.0    # rad/s
   grow: true            # grow dynamic points one voxel before clustering
-dynablox:
-  cluster: {min_points: 20}
+dynablox:              # its own sections, Dynablox's names and defaults (detector/dynablox/config.hpp)
+  tsdf:
+    voxel_size: 0.2             # m (the paper's grid)
+    voxels_per_side: 16         # per voxblox block
+    truncation_distance: 0.4    # m
+    max_weight: 1000
+    min_ray_length: 0.5         # m
+    max_ray_length: 20.0        # m
+    use_weight_dropoff: true
+    horizontal_resolution: 180  # range image of the Mid-360: 2 deg per pixel
+    vertical_resolution: 53
+    vertical_fov: 104           # deg, +-52
+  ever_free:
+    counter_to_reset: 150       # frames occupied before ever-free is taken back
+    temporal_buffer: 2          # frames of gap in an occupied streak
+    burn_in_period: 5           # frames unoccupied (with the neighbourhood) before ever-free
+    tsdf_occupancy_threshold: 0.3  # m
+    neighbor_connectivity: 26
+  clustering:
+    min_cluster_size: 20        # points
+    max_cluster_size: 200000
+    min_extent: 0.0             # m, the voxel box's diagonal
+    max_extent: 200000.0
+    grow_clusters_twice: false
+    min_cluster_separation: 0.2 # m
+    check_cluster_separation_exact: false
+    neighbor_connectivity: 6
+  tracking:
+    min_track_duration: 0       # frames
+    max_tracking_distance: 1.0  # m
 lvdot-nc:              # its own section: it has no occupancy grid (defaults shown)
   lvdot:
     z_floor: 0.15        # m, world: points at or below are the floor
