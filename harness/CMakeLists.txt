@@ -17,6 +17,7 @@ add_library(storm_harness STATIC
   recording.cpp
   report.cpp
   results.cpp
+  frame_score.cpp
   run.cpp
   source.cpp
   suite.cpp

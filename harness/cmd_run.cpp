@@ -36,6 +36,8 @@ void add_common(cxxopts::OptionAdder& add, const std::string& default_detectors)
   add("out", "write results.json and frames.csv into this folder", cxxopts::value<std::string>());
   add("per-scan", "print one line per scan");
   add("breakdown", "print recall by kind, speed, visibility and proximity");
+  add("scoring", "the table's scoring: paper (markers, ground plane, harness/README.md) or strict (box centres, 3D)",
+      cxxopts::value<std::string>()->default_value("paper"));
   add("quiet", "only the table (no progress bar, no per-scan lines)");
   add("h,help", "show this help");
 }
@@ -44,6 +46,12 @@ void add_common(cxxopts::OptionAdder& add, const std::string& default_detectors)
 int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult& r,
                    const std::string& verb, std::vector<DetectorSpec> recorded = {}) {
   if (r.count("burn-in")) info.burn_in = r["burn-in"].as<double>();
+  Scoring scoring = Scoring::paper;
+  try {
+    scoring = parse_scoring(r["scoring"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--scoring {}", e.what()));
+  }
   if (!(info.burn_in >= 0 && info.burn_in < info.duration))
     throw UsageError(
         fmt::format("--burn-in {}: allowed 0 <= burn-in < the run's {:.6g} s", info.burn_in, info.duration));
@@ -98,12 +106,13 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
     return 0;
   }
   fmt::print("\n");
-  print_table(stdout, res);
+  print_table(stdout, res, scoring);
   if (r.count("breakdown")) {
     fmt::print("\n");
     print_breakdown(stdout, res);
   }
   if (res.detectors.size() > 1) fmt::print("(* best in its column)\n");
+  fmt::print("{}\n", scoring_note(scoring));
   if (out) fmt::print("results: {}/results.json, per frame: {}/frames.csv\n", *out, *out);
   return 0;
 }

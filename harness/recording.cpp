@@ -284,6 +284,9 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
   const int cx = csv.require("cx"), cy = csv.require("cy"), cz = csv.require("cz");
   const int vx = csv.column("vx"), vy = csv.column("vy"), vz = csv.column("vz");
   const int c_ret = csv.column("returns"), c_prox = csv.column("proximity");
+  const int rx = csv.column("rx"), ry = csv.column("ry"), rz = csv.column("rz");
+  const int c_box[6] = {csv.column("min_x"), csv.column("min_y"), csv.column("min_z"),
+                        csv.column("max_x"), csv.column("max_y"), csv.column("max_z")};
   std::vector<std::vector<TruthObject>> out(frames);
   // ids and return counts: whole numbers that fit a uint32 (a cast of anything else is undefined).
   const auto whole = [&](size_t r, int col, const char* name) {
@@ -306,6 +309,16 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
     if (!t.center.allFinite())
       throw InputError(fmt::format("{}:{}: the centre is not finite", file.string(), r + 2));
     if (vx >= 0 && vy >= 0 && vz >= 0) t.velocity = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
+    // The marker (motion capture's point) and the box; files without them: the centre.
+    t.reference = rx >= 0 && ry >= 0 && rz >= 0 ? Eigen::Vector3d(csv.number(r, rx), csv.number(r, ry), csv.number(r, rz))
+                                                : t.center;
+    t.box_min = t.box_max = t.center;
+    if (std::all_of(std::begin(c_box), std::end(c_box), [](int c) { return c >= 0; })) {
+      t.box_min = {csv.number(r, c_box[0]), csv.number(r, c_box[1]), csv.number(r, c_box[2])};
+      t.box_max = {csv.number(r, c_box[3]), csv.number(r, c_box[4]), csv.number(r, c_box[5])};
+    }
+    if (!t.reference.allFinite() || !t.box_min.allFinite() || !t.box_max.allFinite())
+      throw InputError(fmt::format("{}:{}: the reference point or the box is not finite", file.string(), r + 2));
     if (c_ret >= 0) t.returns = whole(r, c_ret, "returns");
     t.proximity = c_prox >= 0 ? csv.number(r, c_prox) : std::numeric_limits<double>::infinity();
     out[static_cast<size_t>(fr)].push_back(std::move(t));

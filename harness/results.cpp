@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/frame_score.hpp"
 #include "sim/io.hpp"
 #include "storm_version.hpp"
 
@@ -38,7 +39,49 @@ json metrics_json(const Metrics& m, const Counts& c) {
               {"tp", m.tp},
               {"fp", m.fp},
               {"fn", m.fn},
+              {"hits", m.hits},
               {"err_sum", c.err_sum}};
+}
+
+// Metrics at the table thresholds and the curve of one scoring.
+void scoring_json(json& into, const std::array<Counts, kCurvePoints>& counts) {
+  json mj;
+  for (size_t t = 0; t < 3; ++t) {
+    const auto& c = counts[static_cast<size_t>(kTableIdx[t])];
+    mj[dist_key(kTableDist[t])] = metrics_json(metrics(c), c);
+  }
+  into["metrics"] = mj;
+  json curve = json::array();
+  for (int k = 0; k < kCurvePoints; ++k) {
+    const auto& c = counts[static_cast<size_t>(k)];
+    json e = {{"dist", curve_threshold(k)}};
+    e.update(metrics_json(metrics(c), c));
+    curve.push_back(e);
+  }
+  into["curve"] = curve;
+}
+
+json causes_json(const std::map<std::string, size_t>& got, const std::vector<std::string>& names) {
+  json j;
+  for (const auto& n : names) {
+    const auto it = got.find(n);
+    j[n] = it == got.end() ? 0 : it->second;
+  }
+  return j;
+}
+
+void read_curve(const json& curve, std::array<Counts, kCurvePoints>& out, const std::string& where) {
+  if (curve.size() != static_cast<size_t>(kCurvePoints))
+    throw InputError(fmt::format("{}: {} curve points, expected {}", where, curve.size(), kCurvePoints));
+  for (int k = 0; k < kCurvePoints; ++k) {
+    const auto& e = curve[static_cast<size_t>(k)];
+    auto& c = out[static_cast<size_t>(k)];
+    c.tp = e.at("tp").get<size_t>();
+    c.fp = e.at("fp").get<size_t>();
+    c.fn = e.at("fn").get<size_t>();
+    c.hits = e.contains("hits") ? e.at("hits").get<size_t>() : c.tp;
+    c.err_sum = e.at("err_sum").get<double>();
+  }
 }
 
 }  // namespace
@@ -65,20 +108,14 @@ json results_json(const RunResult& r) {
     dj["config_text"] = d.config_text;
     dj["model"] = d.model_file.empty() ? json(nullptr)
                                        : json{{"file", d.model_file}, {"sha256", d.model_sha256}};
-    json mj;
-    for (size_t t = 0; t < 3; ++t) {
-      const auto& c = d.curve[static_cast<size_t>(kTableIdx[t])];
-      mj[dist_key(kTableDist[t])] = metrics_json(metrics(c), c);
-    }
-    dj["metrics"] = mj;
-    json curve = json::array();
-    for (int k = 0; k < kCurvePoints; ++k) {
-      const auto& c = d.curve[static_cast<size_t>(k)];
-      json e = {{"dist", curve_threshold(k)}};
-      e.update(metrics_json(metrics(c), c));
-      curve.push_back(e);
-    }
-    dj["curve"] = curve;
+    dj["scoring"] = "paper";  // metrics and curve; "strict" below
+    scoring_json(dj, d.curve);
+    json sj;
+    scoring_json(sj, d.strict_curve);
+    dj["strict"] = sj;
+    dj["causes"] = {{"dist", kCauseDist},
+                    {"misses", causes_json(d.fn_causes, miss_causes())},
+                    {"false_positives", causes_json(d.fp_causes, false_positive_causes())}};
     json bj;
     for (const auto& [attr, bins] : d.breakdown) {
       json arr = json::array();
@@ -125,7 +162,7 @@ json run_json(const RunResult& r) {
 std::string frames_csv(const RunResult& r) {
   std::string out =
       "detector,frame,stamp,truth_id,det_id,distance,kind,visibility,proximity,speed,truth_x,truth_y,truth_z,"
-      "det_x,det_y,det_z\n";
+      "det_x,det_y,det_z,strict_det_id,strict_distance,belongs,cause\n";
   const auto id = [](int64_t v) { return v < 0 ? std::string() : std::to_string(v); };
   for (const auto& d : r.detectors)
     for (const auto& row : d.rows) {
@@ -138,9 +175,14 @@ std::string frames_csv(const RunResult& r) {
       else
         out += ",,,,,,,";
       if (row.det_id >= 0)
-        out += fmt::format(",{:.4f},{:.4f},{:.4f}\n", row.det_pos.x(), row.det_pos.y(), row.det_pos.z());
+        out += fmt::format(",{:.4f},{:.4f},{:.4f}", row.det_pos.x(), row.det_pos.y(), row.det_pos.z());
       else
-        out += ",,,\n";
+        out += ",,,";
+      if (row.truth_id >= 0 && row.strict_det_id >= 0)
+        out += fmt::format(",{},{:.4f}", row.strict_det_id, row.strict_distance);
+      else
+        out += ",,";
+      out += fmt::format(",{},{}\n", id(row.belongs), row.cause);
     }
   return out;
 }
@@ -202,7 +244,9 @@ RunResult read_results(const std::filesystem::path& file) {
     throw InputError(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
   }
   try {
-    if (j.value("schema", std::string()) != kResultsSchema)
+    const std::string schema = j.value("schema", std::string());
+    const bool v1 = schema == kResultsSchemaV1;
+    if (schema != kResultsSchema && !v1)
       throw InputError(fmt::format("{}: schema '{}': expected '{}' (a results.json of storm run)",
                                    file.string(), j.value("schema", std::string("(none)")), kResultsSchema));
     RunResult r;
@@ -227,17 +271,16 @@ RunResult read_results(const std::filesystem::path& file) {
         d.model_file = dj.at("model").at("file").get<std::string>();
         d.model_sha256 = dj.at("model").at("sha256").get<std::string>();
       }
-      const auto& curve = dj.at("curve");
-      if (curve.size() != static_cast<size_t>(kCurvePoints))
-        throw InputError(fmt::format("{}: detector {}: {} curve points, expected {}", file.string(), d.name,
-                                     curve.size(), kCurvePoints));
-      for (int k = 0; k < kCurvePoints; ++k) {
-        const auto& e = curve[static_cast<size_t>(k)];
-        auto& c = d.curve[static_cast<size_t>(k)];
-        c.tp = e.at("tp").get<size_t>();
-        c.fp = e.at("fp").get<size_t>();
-        c.fn = e.at("fn").get<size_t>();
-        c.err_sum = e.at("err_sum").get<double>();
+      const std::string where = fmt::format("{}: detector {}", file.string(), d.name);
+      read_curve(dj.at("curve"), d.curve, where);
+      if (v1) {
+        d.strict_curve = d.curve;  // schema 1 scored one way: the strict one
+      } else {
+        read_curve(dj.at("strict").at("curve"), d.strict_curve, where + ", strict");
+        for (const auto& [cause, n] : dj.at("causes").at("misses").items())
+          if (n.get<size_t>()) d.fn_causes[cause] = n.get<size_t>();
+        for (const auto& [cause, n] : dj.at("causes").at("false_positives").items())
+          if (n.get<size_t>()) d.fp_causes[cause] = n.get<size_t>();
       }
       for (const auto& [attr, arr] : dj.at("breakdown").items()) {
         auto& out = d.breakdown[attr];
@@ -294,12 +337,20 @@ void print_table(std::FILE* out, const std::vector<std::string>& names,
   }
 }
 
-void print_table(std::FILE* out, const RunResult& r) {
+std::string scoring_note(Scoring s) {
+  return s == Scoring::paper
+             ? "Scored as the paper: people by their hardhat marker, quadcopters by their body, distances in the "
+               "ground plane; a detection is false only when no moving object is within 1 m (--scoring strict: box "
+               "centres, 3D, one to one)."
+             : "Scored strictly: box centres, 3D distances, one-to-one matching, every unmatched detection false.";
+}
+
+void print_table(std::FILE* out, const RunResult& r, Scoring s) {
   std::vector<std::string> names;
   std::vector<std::array<Metrics, 3>> m;
   for (const auto& d : r.detectors) {
     names.push_back(d.name);
-    m.push_back({d.at(0.75), d.at(0.5), d.at(0.25)});
+    m.push_back({d.at(0.75, s), d.at(0.5, s), d.at(0.25, s)});
   }
   print_table(out, names, m);
 }

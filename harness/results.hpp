@@ -13,7 +13,8 @@
 
 namespace storm::harness {
 
-inline constexpr const char* kResultsSchema = "storm-sil/results/1";
+inline constexpr const char* kResultsSchema = "storm-sil/results/2";
+inline constexpr const char* kResultsSchemaV1 = "storm-sil/results/1";  // read too: strict scoring only
 inline constexpr const char* kRunSchema = "storm-sil/run/1";
 
 /// The scores: the same bytes for the same inputs and seeds, however many jobs ran beside.
@@ -36,7 +37,9 @@ RunResult read_results(const std::filesystem::path& file);
 /// recall, F1 and position error; the best per column marked '*'.
 void print_table(std::FILE* out, const std::vector<std::string>& names,
                  const std::vector<std::array<Metrics, 3>>& metrics);
-void print_table(std::FILE* out, const RunResult& r);
+void print_table(std::FILE* out, const RunResult& r, Scoring scoring = Scoring::paper);
+/// One line saying how a table was scored.
+std::string scoring_note(Scoring scoring);
 /// Recall by kind, speed, visibility and proximity bin at 0.5 m, one column per detector.
 void print_breakdown(std::FILE* out, const RunResult& r);
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "harness/detector_config.hpp"
+#include "harness/frame_score.hpp"
 #include "harness/sha256.hpp"
 #include "storm_version.hpp"
 
@@ -104,9 +105,9 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOpti
   return out;
 }
 
-Metrics DetectorResult::at(double dist) const {
+Metrics DetectorResult::at(double dist, Scoring s) const {
   for (int k = 0; k < kCurvePoints; ++k)
-    if (std::abs(curve_threshold(k) - dist) < 1e-9) return metrics(curve[static_cast<size_t>(k)]);
+    if (std::abs(curve_threshold(k) - dist) < 1e-9) return metrics(counts(s)[static_cast<size_t>(k)]);
   throw std::invalid_argument(
       fmt::format("DistThresh {} m is not on the curve (0.05 .. 1.00 in 0.05 steps)", dist));
 }
@@ -169,20 +170,25 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     res.detectors.push_back(std::move(r));
   }
   // attribute -> bin -> counts, per detector, while running (ordered at the end)
-  std::vector<std::map<std::string, std::map<std::string, BinCounts>>> bins(dets.size());
+  std::vector<BinMap> bins(dets.size());
   double t_first = 0;
   double sim_ms = 0;
-  const double max_dist = curve_threshold(kCurvePoints - 1);
+  const std::vector<ObstacleFootprint> obstacles = source.obstacles();
+  MarkerHistory history;
   for (uint64_t k = 0; k < res.frames; ++k) {
     SourceFrame sf = source.get(k);
     sim_ms += sf.sim_ms;
     if (k == 0) t_first = sf.frame.t_start;
     const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;
-    std::vector<TruthObject> truth;
-    for (auto& t : sf.truth)
-      if (counts_as_truth(sf.frame.T_world_sensor, t.center, o)) truth.push_back(std::move(t));
-    std::vector<Eigen::Vector3d> truth_pos;
-    for (const auto& t : truth) truth_pos.push_back(t.center);
+    FrameTruth ft;
+    ft.frame = k;
+    ft.stamp = sf.frame.stamp;
+    ft.since_start = sf.frame.stamp - t_first;
+    ft.present = std::move(sf.truth);
+    for (size_t i = 0; i < ft.present.size(); ++i)
+      if (counts_as_truth(sf.frame.T_world_sensor, ft.present[i].center, o)) ft.truth.push_back(i);
+    ft.obstacles = &obstacles;
+    ft.history = &history;
     res.scored_frames += scored;
     FrameReport rep;
     rep.frame = k;
@@ -190,7 +196,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     rep.sim_ms = sf.sim_ms;
     rep.points = sf.frame.points.size();
     rep.scored = scored;
-    for (const auto& t : truth) rep.truth_returns += t.returns;
+    for (const size_t i : ft.truth) rep.truth_returns += ft.present[i].returns;
     for (size_t d = 0; d < dets.size(); ++d) {
       DetectorResult& r = res.detectors[d];
       const auto t0 = Clock::now();
@@ -208,60 +214,16 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
       r.ms_gridnet += st.gridnet;
       if (!res.has_truth)
         for (const auto& t : tracks) {
-          FrameRow row{k, sf.frame.stamp, -1, t.id, 0.0, "", 0, 0.0, 0.0};
+          FrameRow row;
+          row.frame = k;
+          row.stamp = sf.frame.stamp;
+          row.det_id = t.id;
           row.det_pos = t.position;
           r.rows.push_back(row);
         }
-      if (!scored) continue;
-      std::vector<Eigen::Vector3d> det_pos;
-      for (const auto& t : tracks) det_pos.push_back(t.position);
-      const auto matches = match_pairs(truth_pos, det_pos, max_dist);
-      std::vector<double> truth_dist(truth.size(), -1.0);
-      std::vector<bool> det_used(tracks.size(), false);
-      for (const auto& m : matches) {
-        truth_dist[m.truth] = m.distance;
-        det_used[m.detection] = true;
-      }
-      for (int c = 0; c < kCurvePoints; ++c) {
-        Counts& cc = r.curve[static_cast<size_t>(c)];
-        const double th = curve_threshold(c);
-        size_t tp = 0;
-        for (const auto& m : matches)
-          if (m.distance <= th) ++tp, cc.err_sum += m.distance;
-        cc.tp += tp;
-        cc.fn += truth.size() - tp;
-        cc.fp += tracks.size() - tp;
-      }
-      for (size_t i = 0; i < truth.size(); ++i) {
-        const TruthObject& t = truth[i];
-        const double speed = t.velocity.norm();
-        FrameRow row{k, sf.frame.stamp, t.id, -1, 0.0, t.kind, t.returns, t.proximity, speed};
-        row.truth_pos = t.center;
-        if (truth_dist[i] >= 0) {
-          const auto m =
-              std::find_if(matches.begin(), matches.end(), [i](const Match& x) { return x.truth == i; });
-          row.det_id = tracks[m->detection].id;
-          row.distance = m->distance;
-          row.det_pos = tracks[m->detection].position;
-        }
-        r.rows.push_back(row);
-        const std::pair<std::string, std::string> keys[4] = {{"kind", t.kind},
-                                                             {"speed", speed_bin(speed)},
-                                                             {"visibility", visibility_bin(t.returns)},
-                                                             {"proximity", proximity_bin(t.proximity)}};
-        for (const auto& [attr, bin] : keys) {
-          BinCounts& b = bins[d][attr][bin];
-          ++b.truth;
-          for (size_t j = 0; j < 3; ++j) b.found[j] += truth_dist[i] >= 0 && truth_dist[i] <= kTableDist[j];
-        }
-      }
-      for (size_t j = 0; j < tracks.size(); ++j)
-        if (!det_used[j]) {
-          FrameRow row{k, sf.frame.stamp, -1, tracks[j].id, 0.0, "", 0, 0.0, 0.0};
-          row.det_pos = tracks[j].position;
-          r.rows.push_back(row);
-        }
+      if (scored) score_frame(ft, tracks, r, bins[d]);
     }
+    history.add(ft.stamp, ft.present);
     if (o.on_frame) o.on_frame(rep);
     if (o.progress) o.progress(k + 1, res.frames);
   }

@@ -54,19 +54,23 @@ std::vector<std::string> split_list(const std::string& list);
 /// detector and the allowed names, or a missing program.
 std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& options = {});
 
-/// One row of the per-frame CSV: a match (both ids), a miss (no detection) or a false positive
-/// (no truth), from the one-to-one matching at the largest curve threshold (1 m). Matching at a
-/// smaller DistThresh d keeps exactly the matches with distance <= d (the matching is greedy in
+/// One row of the per-frame CSV: a truth (matched or missed) or a detection the paper's matching
+/// left unmatched, from the one-to-one matchings at the largest curve threshold (1 m). Matching at
+/// a smaller DistThresh d keeps exactly the matches with distance <= d (the matching is greedy in
 /// ascending distance), so every threshold's counts follow from these rows.
 struct FrameRow {
   uint64_t frame = 0;
   double stamp = 0;
-  int64_t truth_id = -1, det_id = -1;  // -1: none
-  double distance = 0;                 // m, matches only
+  int64_t truth_id = -1, det_id = -1;  // -1: none; det_id of a truth row: the paper's match
+  double distance = 0;                 // m in the ground plane, to the marker (paper's matching)
+  int64_t strict_det_id = -1;          // truth rows: the strict matching's detection (3D, box centre)
+  double strict_distance = 0;          // m
   std::string kind;                    // of the truth
   uint32_t visibility = 0;             // returns on the truth
   double proximity = 0, speed = 0;     // of the truth
-  Eigen::Vector3d truth_pos = Eigen::Vector3d::Zero(), det_pos = Eigen::Vector3d::Zero();  // world
+  int64_t belongs = -1;                // detection rows: the actor it belongs to (-1: a false positive)
+  std::string cause;                   // why a miss at 0.5 m or a false positive happened (causes.hpp)
+  Eigen::Vector3d truth_pos = Eigen::Vector3d::Zero(), det_pos = Eigen::Vector3d::Zero();  // world; truth: marker
 };
 
 /// Recall of the truth in one bin of one attribute, at the three table thresholds.
@@ -78,7 +82,10 @@ struct BinCounts {
 struct DetectorResult {
   std::string name, config_source, config_text, model_file, model_sha256;
   detector::DetectorConfig config;
-  std::array<Counts, kCurvePoints> curve;  // summed over the scored frames
+  std::array<Counts, kCurvePoints> curve;         // the paper's scoring, summed over the scored frames
+  std::array<Counts, kCurvePoints> strict_curve;  // the strict scoring
+  /// Misses at 0.5 m (paper's scoring) and false positives, by cause (causes.hpp): cause -> count.
+  std::map<std::string, size_t> fn_causes, fp_causes;
   /// attribute ("kind", "speed", "visibility", "proximity") -> bin label -> counts (bins in order)
   std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
   // mean ms per scan over all frames: wall time of process() and the detector's own stages
@@ -87,7 +94,10 @@ struct DetectorResult {
   detector::InputWarnings warnings;
   std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
   std::vector<FrameDetections> detections;  // every frame's tracks, as reported
-  [[nodiscard]] Metrics at(double dist) const;  // dist one of the curve's thresholds
+  [[nodiscard]] Metrics at(double dist, Scoring scoring = Scoring::paper) const;  // dist on the curve
+  [[nodiscard]] const std::array<Counts, kCurvePoints>& counts(Scoring s) const {
+    return s == Scoring::paper ? curve : strict_curve;
+  }
 };
 
 struct RunResult {

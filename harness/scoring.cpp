@@ -1,6 +1,7 @@
 #include "harness/scoring.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <tuple>
 
 namespace storm::harness {
@@ -10,15 +11,40 @@ Counts& Counts::operator+=(const Counts& o) {
   fp += o.fp;
   fn += o.fn;
   err_sum += o.err_sum;
+  hits += o.hits;
   return *this;
 }
 
+Scoring parse_scoring(const std::string& s) {
+  if (s == "paper") return Scoring::paper;
+  if (s == "strict") return Scoring::strict;
+  throw std::invalid_argument("scoring '" + s + "': allowed paper, strict");
+}
+const char* scoring_name(Scoring s) { return s == Scoring::paper ? "paper" : "strict"; }
+
+int belongs_to(const Eigen::Vector3d& p, const std::vector<ActorExtent>& actors) {
+  int best = -1;
+  double best_d = kBelongRadius;
+  for (size_t i = 0; i < actors.size(); ++i) {
+    const double d = (p - actors[i].marker).head<2>().norm();
+    if (d <= best_d) best_d = d, best = static_cast<int>(i);
+  }
+  if (best >= 0) return best;
+  for (size_t i = 0; i < actors.size(); ++i) {
+    const auto& a = actors[i];
+    if (p.x() >= a.box_min.x() - kBelongMargin && p.x() <= a.box_max.x() + kBelongMargin &&
+        p.y() >= a.box_min.y() - kBelongMargin && p.y() <= a.box_max.y() + kBelongMargin)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
 std::vector<Match> match_pairs(const std::vector<Eigen::Vector3d>& truth,
-                               const std::vector<Eigen::Vector3d>& dets, double dist) {
+                               const std::vector<Eigen::Vector3d>& dets, double dist, bool planar) {
   std::vector<std::tuple<double, size_t, size_t>> pairs;
   for (size_t i = 0; i < truth.size(); ++i)
     for (size_t j = 0; j < dets.size(); ++j) {
-      const double d = (truth[i] - dets[j]).norm();
+      const double d = planar ? (truth[i] - dets[j]).head<2>().norm() : (truth[i] - dets[j]).norm();
       if (d <= dist) pairs.emplace_back(d, i, j);
     }
   std::sort(pairs.begin(), pairs.end());
@@ -41,6 +67,7 @@ Counts match_frame(const std::vector<Eigen::Vector3d>& truth, const std::vector<
   }
   c.fn = truth.size() - c.tp;
   c.fp = dets.size() - c.tp;
+  c.hits = c.tp;
   return c;
 }
 
@@ -49,7 +76,8 @@ Metrics metrics(const Counts& c) {
   m.tp = c.tp;
   m.fp = c.fp;
   m.fn = c.fn;
-  if (c.tp + c.fp) m.precision = static_cast<double>(c.tp) / static_cast<double>(c.tp + c.fp);
+  m.hits = c.hits;
+  if (c.hits + c.fp) m.precision = static_cast<double>(c.hits) / static_cast<double>(c.hits + c.fp);
   if (c.tp + c.fn) m.recall = static_cast<double>(c.tp) / static_cast<double>(c.tp + c.fn);
   if (m.precision + m.recall > 0) m.f1 = 2 * m.precision * m.recall / (m.precision + m.recall);
   if (c.tp) m.pos_err = c.err_sum / static_cast<double>(c.tp);

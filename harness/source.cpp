@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 std::vector<TruthObject> truth_of(const sim::Scan& scan) {
   std::vector<TruthObject> out;
   for (const auto& a : scan.truth)
-    out.push_back({a.id, a.kind, a.center, a.velocity, a.returns, a.proximity});
+    out.push_back({a.id, a.kind, a.center, a.reference, a.box.min, a.box.max, a.velocity, a.returns, a.proximity});
   return out;
 }
 
@@ -37,6 +37,24 @@ class SimSource final : public FrameSource {
   }
   [[nodiscard]] uint64_t frames() const override { return frames_; }
   [[nodiscard]] bool has_truth() const override { return true; }
+  [[nodiscard]] std::vector<ObstacleFootprint> obstacles() const override {
+    const sim::World& w = built_ ? built_->world : demo_->world;
+    std::vector<ObstacleFootprint> out;
+    for (const auto& s : w.statics()) {
+      if (s.footprint) {
+        out.push_back({*s.footprint, s.height});
+      } else if (s.name == "room") {  // its four walls, as thin footprints
+        const sim::Vec3 lo = s.bounds.min, hi = s.bounds.max;
+        const double h = hi.z() - lo.z(), t = 0.01;
+        const sim::Vec2 c((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2), half((hi.x() - lo.x()) / 2, (hi.y() - lo.y()) / 2);
+        out.push_back({{{lo.x(), c.y()}, {t, half.y()}, 0.0}, h});
+        out.push_back({{{hi.x(), c.y()}, {t, half.y()}, 0.0}, h});
+        out.push_back({{{c.x(), lo.y()}, {half.x(), t}, 0.0}, h});
+        out.push_back({{{c.x(), hi.y()}, {half.x(), t}, 0.0}, h});
+      }
+    }
+    return out;
+  }
   SourceFrame get(uint64_t k) override {
     const auto t0 = Clock::now();
     const sim::Scan scan = sim_.scan(k);

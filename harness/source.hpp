@@ -14,6 +14,7 @@
 
 #include "detector/frame.hpp"
 #include "scenarios/spec.hpp"
+#include "sim/footprint.hpp"
 
 namespace storm::harness {
 
@@ -21,10 +22,19 @@ namespace storm::harness {
 struct TruthObject {
   uint32_t id = 0;
   std::string kind;  // human | quadcopter | box | ...
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();     // of its box (the strict scoring's point)
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // what motion capture tracks (the paper's point)
+  Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();  // its extent
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // of the reference
   uint32_t returns = 0;  // points of the scan on the actor (visibility)
   double proximity = 0;  // m to the nearest static obstacle (inf: none)
+};
+
+/// A static obstacle's footprint on the floor and its height (walls included), for the causes of
+/// misses and false positives.
+struct ObstacleFootprint {
+  sim::Rect footprint;
+  double height = 0;
 };
 
 struct SourceFrame {
@@ -41,6 +51,8 @@ class FrameSource {
   /// Frame k (called in increasing k).
   virtual SourceFrame get(uint64_t k) = 0;
   [[nodiscard]] virtual bool has_truth() const = 0;
+  /// The world's static obstacles and walls, where the source knows them (simulated: yes).
+  [[nodiscard]] virtual std::vector<ObstacleFootprint> obstacles() const { return {}; }
 };
 
 /// Input that cannot be used (a bad file, folder or value): the CLI exits 2 with the message.

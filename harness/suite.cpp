@@ -80,6 +80,7 @@ std::string CriterionResult::describe() const {
   if (c.min) s += fmt::format(" >= {}", *c.min);
   if (c.min && c.max) s += " and";
   if (c.max) s += fmt::format(" <= {}", *c.max);
+  if (c.scoring != "paper") s += " (" + c.scoring + ")";
   return s;
 }
 
@@ -109,7 +110,7 @@ std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criteri
       if (c.metric == "ms_per_scan") {
         cr.actual = d->ms_total;
       } else {
-        const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0);
+        const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0, parse_scoring(c.scoring));
         cr.actual = c.metric == "precision" ? m.precision
                     : c.metric == "recall"  ? m.recall
                     : c.metric == "f1"      ? m.f1

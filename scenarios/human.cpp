@@ -256,6 +256,9 @@ sim::Body make_human(const std::string& name, const HumanShape& shape, std::shar
     double ph, amp;
     return pelvis(t, ph, amp) * shift(0, 0, d.head_z - d.hip_z);
   });
+  // The lab's ground truth: a hardhat with six motion-capture spheres (paper, Sec. IV-C), whose
+  // marker centroid sits about at the crown of the head.
+  body.marker = sim::Body::Marker{body.parts.size() - 1, Vec3(0, 0, d.head_r)};
   for (int side : {1, -1}) {                      // +1: left (body +y), -1: right
     const double offset = side > 0 ? 0.0 : M_PI;  // legs in antiphase
     const std::string s = side > 0 ? "left" : "right";

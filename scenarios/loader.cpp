@@ -343,7 +343,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
       for (size_t k = 0; k < cr.size(); ++k) {
         const std::string cw = fmt::format("{}.criteria[{}]", where, k);
         const YAML::Node c = cr[k];
-        r.only_keys(c, {"detector", "metric", "dist", "min", "max"}, cw);
+        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring"}, cw);
         Criterion crit;
         crit.origin = r.at(c);
         const YAML::Node det = Reader::get(c, "detector"), met = Reader::get(c, "metric");
@@ -358,6 +358,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
         if (const auto m = Reader::get(c, "min")) crit.min = r.number(m, cw + ".min", -1e9, 1e9, "");
         if (const auto m = Reader::get(c, "max")) crit.max = r.number(m, cw + ".max", -1e9, 1e9, "");
         if (!crit.min && !crit.max) r.fail_at(c, cw + ": give min and/or max");
+        if (const auto sc = Reader::get(c, "scoring")) crit.scoring = r.choice(sc, cw + ".scoring", {"paper", "strict"});
         job.criteria.push_back(crit);
       }
     }

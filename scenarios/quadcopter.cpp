@@ -171,6 +171,7 @@ sim::Body make_quadcopter(const std::string& name, std::shared_ptr<const FlightP
   b.reflectivity = 0.25f;
   b.parts.push_back(
       {"frame", std::move(m), std::make_shared<sim::FunctionTrajectory>(pose, flight->t0, t_end, name)});
+  b.marker = sim::Body::Marker{0, Vec3::Zero()};  // motion capture tracks the body's centre (the frame origin)
   return b;
 }
 

@@ -102,6 +102,7 @@ struct Criterion {
   std::string metric;          // precision | recall | f1 | pos_err | ms_per_scan
   std::optional<double> dist;  // m, required for all but ms_per_scan
   std::optional<double> min, max;
+  std::string scoring = "paper";  // paper | strict (harness/README.md, "Scoring")
   Origin origin;
 };
 

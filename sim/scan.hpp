@@ -40,8 +40,9 @@ struct ActorTruth {
   uint32_t id = 0;
   std::string name, kind;
   Aabb box;                      // world frame, of its geometry at the stamp
-  Vec3 center = Vec3::Zero();    // reference position: the centre of box
-  Vec3 velocity = Vec3::Zero();  // m/s of the box centre, world frame
+  Vec3 center = Vec3::Zero();     // the centre of box
+  Vec3 reference = Vec3::Zero();  // what motion capture tracks: the body's marker (Body::marker)
+  Vec3 velocity = Vec3::Zero();   // m/s of the reference, world frame, from its trajectory
   uint32_t returns = 0;          // points of this scan on the actor (visibility)
   double proximity = 0;          // m to the nearest static obstacle (inf: none), see Simulator::proximity
 };

@@ -210,9 +210,9 @@ Scan Simulator::scan(uint64_t frame) {
     t.kind = body.kind;
     t.box = world_.body_bounds(id, out.stamp);
     t.center = t.box.center();
+    t.reference = world_.marker_position(id, out.stamp);
     const auto [a, b] = diff_window(out.stamp, lo, hi);
-    if (b > a)
-      t.velocity = (world_.body_bounds(id, b).center() - world_.body_bounds(id, a).center()) / (b - a);
+    if (b > a) t.velocity = (world_.marker_position(id, b) - world_.marker_position(id, a)) / (b - a);
     t.returns = returns[id];
     t.proximity = proximity(t.box);
     out.truth.push_back(std::move(t));

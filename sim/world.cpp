@@ -214,6 +214,12 @@ uint32_t World::add_body(Body body) {
   return actor;
 }
 
+Vec3 World::marker_position(uint32_t actor, double t) const {
+  const Body& b = body(actor);
+  if (!b.marker || b.marker->part >= b.parts.size()) return body_bounds(actor, t).center();
+  return b.parts[b.marker->part].trajectory->pose(t) * b.marker->offset;
+}
+
 Aabb World::body_bounds(uint32_t actor, double t) const {
   Aabb b;
   for (const auto& part : body(actor).parts) b.extend(part.mesh.bounds(part.trajectory->pose(t)));

@@ -41,6 +41,13 @@ struct Body {
   std::string kind;  // "box", "human", "quadcopter", ...
   std::vector<BodyPart> parts;
   float reflectivity = 0.3f;
+  /// What motion capture tracks of it (the lab's marker set: a hardhat on a person's head, the
+  /// body of a quadcopter): a point fixed in one of its parts. None: the centre of its box.
+  struct Marker {
+    size_t part = 0;
+    Vec3 offset = Vec3::Zero();  // in the part's frame
+  };
+  std::optional<Marker> marker;
   double appear = -kForever;  // s; absent from the world (no returns, no ground truth) before
   /// Present at time t?
   [[nodiscard]] bool present(double t) const { return t >= appear; }
@@ -92,6 +99,8 @@ class World {
   [[nodiscard]] const Body& body(uint32_t actor) const { return bodies_.at(actor - 1); }
   /// World-frame bounding box of a body's geometry at time t (exact, from its vertices).
   [[nodiscard]] Aabb body_bounds(uint32_t actor, double t) const;
+  /// World position of a body's marker at time t (the centre of its box when it has none).
+  [[nodiscard]] Vec3 marker_position(uint32_t actor, double t) const;
 
   /// Places every moving part for rays cast within [t0, t1] (ray time 0 at t0, 1 at t1) and
   /// commits the scene. Throws std::out_of_range if a trajectory does not cover the interval.

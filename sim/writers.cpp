@@ -84,7 +84,8 @@ SequenceWriter::SequenceWriter(std::filesystem::path dir, ScanFormat format)
   std::filesystem::remove(dir_ / "poses.txt");
   odometry_ = "frame,stamp,x,y,z,qw,qx,qy,qz,vx_body,vy_body,vz_body,wx_body,wy_body,wz_body\n";
   truth_ =
-      "frame,stamp,id,name,kind,cx,cy,cz,min_x,min_y,min_z,max_x,max_y,max_z,vx,vy,vz,returns,proximity\n";
+      "frame,stamp,id,name,kind,cx,cy,cz,min_x,min_y,min_z,max_x,max_y,max_z,vx,vy,vz,returns,proximity,rx,ry,"
+      "rz\n";
 }
 
 void SequenceWriter::write(const Scan& scan) {
@@ -109,10 +110,11 @@ void SequenceWriter::write(const Scan& scan) {
   for (const ActorTruth& a : scan.truth)
     truth_ += fmt::format(
         "{},{:.6f},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:."
-        "6f},{},{:.4f}\n",
+        "6f},{},{:.4f},{:.6f},{:.6f},{:.6f}\n",
         count_, scan.stamp, a.id, a.name, a.kind, a.center.x(), a.center.y(), a.center.z(), a.box.min.x(),
         a.box.min.y(), a.box.min.z(), a.box.max.x(), a.box.max.y(), a.box.max.z(), a.velocity.x(),
-        a.velocity.y(), a.velocity.z(), a.returns, a.proximity);
+        a.velocity.y(), a.velocity.z(), a.returns, a.proximity, a.reference.x(), a.reference.y(),
+        a.reference.z());
   ++count_;
 }
 

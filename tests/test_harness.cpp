@@ -47,16 +47,21 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
 void check_same_counts(const RunResult& a, const RunResult& b) {
   REQUIRE(a.detectors.size() == b.detectors.size());
   CHECK(a.scored_frames == b.scored_frames);
-  for (size_t d = 0; d < a.detectors.size(); ++d)
-    for (int k = 0; k < kCurvePoints; ++k) {
-      const auto& x = a.detectors[d].curve[static_cast<size_t>(k)];
-      const auto& y = b.detectors[d].curve[static_cast<size_t>(k)];
-      INFO(a.detectors[d].name << " at " << curve_threshold(k) << " m");
-      CHECK(x.tp == y.tp);
-      CHECK(x.fp == y.fp);
-      CHECK(x.fn == y.fn);
-      CHECK(x.err_sum == Approx(y.err_sum).margin(1e-4 * static_cast<double>(x.tp + 1)));
-    }
+  for (size_t d = 0; d < a.detectors.size(); ++d) {
+    for (const Scoring sc : {Scoring::paper, Scoring::strict})
+      for (int k = 0; k < kCurvePoints; ++k) {
+        const auto& x = a.detectors[d].counts(sc)[static_cast<size_t>(k)];
+        const auto& y = b.detectors[d].counts(sc)[static_cast<size_t>(k)];
+        INFO(a.detectors[d].name << " at " << curve_threshold(k) << " m, " << scoring_name(sc));
+        CHECK(x.tp == y.tp);
+        CHECK(x.fp == y.fp);
+        CHECK(x.fn == y.fn);
+        CHECK(x.hits == y.hits);
+        CHECK(x.err_sum == Approx(y.err_sum).margin(1e-4 * static_cast<double>(x.tp + 1)));
+      }
+    CHECK(a.detectors[d].fn_causes == b.detectors[d].fn_causes);
+    CHECK(a.detectors[d].fp_causes == b.detectors[d].fp_causes);
+  }
 }
 
 }  // namespace
@@ -82,22 +87,39 @@ TEST_CASE("frames.csv sums to the totals in results.json, which read back exactl
   REQUIRE(rows[0][0] == "detector");
   REQUIRE(rows[0][3] == "truth_id");
   REQUIRE(rows[0][5] == "distance");
+  REQUIRE(rows[0][16] == "strict_det_id");
+  REQUIRE(rows[0][18] == "belongs");
+  REQUIRE(rows[0][19] == "cause");
   for (const auto& d : r.detectors) {
+    size_t causes = 0;
     for (size_t t = 0; t < 3; ++t) {
-      size_t tp = 0, truth = 0, dets = 0;
+      size_t tp = 0, strict_tp = 0, truth = 0, dets = 0, false_pos = 0;
       for (size_t i = 1; i < rows.size(); ++i) {
         if (rows[i][0] != d.name) continue;
         const bool has_truth = !rows[i][3].empty(), has_det = !rows[i][4].empty();
         truth += has_truth;
-        dets += has_det;
+        dets += has_det;  // a truth row's match, or a detection row
         tp += has_truth && has_det && std::stod(rows[i][5]) <= kTableDist[t];
+        strict_tp += has_truth && !rows[i][17].empty() && std::stod(rows[i][17]) <= kTableDist[t];
+        false_pos += !has_truth && rows[i][18].empty();
+        if (t == 0) causes += !rows[i][19].empty();
       }
       const Metrics m = d.at(kTableDist[t]);
+      const Metrics s = d.at(kTableDist[t], Scoring::strict);
       INFO(d.name << " at " << kTableDist[t]);
       CHECK(tp == m.tp);
       CHECK(truth - tp == m.fn);
-      CHECK(dets - tp == m.fp);
+      CHECK(false_pos == m.fp);
+      CHECK(dets - false_pos == m.hits);
+      CHECK(strict_tp == s.tp);
+      CHECK(truth - strict_tp == s.fn);
+      CHECK(dets - strict_tp == s.fp);
     }
+    size_t explained = 0;
+    for (const auto& [cause, n] : d.fn_causes) explained += n;
+    for (const auto& [cause, n] : d.fp_causes) explained += n;
+    CHECK(causes == explained);  // one cause per miss at 0.5 m and per false positive
+    CHECK(explained == d.at(0.5).fn + d.at(0.5).fp);
   }
   CHECK(r.detectors[0].at(0.5).recall > 0.85);  // storm-ng finds the walker
 

@@ -83,13 +83,29 @@ bool ProjectiveIntegrator::bearing_to_image(const Eigen::Vector3f& b, float& h, 
   return to_image(b, rows_, cols_, fov_rad_, h, w);
 }
 
-float ProjectiveIntegrator::interpolate(float h, float w) const {
-  // kAdaptive: bilinear where the 2 x 2 pixels around (h, w) have returns, the nearest of them
-  // where it is much nearer than the bilinear value (an edge: the safe choice), pixels without a
-  // return (0) left out; 0 when none has one.
+ProjectiveIntegrator::Projection ProjectiveIntegrator::project(const Eigen::Vector3f& t_C) const {
+  Projection p;
+  const float dv = t_C.norm();
+  if (dv < min_ray_ || dv > max_ray_) return p;
+  float h, w;
+  if (!bearing_to_image(t_C / dv, h, w)) return p;
   const float hf = std::floor(h), wf = std::floor(w);
-  const float dh = h - hf, dw = w - wf;
-  const int hi = static_cast<int>(hf), wi = static_cast<int>(wf);
+  p.h = static_cast<int16_t>(hf);
+  p.w = static_cast<int16_t>(wf);
+  p.dh = h - hf;
+  p.dw = w - wf;
+  p.distance = dv;
+  // How many rays cross the voxel: the image's angular density times its size (voxblox's weight).
+  p.weight = rays_per_distance_squared_ / (dv * dv);
+  return p;
+}
+
+float ProjectiveIntegrator::interpolate(const Projection& p) const {
+  // kAdaptive: bilinear where the 2 x 2 pixels around the projection have returns, the nearest of
+  // them where it is much nearer than the bilinear value (an edge: the safe choice), pixels
+  // without a return (0) left out; 0 when none has one.
+  const float dh = p.dh, dw = p.dw;
+  const int hi = p.h, wi = p.w;
   const float tl = pixel(hi, wi), tr = pixel(hi, wi + 1), bl = pixel(hi + 1, wi), br = pixel(hi + 1, wi + 1);
   const auto column = [&](float top, float bottom, float& bilinear, float& nearest) {
     if (top < min_ray_) {
@@ -114,15 +130,12 @@ float ProjectiveIntegrator::interpolate(float h, float w) const {
   return nearest + 0.5f * trunc_ < bilinear ? nearest : bilinear;
 }
 
-void ProjectiveIntegrator::update_voxel(const Eigen::Vector3f& t_C, TsdfVoxel& v) const {
-  const float dv = t_C.norm();
-  if (dv < min_ray_ || dv > max_ray_) return;
-  float h, w;
-  if (!bearing_to_image(t_C / dv, h, w)) return;
-  const float sdf = interpolate(h, w) - dv;
+void ProjectiveIntegrator::update_voxel(const Projection& p, TsdfVoxel& v) const {
+  if (p.h < 0) return;
+  const float sdf = interpolate(p) - p.distance;
   if (sdf < -trunc_) return;  // far behind the surface, or no return there (range 0)
   // Carving: everything in front of the surface is updated, up to the sensor.
-  float weight = rays_per_distance_squared_ / (dv * dv);
+  float weight = p.weight;
   const float dropoff = static_cast<float>(config_.voxel_size);
   if (config_.use_weight_dropoff && sdf < -dropoff)
     weight = std::max(0.f, weight * (trunc_ + sdf) / (trunc_ - dropoff));
@@ -161,6 +174,10 @@ void ProjectiveIntegrator::integrate(const Eigen::Isometry3f& T_G_C, const std::
   std::vector<size_t> order(keys.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return keys[a] < keys[b]; });
+  if (T_G_C.matrix() != cached_pose_) {
+    cached_pose_ = T_G_C.matrix();
+    for (auto& c : cache_) c.clear();
+  }
   const Eigen::Matrix3f R_C_G = T_G_C.linear().transpose();
   const Eigen::Vector3f t_G_C = T_G_C.translation();
   const int vps = layer_.voxels_per_side();
@@ -169,14 +186,21 @@ void ProjectiveIntegrator::integrate(const Eigen::Isometry3f& T_G_C, const std::
     if (i > 0 && keys[order[i]] == keys[order[i - 1]]) continue;
     TsdfBlock& blk = layer_.allocate(touched_[order[i]]);
     blk.updated = true;
-    const Eigen::Vector3f origin = blk.index.cast<float>() * layer_.block_size();
-    size_t linear = 0;
-    for (int z = 0; z < vps; ++z)
-      for (int y = 0; y < vps; ++y)
-        for (int x = 0; x < vps; ++x, ++linear) {
-          const Eigen::Vector3f c = origin + (Eigen::Vector3i(x, y, z).cast<float>() + Eigen::Vector3f::Constant(0.5f)) * vs;
-          update_voxel(R_C_G * (c - t_G_C), blk.voxels[linear]);
-        }
+    if (cache_.size() <= blk.serial) cache_.resize(blk.serial + 1);
+    std::vector<Projection>& proj = cache_[blk.serial];
+    if (proj.empty()) {
+      proj.resize(blk.voxels.size());
+      const Eigen::Vector3f origin = blk.index.cast<float>() * layer_.block_size();
+      size_t linear = 0;
+      for (int z = 0; z < vps; ++z)
+        for (int y = 0; y < vps; ++y)
+          for (int x = 0; x < vps; ++x, ++linear) {
+            const Eigen::Vector3f c =
+                origin + (Eigen::Vector3i(x, y, z).cast<float>() + Eigen::Vector3f::Constant(0.5f)) * vs;
+            proj[linear] = project(R_C_G * (c - t_G_C));
+          }
+    }
+    for (size_t linear = 0; linear < proj.size(); ++linear) update_voxel(proj[linear], blk.voxels[linear]);
   }
 }
 

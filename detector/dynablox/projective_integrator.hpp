@@ -4,6 +4,7 @@
 // a range image (the nearest return per pixel), every block that a ray from the sensor to 0.4 m
 // behind its point crosses is allocated, and every voxel of those blocks is projected into the
 // image and gets a TSDF update from the interpolated range there.
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,14 +34,25 @@ class ProjectiveIntegrator {
     return h < rows_ && w < cols_ ? image_[static_cast<size_t>(h) * static_cast<size_t>(cols_) + static_cast<size_t>(w)]
                                   : 0.f;
   }
-  [[nodiscard]] float interpolate(float h, float w) const;  // kAdaptive
-  void update_voxel(const Eigen::Vector3f& t_C_voxel, TsdfVoxel& voxel) const;
+  // Where a voxel projects into the image, for a given sensor pose: the pixel above and left of
+  // it, the fractions towards the next ones, its distance and its observation weight.
+  struct Projection {
+    int16_t h = -1, w = -1;  // -1: not in the image, or out of the rays' length
+    float dh = 0, dw = 0, distance = 0, weight = 0;
+  };
+  [[nodiscard]] Projection project(const Eigen::Vector3f& t_C_voxel) const;
+  [[nodiscard]] float interpolate(const Projection& p) const;  // kAdaptive
+  void update_voxel(const Projection& p, TsdfVoxel& voxel) const;
   TsdfConfig config_;
   TsdfLayer& layer_;
   int rows_, cols_;
   float fov_rad_, trunc_, min_ray_, max_ray_, max_weight_, rays_per_distance_squared_;
   std::vector<float> image_;
   std::vector<Eigen::Vector3i> touched_;
+  // The projections of every voxel of each block (by serial) for the pose of the last scan: a
+  // sensor that did not move reuses them (the trigonometry is most of the integration's time).
+  Eigen::Matrix4f cached_pose_ = Eigen::Matrix4f::Zero();
+  std::vector<std::vector<Projection>> cache_;
 };
 
 }  // namespace storm::detector::dynablox

@@ -41,6 +41,7 @@ TsdfBlock& TsdfLayer::allocate(const Eigen::Vector3i& index) {
   if (fresh) {
     blocks_.emplace_back();
     blocks_.back().index = index;
+    blocks_.back().serial = static_cast<uint32_t>(blocks_.size() - 1);
     blocks_.back().voxels.resize(static_cast<size_t>(vps_) * static_cast<size_t>(vps_) * static_cast<size_t>(vps_));
   }
   return blocks_[it->second];

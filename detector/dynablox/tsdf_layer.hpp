@@ -28,6 +28,7 @@ struct TsdfVoxel {
 
 struct TsdfBlock {
   Eigen::Vector3i index;            // block index
+  uint32_t serial = 0;              // its position in allocation order
   std::vector<TsdfVoxel> voxels;    // linear index x + vps * (y + vps * z)
   bool updated = false;             // integrated since the last ever-free pass (voxblox's kEsdf flag)
 };
