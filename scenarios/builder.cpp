@@ -120,6 +120,52 @@ uint64_t BuiltScenario::frames() const {
   return static_cast<uint64_t>(std::floor(spec.duration * sim_config.sensor.frame_rate + 1e-9));
 }
 
+// A pilot's flight for the whole run (path.type roam): random waypoints as for `random` (in the
+// altitude band, >= 2 m apart, turning by at most 120 degrees, the chord and the finished curve
+// segment clear), drawn until the timed flight lasts past the end of the run. A quadcopter that
+// finds no way on (a corner, a dead end among obstacles) stops and turns back, as a pilot does:
+// after 300 rejected draws any turn is allowed, after 3000 the last waypoint is given up.
+template <typename Clear, typename SegmentClear>
+std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, double ry, double zmax,
+                              const Clear& clear_point, const SegmentClear& segment_clear, double t_end,
+                              const std::string& who) {
+  std::vector<Vec3> wp;
+  int stuck = 0;
+  for (int tries = 0; tries < 400000; ++tries) {
+    if (wp.size() >= 4 && wp.size() % 4 == 0 && stuck == 0) {
+      const FlightPath f = time_flight(wp, a.max_speed, a.max_accel, a.start);
+      if (f.t0 + f.dt * static_cast<double>(f.p.size()) > t_end + 1.0) break;
+    }
+    const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2), rng.uniform(a.altitude[0], zmax));
+    ++stuck;
+    if (stuck > 3000 && wp.size() > 2) {
+      wp.pop_back();
+      stuck = 0;
+      continue;
+    }
+    if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
+    if (wp.size() >= 2 && stuck <= 300) {
+      const Vec3 d_in = wp.back() - wp[wp.size() - 2], d_out = p - wp.back();
+      if (d_in.dot(d_out) < -0.5 * d_in.norm() * d_out.norm()) continue;
+    }
+    bool chord = true;
+    for (int k = 1; chord && !wp.empty() && k < 20; ++k) chord = clear_point(wp.back() + (p - wp.back()) * (k / 20.0));
+    if (!chord) continue;
+    wp.push_back(p);
+    if (wp.size() >= 3 && !segment_clear(wp, wp.size() - 3)) {
+      wp.pop_back();
+      continue;
+    }
+    stuck = 0;
+  }
+  while (wp.size() >= 2 && !segment_clear(wp, wp.size() - 2)) wp.pop_back();
+  if (wp.size() < 2)
+    fail(a.path.origin, fmt::format("{}: no flight clear of the obstacles found; allowed: fewer obstacles or a "
+                                    "wider altitude range",
+                                    who));
+  return wp;
+}
+
 BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> seed) {
   BuiltScenario b{in, {}, sim::World(), {}, {}};
   ScenarioSpec& spec = b.spec;
@@ -169,13 +215,19 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
           origins.push_back(a.path.point_origins.front());
         }
       } else {
-        for (int k = 0; k <= a.path.goals; ++k) {
+        // random: goals+1 points; roam: goals until the person has walked the whole run (the
+        // straight lines between them add up to 1.6 x the distance walked at full speed).
+        const bool roam = a.path.type == "roam";
+        const double need = 1.6 * a.speed * std::max(0.0, t_end - a.start) + 3.0;
+        double planned = 0;
+        for (int k = 0; roam ? (planned < need && k < 1000) : k <= a.path.goals; ++k) {
           std::optional<Vec2> p;
           for (int attempt = 0; attempt < 200 && !p; ++attempt) {
             p = space.random_free(rng, 0.1);
             if (p && !points.empty() && (!space.plan(points.back(), *p) || (*p - points.back()).norm() < 1.5))
               p.reset();
           }
+          if (p && !points.empty()) planned += (*p - points.back()).norm();
           if (!p)
             fail(a.path.origin,
                  fmt::format("{}: no reachable free goal found (the room is too full for a person)", who));
@@ -260,6 +312,10 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
         };
         std::vector<Vec3> wp;
         int tries = 0, misses = 0;
+        if (a.path.type == "roam") {
+          wp = roam_flight(a, rng, rx, ry, zmax, clear_point, segment_clear, t_end, who);
+          tries = 1 << 30;  // done: skip the fixed-count draw below
+        }
         while (static_cast<int>(wp.size()) <= a.path.goals && tries < 50000) {
           ++tries;
           const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2),

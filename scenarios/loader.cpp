@@ -57,12 +57,14 @@ PathSpec parse_path(const Reader& r, const YAML::Node& n, const std::string& whe
   p.origin = r.at(n);
   r.require_map(n, where);
   const YAML::Node type = Reader::get(n, "type");
-  if (!type) r.fail_at(n, fmt::format("{}.type is required: random or waypoints", where));
-  p.type = r.choice(type, where + ".type", {"random", "waypoints"});
+  if (!type) r.fail_at(n, fmt::format("{}.type is required: random, roam or waypoints", where));
+  p.type = r.choice(type, where + ".type", {"random", "roam", "waypoints"});
   if (p.type == "random") {
     r.only_keys(n, {"type", "goals"}, where);
     if (const auto g = Reader::get(n, "goals"))
       p.goals = static_cast<int>(r.integer(g, where + ".goals", 1, 1000));
+  } else if (p.type == "roam") {
+    r.only_keys(n, {"type"}, where);
   } else {
     r.only_keys(n, {"type", "points", "loop"}, where);
     const YAML::Node pts = Reader::get(n, "points");
@@ -118,6 +120,10 @@ ActorSpec parse_actor(const Reader& r, const YAML::Node& n, const std::string& w
     a.path = parse_path(r, p, where + ".path", a.kind);
   else
     a.path.origin = a.origin;
+  if (a.kind == "box" && a.path.type == "roam")
+    fail(a.path.origin, fmt::format("{}.path.type = 'roam': for people and quadcopters; a box takes random or "
+                                    "waypoints",
+                                    where));
   if (a.kind == "quadcopter" && a.path.type == "waypoints")
     for (size_t i = 0; i < a.path.points.size(); ++i) {
       const double z = a.path.points[i][2];

@@ -60,8 +60,8 @@ struct SensorSpec {
 };
 
 struct PathSpec {
-  std::string type = "random";                // random | waypoints
-  int goals = 10;                             // random: how many goals to visit
+  std::string type = "random";                // random | roam | waypoints
+  int goals = 10;                             // random: how many goals to visit (roam: until the end)
   std::vector<std::array<double, 3>> points;  // waypoints: [x, y] (z filled per kind) or [x, y, z]
   std::vector<Origin> point_origins;
   bool loop = false;

@@ -1,0 +1,20 @@
+name: quad_00
+description: >-
+  A quadcopter flies fast (up to 5 m/s) through the empty room (Table II, 0 obstacles; Fig. 5).
+seed: 100
+duration: 60.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 0, kinds: [table, pillar, panel], min_gap: 0.5, keep_clear: 1.0}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}   # on a quadcopter resting at the room centre
+  motion: {type: static}
+actors:
+  - kind: quadcopter
+    max_speed: 5.0
+    max_accel: 8.0
+    altitude: [0.8, 2.2]
+    path: {type: random, goals: 60}
