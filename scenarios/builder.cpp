@@ -120,9 +120,35 @@ uint64_t BuiltScenario::frames() const {
   return static_cast<uint64_t>(std::floor(spec.duration * sim_config.sensor.frame_rate + 1e-9));
 }
 
+// Where a roaming actor has been, on a 1 m grid of the floor. Of a few valid next goals it takes
+// the one in the least visited cell, so that a run covers the room evenly, as a walker or a pilot
+// in the lab goes everywhere, and runs of different seeds spend like times near and far.
+class Coverage {
+ public:
+  Coverage(double rx, double ry) : rx_(rx), ry_(ry), nx_(cells(rx)), ny_(cells(ry)), n_(static_cast<size_t>(nx_ * ny_), 0) {}
+  [[nodiscard]] int visits(const Vec2& p) const { return n_[index(p)]; }
+  void add_segment(const Vec2& a, const Vec2& b) {
+    const int steps = std::max(1, static_cast<int>((b - a).norm() / 0.25));
+    for (int k = 1; k <= steps; ++k) ++n_[index(a + (b - a) * (static_cast<double>(k) / steps))];
+  }
+  static constexpr int kCandidates = 6;
+
+ private:
+  static int cells(double size) { return std::max(1, static_cast<int>(std::ceil(size))); }
+  [[nodiscard]] size_t index(const Vec2& p) const {
+    const int ix = std::clamp(static_cast<int>(std::floor((p.x() + rx_ / 2) / rx_ * nx_)), 0, nx_ - 1);
+    const int iy = std::clamp(static_cast<int>(std::floor((p.y() + ry_ / 2) / ry_ * ny_)), 0, ny_ - 1);
+    return static_cast<size_t>(iy * nx_ + ix);
+  }
+  double rx_, ry_;
+  int nx_, ny_;
+  std::vector<int> n_;
+};
+
 // A pilot's flight for the whole run (path.type roam): random waypoints as for `random` (in the
 // altitude band, >= 2 m apart, turning by at most 120 degrees, the chord and the finished curve
-// segment clear), drawn until the timed flight lasts past the end of the run. A quadcopter that
+// segment clear), drawn until the timed flight lasts past the end of the run; of every
+// Coverage::kCandidates valid waypoints the one in the least visited part of the room is flown to. A quadcopter that
 // finds no way on (a corner, a dead end among obstacles) stops and turns back, as a pilot does:
 // after 300 rejected draws any turn is allowed, after 3000 the last waypoint is given up.
 template <typename Clear, typename SegmentClear>
@@ -131,15 +157,24 @@ std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, doub
                               const std::string& who) {
   std::vector<Vec3> wp;
   int stuck = 0;
+  Coverage seen(rx, ry);
+  std::vector<Vec3> candidates;
   for (int tries = 0; tries < 400000; ++tries) {
-    if (wp.size() >= 4 && wp.size() % 4 == 0 && stuck == 0) {
+    // Done when the flight lasts past the end and its last segment (its far end mirrored) is clear.
+    if (wp.size() >= 4 && stuck == 0 && segment_clear(wp, wp.size() - 2)) {
       const FlightPath f = time_flight(wp, a.max_speed, a.max_accel, a.start);
       if (f.t0 + f.dt * static_cast<double>(f.p.size()) > t_end + 1.0) break;
     }
-    const Vec3 p(rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2), rng.uniform(a.altitude[0], zmax));
+    // Waypoints keep 0.15 m inside the altitude band: the curve through them swings a little wider.
+    const double z_in = std::min(0.15, 0.25 * (zmax - a.altitude[0]));
+    // ... and 0.5 m inside the walls' margin, for the same reason.
+    const double hx = std::max(0.1, rx / 2 - kQuadRadius - a.wall_margin - 0.5),
+                 hy = std::max(0.1, ry / 2 - kQuadRadius - a.wall_margin - 0.5);
+    const Vec3 p(rng.uniform(-hx, hx), rng.uniform(-hy, hy), rng.uniform(a.altitude[0] + z_in, zmax - z_in));
     ++stuck;
     if (stuck > 3000 && wp.size() > 2) {
       wp.pop_back();
+      candidates.clear();  // they were drawn for the waypoint given up
       stuck = 0;
       continue;
     }
@@ -152,11 +187,19 @@ std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, doub
     for (int k = 1; chord && !wp.empty() && k < 20; ++k) chord = clear_point(wp.back() + (p - wp.back()) * (k / 20.0));
     if (!chord) continue;
     wp.push_back(p);
-    if (wp.size() >= 3 && !segment_clear(wp, wp.size() - 3)) {
-      wp.pop_back();
-      continue;
+    const bool ok = wp.size() < 3 || segment_clear(wp, wp.size() - 3);
+    wp.pop_back();
+    if (!ok) continue;
+    candidates.push_back(p);
+    if (wp.empty() || static_cast<int>(candidates.size()) >= Coverage::kCandidates || stuck > 300) {
+      const auto best = std::min_element(candidates.begin(), candidates.end(), [&](const Vec3& x, const Vec3& y) {
+        return seen.visits(x.template head<2>()) < seen.visits(y.template head<2>());
+      });
+      if (!wp.empty()) seen.add_segment(wp.back().template head<2>(), best->template head<2>());
+      wp.push_back(*best);
+      candidates.clear();
+      stuck = 0;
     }
-    stuck = 0;
   }
   while (wp.size() >= 2 && !segment_clear(wp, wp.size() - 2)) wp.pop_back();
   if (wp.size() < 2)
@@ -202,6 +245,9 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
   }
   if (!humans.empty()) {
     const FreeSpace space(rx, ry, keep_out, max_half + 0.08);  // as walking_clearance()
+    // Shared by the roaming walkers: each heads for where nobody has been yet, so that people
+    // spread over the room rather than walk in a bunch (the lab's people kept their distance).
+    Coverage seen(rx, ry);
     for (size_t h = 0; h < humans.size(); ++h) {
       const ActorSpec& a = spec.actors[humans[h]];
       const std::string who = fmt::format("actors[{}] (human)", humans[h]);
@@ -222,10 +268,20 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
         double planned = 0;
         for (int k = 0; roam ? (planned < need && k < 1000) : k <= a.path.goals; ++k) {
           std::optional<Vec2> p;
-          for (int attempt = 0; attempt < 200 && !p; ++attempt) {
+          std::vector<Vec2> candidates;  // roam: of a few valid goals, the least visited
+          for (int attempt = 0; attempt < 200 && (roam ? static_cast<int>(candidates.size()) < Coverage::kCandidates
+                                                               : !p);
+               ++attempt) {
             p = space.random_free(rng, 0.1);
             if (p && !points.empty() && (!space.plan(points.back(), *p) || (*p - points.back()).norm() < 1.5))
               p.reset();
+            if (roam && p) candidates.push_back(*p);
+            if (roam && points.empty() && p) break;
+          }
+          if (roam && !candidates.empty()) {
+            p = *std::min_element(candidates.begin(), candidates.end(),
+                                  [&](const Vec2& x, const Vec2& y) { return seen.visits(x) < seen.visits(y); });
+            if (!points.empty()) seen.add_segment(points.back(), *p);
           }
           if (p && !points.empty()) planned += (*p - points.back()).norm();
           if (!p)
@@ -257,7 +313,7 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
     const std::string who = fmt::format("actors[{}] ({})", i, a.kind);
     sim::Rng rng(spec.seed, kActorStream + 2000 + i);
     if (a.kind == "quadcopter") {
-      const double inset = kQuadRadius + 0.15;
+      const double inset = kQuadRadius + a.wall_margin;
       const double zmax = std::min(a.altitude[1], spec.room.size[2] - 0.3);
       if (a.altitude[0] >= zmax)
         fail(a.origin, fmt::format("{}: altitude [{}, {}] m leaves no room below the {} m ceiling", who,

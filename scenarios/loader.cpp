@@ -101,7 +101,8 @@ ActorSpec parse_actor(const Reader& r, const YAML::Node& n, const std::string& w
     a.height = r.number(n, "height", where + ".height", a.height, 1.2, 2.1, "m");
     a.speed = r.number(n, "speed", where + ".speed", a.speed, 0.5, 2.0, "m/s");
   } else if (a.kind == "quadcopter") {
-    r.only_keys(n, {"kind", "max_speed", "max_accel", "altitude", "path", "start"}, where);
+    r.only_keys(n, {"kind", "max_speed", "max_accel", "altitude", "wall_margin", "path", "start"}, where);
+    a.wall_margin = r.number(n, "wall_margin", where + ".wall_margin", a.wall_margin, 0.0, 5.0, "m");
     a.max_speed = r.number(n, "max_speed", where + ".max_speed", a.max_speed, 0.5, 6.0, "m/s");
     a.max_accel = r.number(n, "max_accel", where + ".max_accel", a.max_accel, 1.0, 15.0, "m/s^2");
     if (const auto alt = Reader::get(n, "altitude")) {
@@ -257,7 +258,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
   if (const auto obs = Reader::get(root, "obstacles")) {
     r.only_keys(obs, {"random", "fixed"}, "obstacles");
     if (const auto rnd = Reader::get(obs, "random")) {
-      r.only_keys(rnd, {"count", "kinds", "min_gap", "keep_clear"}, "obstacles.random");
+      r.only_keys(rnd, {"count", "kinds", "min_gap", "keep_clear", "layout", "group", "surround"}, "obstacles.random");
       RandomObstacles& ro = s.obstacles.random;
       ro.origin = r.at(rnd);
       if (const auto c = Reader::get(rnd, "count")) {
@@ -276,6 +277,10 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
       ro.min_gap = r.number(rnd, "min_gap", "obstacles.random.min_gap", ro.min_gap, 0.0, 5.0, "m");
       ro.keep_clear =
           r.number(rnd, "keep_clear", "obstacles.random.keep_clear", ro.keep_clear, 0.0, 10.0, "m");
+      if (const auto l = Reader::get(rnd, "layout"))
+        ro.layout = r.choice(l, "obstacles.random.layout", {"corridors", "lab"});
+      ro.group = r.number(rnd, "group", "obstacles.random.group", ro.group, 0.0, 1.0, "");
+      ro.surround = r.number(rnd, "surround", "obstacles.random.surround", ro.surround, 0.0, 1.0, "");
     }
     if (const auto fx = Reader::get(obs, "fixed")) {
       r.require_sequence(fx, "obstacles.fixed");

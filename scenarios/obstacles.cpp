@@ -191,6 +191,84 @@ double nearest_obstacle(const std::vector<Obstacle>& obstacles, const Vec2& p) {
   return d;
 }
 
+namespace {
+
+// The lab's way (layout: lab): obstacles come one after another, as the paper's were added 4-6 at
+// a time between experiments, each from its own random stream, so that a room of n obstacles is
+// the room of n - 4 with four more (the same seed gives nested rooms, like the lab's series). A
+// share `group` of them is set against one already standing (tables side by side, a pillar at a
+// table's end: how one fills a room with furniture), the rest anywhere at least min_gap from
+// the others; an obstacle touching its neighbour (within kTouch) leaves no gap to walk through,
+// so gaps are either that or at least min_gap. Most stand square to the walls. The floor must
+// stay walkable (WalkGrid), and keep_clear around the sensor free.
+constexpr double kTouch = 0.06;  // m
+void place_lab(const ScenarioSpec& spec, std::vector<Obstacle>& out, WalkGrid& walk) {
+  const RandomObstacles& ro = spec.obstacles.random;
+  const double rx = spec.room.size[0], ry = spec.room.size[1];
+  const Vec2 sensor(spec.sensor.mount_at[0], spec.sensor.mount_at[1]);
+  const size_t fixed = out.size();
+  for (int k = 0; k < ro.count; ++k) {
+    sim::Rng rng(spec.seed, kLayoutStream + 5000 + static_cast<uint64_t>(k));
+    FixedObstacle f;
+    f.kind = ro.kinds[static_cast<size_t>(rng.next() % ro.kinds.size())];
+    const bool grouped = out.size() > fixed && rng.uniform() < ro.group;
+    const bool around = !grouped && rng.uniform() < ro.surround;
+    std::optional<Obstacle> chosen;
+    for (int attempt = 0; attempt < kTries && !chosen; ++attempt) {
+      if (grouped && attempt < kTries / 2) {
+        // Against a standing obstacle: one of its four sides, square to it, slid along that side.
+        const Obstacle& o = out[fixed + static_cast<size_t>(rng.next() % (out.size() - fixed))];
+        const int side = static_cast<int>(rng.next() % 4);
+        f.yaw_deg = o.footprint.yaw / sim::kDegToRad + (rng.uniform() < 0.7 ? 0.0 : 90.0);
+        sim::Rng shape(spec.seed, kLayoutStream + 1000 + static_cast<uint64_t>(k));
+        Obstacle probe = make_obstacle(f, shape, "probe");
+        const double c = std::cos(o.footprint.yaw), s = std::sin(o.footprint.yaw);
+        const Vec2 ax(c, s), ay(-s, c);
+        const bool along_x = side < 2;
+        const double sign = side % 2 == 0 ? 1.0 : -1.0;
+        // The new one's half extent along the normal of that side, in the anchor's frame.
+        const double turn = probe.footprint.yaw - o.footprint.yaw;
+        const double hx = std::abs(std::cos(turn)) * probe.footprint.half.x() + std::abs(std::sin(turn)) * probe.footprint.half.y();
+        const double hy = std::abs(std::sin(turn)) * probe.footprint.half.x() + std::abs(std::cos(turn)) * probe.footprint.half.y();
+        const double gap = rng.uniform(0.0, 0.04);
+        const double slide = rng.uniform(-1.0, 1.0);
+        const Vec2 at = along_x ? o.footprint.center + ax * sign * (o.footprint.half.x() + hx + gap) +
+                                      ay * slide * std::max(0.0, o.footprint.half.y() - 0.5 * hy)
+                                : o.footprint.center + ay * sign * (o.footprint.half.y() + hy + gap) +
+                                      ax * slide * std::max(0.0, o.footprint.half.x() - 0.5 * hx);
+        f.at = {at.x(), at.y()};
+      } else if (around) {  // around the sensor: uniform in distance (denser near it) and direction
+        const double reach = std::hypot(rx, ry) / 2;
+        const double d = rng.uniform(ro.keep_clear, reach), a = rng.uniform(0, 2 * M_PI);
+        f.at = {sensor.x() + d * std::cos(a), sensor.y() + d * std::sin(a)};
+        f.yaw_deg = rng.uniform() < 0.7 ? (rng.uniform() < 0.5 ? 0.0 : 90.0) + rng.uniform(-4, 4) : rng.uniform(0, 180);
+      } else {
+        f.at = {rng.uniform(-rx / 2, rx / 2), rng.uniform(-ry / 2, ry / 2)};
+        f.yaw_deg = rng.uniform() < 0.7 ? (rng.uniform() < 0.5 ? 0.0 : 90.0) + rng.uniform(-4, 4) : rng.uniform(0, 180);
+      }
+      sim::Rng shape(spec.seed, kLayoutStream + 1000 + static_cast<uint64_t>(k));
+      Obstacle o = make_obstacle(f, shape, fmt::format("{}-r{}", f.kind, k));
+      if (!inside_room(o.footprint, rx, ry, 0.05) || distance(o.footprint, sensor) < ro.keep_clear) continue;
+      bool ok = true;
+      for (const auto& other : out) {
+        const double gap = distance(other.footprint, o.footprint);
+        ok = ok && gap > 0.0 && (gap <= kTouch || gap >= ro.min_gap);
+      }
+      if (ok && walk.stays_connected(o.footprint)) chosen = std::move(o);
+    }
+    if (!chosen)
+      fail(ro.origin,
+           fmt::format("obstacles.random.count = {}: only {} fit in the {} x {} m room with min_gap {} m "
+                       "and keep_clear {} m, keeping the floor walkable ({} tries for the next one); "
+                       "allowed: fewer obstacles or a smaller min_gap",
+                       ro.count, k, rx, ry, ro.min_gap, ro.keep_clear, kTries));
+    walk.add(chosen->footprint);
+    out.push_back(std::move(*chosen));
+  }
+}
+
+}  // namespace
+
 std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
   const double rx = spec.room.size[0], ry = spec.room.size[1];
   sim::Rng rng(spec.seed, kLayoutStream);
@@ -216,6 +294,10 @@ std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
   const RandomObstacles& ro = spec.obstacles.random;
   WalkGrid walk(rx, ry);
   for (const auto& o : out) walk.add(o.footprint);
+  if (ro.layout == "lab") {
+    place_lab(spec, out, walk);
+    return out;
+  }
   // Random sequential placement that leaves corridors: of up to kCandidates valid positions,
   // take the one whose gap to its nearest neighbour is closest to a corridor width drawn from
   // [min_gap, min_gap + 0.6 m] (a fifth of the obstacles go anywhere valid). Pure random

@@ -26,6 +26,9 @@ struct RandomObstacles {
   std::vector<std::string> kinds{"table", "pillar", "panel"};  // drawn uniformly
   double min_gap = 0.5;                                        // m between obstacle footprints
   double keep_clear = 1.0;                                     // m radius kept free around the sensor
+  std::string layout = "corridors";  // corridors | lab (scenarios/README.md, "The worlds")
+  double group = 0.5;                // lab: share of obstacles set against one already standing
+  double surround = 0.0;             // lab: share of the others placed around the sensor (uniform in distance)
   Origin origin;
 };
 
@@ -77,6 +80,7 @@ struct ActorSpec {
   double max_speed = 3.0;                    // m/s
   double max_accel = 8.0;                    // m/s^2
   std::array<double, 2> altitude{0.8, 2.2};  // m
+  double wall_margin = 0.15;  // quadcopter: m between its rotors and the walls
   // box
   std::array<double, 3> size{0.5, 0.5, 1.0};  // m
   PathSpec path;

@@ -7,7 +7,10 @@ burn_in: 2.0
 room:
   size: [10.0, 10.0, 3.0]
 obstacles:
-  random: {count: 26, kinds: [table, pillar, panel], min_gap: 0.35, keep_clear: 1.0}
+  # The lab's way (scenarios/README.md, "The worlds"): obstacles added one after another,
+  # half of them set against one already standing, the others around the sensor.
+  random: {count: 26, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 1.0}   # 1 m: room for the flying quadcopter to pass the sensor's
 sensor:
   model: mid360
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}   # on a quadcopter resting at the room centre
@@ -16,5 +19,6 @@ actors:
   - kind: quadcopter
     max_speed: 5.0
     max_accel: 8.0
-    altitude: [0.8, 2.2]
-    path: {type: random, goals: 60}
+    altitude: [1.0, 2.2]   # a pilot's band: above the tables, below the ceiling's 0.8 m
+    wall_margin: 0.2
+    path: {type: roam}
