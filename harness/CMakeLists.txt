@@ -1,7 +1,9 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  cmd_fidelity.cpp
   cmd_report.cpp
   external.cpp
+  fidelity.cpp
   cmd_models.cpp
   cmd_run.cpp
   cmd_scenario.cpp
@@ -16,6 +18,8 @@ add_library(storm_harness STATIC
   recorded.cpp
   recording.cpp
   report.cpp
+  report_doc.cpp
+  report_sections.cpp
   results.cpp
   frame_score.cpp
   run.cpp

@@ -28,6 +28,7 @@ const std::vector<Verb>& verbs() {
       {"suite", "run a suite: scenario x seed jobs, criteria, JUnit XML; --jobs, --shard I/N", cmd_suite},
       {"merge", "join the output folders of a suite's shards", cmd_merge},
       {"sweep", "the paper's experiments over seeds: Tables I, II and III", cmd_sweep},
+      {"fidelity", "how close our tables come to the paper's (and our dynablox to the original's)", cmd_fidelity},
       {"dataset", "write GridNet's training data (SemanticKITTI-MOS layout + BEV targets) from a recipe",
        cmd_dataset},
       {"train", "train GridNet on a dataset (models/gridnet.pt)", cmd_train},

@@ -1,6 +1,7 @@
 #pragma once
 // The `storm` command line: one binary, one verb per job. Each verb parses its own options with
 // cxxopts and has --help with an example.
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,8 @@ struct Verb {
 
 /// --seconds's value checked (0.1 .. 3600 s of simulated time); throws UsageError otherwise.
 double seconds_flag(double seconds);
+/// --seeds "1,2,3": whole numbers >= 0; throws UsageError naming the bad one.
+std::vector<uint64_t> seeds_flag(const std::string& list);
 
 const std::vector<Verb>& verbs();
 /// Runs the CLI: returns the process exit code; errors are printed to stderr.
@@ -36,6 +39,7 @@ int cmd_soak(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);
+int cmd_fidelity(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_simulate(int argc, char** argv);

@@ -8,9 +8,12 @@
 #include <cxxopts.hpp>
 
 #include "harness/cli.hpp"
+#include "harness/fidelity.hpp"
 #include "harness/report.hpp"
+#include "harness/report_sections.hpp"
 #include "harness/results.hpp"
 #include "harness/suite.hpp"
+#include "harness/suite_flags.hpp"
 #include "scenarios/loader.hpp"
 
 namespace storm::harness {
@@ -28,6 +31,8 @@ int suite_exit(const SuiteOutcome& s) {
   }
   return s.failed() ? 1 : 0;
 }
+
+}  // namespace
 
 size_t jobs_flag(const cxxopts::ParseResult& r) {
   if (!r.count("jobs")) return 1;
@@ -66,9 +71,6 @@ void add_suite_flags(cxxopts::OptionAdder& add) {
   add("quiet", "no progress bar");
   add("h,help", "show this help");
 }
-
-
-}  // namespace
 
 int cmd_suite(int argc, char** argv) {
   cxxopts::Options opts(
@@ -128,6 +130,49 @@ int cmd_merge(int argc, char** argv) {
   return suite_exit(s);
 }
 
+namespace {
+
+// The worst episodes of the sweep drawn by storm view into out/views/<episode>/, where storm
+// report finds them (report_sections.hpp).
+void draw_worst_episodes(const fs::path& out, size_t n) {
+  // The sweep's results as storm report will read them, so that the episodes carry their inputs.
+  std::vector<RunResult> runs;
+  std::vector<std::string> files;
+  for (const auto& f : find_results({(out / "jobs").string()})) {
+    runs.push_back(read_results(f));
+    files.push_back(f.string());
+  }
+  const ReportData with_inputs = collect_report(runs, files);
+  size_t drawn = 0;
+  for (const auto& e : with_inputs.episodes) {
+    if (drawn == n) break;
+    if (e.scenario_file.empty()) continue;
+    const std::string dir = (out / "views" / report::episode_folder(e)).string();
+    const uint64_t a = e.episode.first > 10 ? e.episode.first - 10 : 0;
+    std::vector<std::string> args = {"view", e.scenario_file, "--detector", e.method, "--frames",
+                                     fmt::format("{}-{}", a, e.episode.last + 10), "--png-every", "5", "--out", dir};
+    if (e.seed) args.insert(args.end(), {"--seed", std::to_string(*e.seed)});
+    std::vector<char*> argv;
+    for (auto& s : args) argv.push_back(s.data());
+    fmt::print("episode {} of {}: {} {} {} frames {}-{} ({})\n", drawn + 1, n, e.method, e.job, e.episode.what,
+               e.episode.first, e.episode.last, e.episode.cause);
+    cmd_view(static_cast<int>(argv.size()), argv.data());
+    ++drawn;
+  }
+}
+
+}  // namespace
+
+std::vector<uint64_t> seeds_flag(const std::string& s) {
+  std::vector<uint64_t> out;
+  for (const auto& v : split_list(s)) {
+    if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 18)
+      throw UsageError(fmt::format("--seeds {}: '{}' is not a seed (a whole number >= 0)", s, v));
+    out.push_back(std::stoull(v));
+  }
+  return out;
+}
+
 int cmd_sweep(int argc, char** argv) {
   cxxopts::Options opts(
       "storm sweep",
@@ -143,6 +188,7 @@ int cmd_sweep(int argc, char** argv) {
   add("detector", "detectors, comma separated, or all (default: the suite's)", cxxopts::value<std::string>());
   add("suite", "suite file (default scenarios/suites/paper.yaml)",
       cxxopts::value<std::vector<std::string>>());
+  add("views", "draw the N worst episodes (storm view) into --out/views for the report", cxxopts::value<int>());
   opts.parse_positional({"suite"});
   opts.positional_help("[SUITE.yaml]");
   const auto r = opts.parse(argc, argv);
@@ -154,15 +200,7 @@ int cmd_sweep(int argc, char** argv) {
   const std::string file = r.count("suite") ? r["suite"].as<std::vector<std::string>>().front()
                                             : data_path("scenarios/suites/paper.yaml");
   auto suite = scenarios::load_suite(file);
-  if (r.count("seeds")) {
-    suite.seeds.clear();
-    const std::string s = r["seeds"].as<std::string>();
-    for (const auto& v : split_list(s)) {
-      if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 18)
-        throw UsageError(fmt::format("--seeds {}: '{}' is not a seed (a whole number >= 0)", s, v));
-      suite.seeds.push_back(std::stoull(v));
-    }
-  }
+  if (r.count("seeds")) suite.seeds = seeds_flag(r["seeds"].as<std::string>());
   if (r.count("detector")) {
     const auto specs = detector_specs(r["detector"].as<std::string>(), SpecOptions{o.detector_config, {}, o.exec_timeout});
     o.exec_base = fs::current_path();  // exec: paths on the command line are from the working folder
@@ -225,9 +263,22 @@ int cmd_sweep(int argc, char** argv) {
           "pipeline)\n",
           "  GridNet", "-", t.gridnet, "-", "-", t.gridnet);
   }
-  if (!o.out.empty())
+  // Beside the paper's values, where the levels are the paper's.
+  try {
+    const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
+    if (!f.merit.empty()) {
+      fmt::print("\n");
+      print_fidelity(stdout, f, FidelityBounds{});
+    }
+  } catch (const InputError& e) {
+    fmt::print(stderr, "note: no comparison with the paper: {}\n", e.what());
+  }
+  if (!o.out.empty()) {
+    const int views = r.count("views") ? r["views"].as<int>() : 0;
+    if (views > 0) draw_worst_episodes(o.out, static_cast<size_t>(views));
     fmt::print("\nwritten: {0}/suite.json, {0}/junit.xml, {0}/jobs/ (storm report {0} --out DIR makes the report)\n",
                o.out.string());
+  }
   return 0;
 }
 

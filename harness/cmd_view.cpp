@@ -107,13 +107,17 @@ cv::Mat draw_panel(const Canvas& cv_, const cv::Mat& background, Panel& p, const
     for (const auto& q : world)
       if (inside_track(q)) draw_dynamic(q);
   }
-  // Matching at kViewMatch: which truth is missed, which track is a false positive.
+  // The paper's scoring at kViewMatch: which truth (its marker) is missed, which track belongs to
+  // no moving object (a false positive).
   std::vector<Eigen::Vector3d> tp, dp;
-  for (const auto& t : truth) tp.push_back(t.center);
+  for (const auto& t : truth) tp.push_back(t.reference);
   for (const auto& t : tracks) dp.push_back(t.position);
-  const auto matches = match_pairs(tp, dp, kViewMatch);
+  const auto matches = match_pairs(tp, dp, kViewMatch, true);
   std::vector<bool> truth_hit(truth.size(), false), det_hit(tracks.size(), false);
   for (const auto& m : matches) truth_hit[m.truth] = det_hit[m.detection] = true;
+  std::vector<ActorExtent> extents;
+  for (const auto& a : sf.truth) extents.push_back({a.reference, a.box_min, a.box_max});
+  for (size_t i = 0; i < tracks.size(); ++i) det_hit[i] = det_hit[i] || belongs_to(tracks[i].position, extents) >= 0;
   // Tracks: boxes, ids, trails.
   std::map<uint32_t, std::deque<Eigen::Vector2d>> trails;
   for (size_t i = 0; i < tracks.size(); ++i) {
@@ -137,7 +141,7 @@ cv::Mat draw_panel(const Canvas& cv_, const cv::Mat& background, Panel& p, const
   // Ground truth: red rings; missed ones thick and marked.
   const int ring = std::max(4, static_cast<int>(std::lround(0.35 * cv_.ppm())));
   for (size_t i = 0; i < truth.size(); ++i) {
-    const cv::Point a = cv_.px(truth[i].center.x(), truth[i].center.y());
+    const cv::Point a = cv_.px(truth[i].reference.x(), truth[i].reference.y());
     cv::circle(img, a, ring, cv::Scalar(0, 0, 230), truth_hit[i] ? 1 : 3, cv::LINE_AA);
     if (!truth_hit[i]) text(img, "MISS", a + cv::Point(ring + 2, ring), 0.45, cv::Scalar(0, 0, 230), 2);
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
 
 namespace storm::harness {
 
@@ -19,6 +20,35 @@ bool MarkerHistory::near_past(const Eigen::Vector3d& p, double stamp, double r) 
       if ((m - p).head<2>().norm() <= r) return true;
   }
   return false;
+}
+
+std::vector<DetectorResult::Episode> worst_episodes(const std::vector<FrameRow>& rows, size_t n) {
+  using Episode = DetectorResult::Episode;
+  std::map<std::tuple<std::string, std::string, int64_t>, Episode> open;
+  std::vector<Episode> done;
+  for (const auto& r : rows) {
+    if (r.cause.empty()) continue;
+    const bool miss = r.truth_id >= 0;
+    const auto key = std::make_tuple(std::string(miss ? "miss" : "false_positive"), r.cause, miss ? r.truth_id : r.det_id);
+    auto it = open.find(key);
+    if (it != open.end() && r.frame > it->second.last + 3) {
+      done.push_back(it->second);
+      open.erase(it);
+      it = open.end();
+    }
+    if (it == open.end()) {
+      open[key] = Episode{std::get<0>(key), r.cause, std::get<2>(key), r.frame, r.frame, 1};
+    } else {
+      it->second.last = r.frame;
+      ++it->second.frames;
+    }
+  }
+  for (auto& [k, e] : open) done.push_back(e);
+  std::sort(done.begin(), done.end(), [](const Episode& a, const Episode& b) {
+    return a.frames != b.frames ? a.frames > b.frames : a.first < b.first;
+  });
+  if (done.size() > n) done.resize(n);
+  return done;
 }
 
 const std::vector<std::string>& miss_causes() {

@@ -61,6 +61,11 @@ using BinMap = std::map<std::string, std::map<std::string, BinCounts>>;
 /// Adds one scored frame of one detector to `r` (curves, rows, causes) and `bins`.
 void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks, DetectorResult& r, BinMap& bins);
 
+/// The `n` longest episodes in `rows` (frames.csv rows of one detector): consecutive frames (gaps of
+/// up to 2 frames) in which one truth is missed for one cause, or one detection id is false for one
+/// cause; longest first, ties by first frame.
+std::vector<DetectorResult::Episode> worst_episodes(const std::vector<FrameRow>& rows, size_t n);
+
 /// The cause names, in the order they are tested (for tables and figures).
 const std::vector<std::string>& miss_causes();
 const std::vector<std::string>& false_positive_causes();

@@ -1,4 +1,8 @@
 #include "harness/report.hpp"
+#include "harness/fidelity.hpp"
+#include "harness/frame_score.hpp"
+#include "harness/report_doc.hpp"
+#include "harness/report_sections.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +19,8 @@
 #include "sim/io.hpp"
 
 namespace storm::harness {
+
+using report::Block;
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
@@ -95,7 +101,20 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
       level = d.levels.end() - 1;
     }
     if (r.source.seed) level->seeds.push_back(*r.source.seed);
+    const size_t run_index = static_cast<size_t>(&r - runs.data());
     for (const auto& det : r.detectors) {
+      for (const auto& [c, n] : det.fn_causes) d.miss_causes[det.name][c] += n;
+      for (const auto& [c, n] : det.fp_causes) d.false_positive_causes[det.name][c] += n;
+      for (const auto& e : det.episodes) {
+        ReportData::EpisodeRef ref;
+        ref.method = det.name;
+        ref.scenario_file = r.source.file;
+        ref.seed = r.source.seed;
+        ref.input = run_index < files.size() ? files[run_index] : "";
+        ref.job = ref.input.empty() ? r.source.name : fs::path(ref.input).parent_path().filename().string();
+        ref.episode = e;
+        d.episodes.push_back(ref);
+      }
       add_counts(level->counts[det.name], det.curve);
       add_counts(d.curves[det.name], det.curve);
       auto& bd = d.breakdowns[det.name];
@@ -111,6 +130,10 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
       }
     }
   }
+  std::stable_sort(d.episodes.begin(), d.episodes.end(), [](const auto& a, const auto& b) {
+    return a.episode.frames > b.episode.frames;
+  });
+  if (d.episodes.size() > ReportData::kEpisodes) d.episodes.resize(ReportData::kEpisodes);
   for (auto& [name, t] : d.times) {
     const double n = static_cast<double>(std::max<size_t>(1, t.runs));
     t.preprocess /= n, t.mos /= n, t.clustering /= n, t.fusion /= n, t.total /= n, t.gridnet /= n;
@@ -160,113 +183,6 @@ std::vector<std::array<TableCell, 12>> rank_table(const std::vector<std::array<M
 
 namespace {
 
-// The document: blocks rendered identically into Markdown and HTML.
-struct Block {
-  enum Kind { heading, text, table, image, code } kind = text;
-  int level = 2;
-  std::string body;                            // heading / text (Markdown inline: `code`, **bold**) / code
-  std::vector<std::string> header;             // table
-  std::vector<std::vector<std::string>> rows;  // table cells, "**x**" best, "_x_" second
-  std::string file;                            // image
-  bool numeric = true;                         // table: columns after the first right-aligned
-  static Block make(Kind k, std::string body, int level = 2) {
-    Block b;
-    b.kind = k, b.body = std::move(body), b.level = level;
-    return b;
-  }
-  static Block make_table(std::vector<std::string> header) {
-    Block b = make(table, "");
-    b.header = std::move(header);
-    return b;
-  }
-};
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (const char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
-}
-
-/// Markdown inline (`code`, **bold**, _italic_) to HTML.
-std::string inline_html(const std::string& s) {
-  std::string o, e = html_escape(s);
-  bool code = false, bold = false, ital = false;
-  for (size_t i = 0; i < e.size(); ++i) {
-    if (e[i] == '`') {
-      o += code ? "</code>" : "<code>", code = !code;
-    } else if (!code && e.compare(i, 2, "**") == 0) {
-      o += bold ? "</b>" : "<b>", bold = !bold, ++i;
-    } else if (!code && e[i] == '_' && (ital || i == 0 || e[i - 1] == ' ' || e[i - 1] == '(') &&
-               (ital || (i + 1 < e.size() && e[i + 1] != ' '))) {
-      o += ital ? "</i>" : "<i>", ital = !ital;
-    } else {
-      o += e[i];
-    }
-  }
-  return o;
-}
-
-std::string markdown(const std::vector<Block>& doc) {
-  std::string o;
-  for (const auto& b : doc) {
-    switch (b.kind) {
-      case Block::heading: o += std::string(static_cast<size_t>(b.level), '#') + " " + b.body + "\n\n"; break;
-      case Block::text: o += b.body + "\n\n"; break;
-      case Block::code: o += "```\n" + b.body + (b.body.empty() || b.body.back() == '\n' ? "" : "\n") + "```\n\n"; break;
-      case Block::image: o += fmt::format("![{}]({})\n\n*{}*\n\n", b.body, b.file, b.body); break;
-      case Block::table: {
-        o += "|";
-        for (const auto& h : b.header) o += " " + h + " |";
-        o += "\n|";
-        for (size_t i = 0; i < b.header.size(); ++i) o += i == 0 || !b.numeric ? "---|" : "---:|";
-        o += "\n";
-        for (const auto& r : b.rows) {
-          o += "|";
-          for (const auto& c : r) o += " " + c + " |";
-          o += "\n";
-        }
-        o += "\n";
-        break;
-      }
-    }
-  }
-  return o;
-}
-
-std::string html(const std::vector<Block>& doc, const std::string& title) {
-  std::string o = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                  html_escape(title) +
-                  "</title>\n<style>\nbody{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;"
-                  "color:#222}\ntable{border-collapse:collapse;margin:0.5em 0 1.5em}\nth,td{border:1px solid #bbb;"
-                  "padding:2px 8px;text-align:right}\nth:first-child,td:first-child{text-align:left}\n"
-                  "table.text td{text-align:left}\nth{background:#eee}\nimg{max-width:100%}\npre{background:#f6f6f6;padding:0.6em;overflow-x:auto}\n"
-                  "figcaption{font-style:italic;color:#555}\n</style>\n</head>\n<body>\n";
-  for (const auto& b : doc) {
-    switch (b.kind) {
-      case Block::heading: o += fmt::format("<h{0}>{1}</h{0}>\n", b.level, inline_html(b.body)); break;
-      case Block::text: o += "<p>" + inline_html(b.body) + "</p>\n"; break;
-      case Block::code: o += "<pre>" + html_escape(b.body) + "</pre>\n"; break;
-      case Block::image:
-        o += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", b.file,
-                         html_escape(b.body), html_escape(b.body));
-        break;
-      case Block::table: {
-        o += b.numeric ? "<table>\n<tr>" : "<table class=\"text\">\n<tr>";
-        for (const auto& h : b.header) o += "<th>" + inline_html(h) + "</th>";
-        o += "</tr>\n";
-        for (const auto& r : b.rows) {
-          o += "<tr>";
-          for (const auto& c : r) o += "<td>" + inline_html(c) + "</td>";
-          o += "</tr>\n";
-        }
-        o += "</table>\n";
-        break;
-      }
-    }
-  }
-  return o + "</body>\n</html>\n";
-}
-
 std::string cell_text(const TableCell& c) {
   if (!c.valid) return "-";
   const std::string v = fmt::format("{:.2f}", c.value);
@@ -287,6 +203,11 @@ json curve_json(const std::array<Counts, kCurvePoints>& c) {
 
 /// The figures' data (reports/plots.py's schema).
 json plot_data(const ReportData& d) {
+  std::vector<PaperCell> paper;
+  try {
+    paper = read_paper_tables(paper_tables_file());
+  } catch (const InputError&) {
+  }
   json j;
   j["methods"] = d.methods;
   json curves;
@@ -317,6 +238,16 @@ json plot_data(const ReportData& d) {
     json rj;
     for (const auto& m : d.methods) rj[m] = recall[m];
     g["recall"] = rj;
+    // The paper's points for the same methods (reports/paper_tables.csv), where it has them.
+    json pj = json::object();
+    for (const auto& c : paper)
+      if (c.kind == actors && std::abs(c.dist - kTableDist[1]) < 1e-9)
+        for (const auto& m : d.methods)
+          if (paper_method(m) == c.method) {
+            if (!pj.contains(m)) pj[m] = json::array();
+            pj[m].push_back({c.obstacles, c.recall});
+          }
+    g["paper"] = pj;
     clutter.push_back(g);
   }
   j["clutter"] = clutter;
@@ -346,6 +277,20 @@ json plot_data(const ReportData& d) {
     bd[attr] = {{"dist", kTableDist[1]}, {"bins", bins}, {"truth", truth}, {"recall", rj}};
   }
   j["breakdowns"] = bd;
+  json causes = json::object();
+  for (const auto& m : d.methods) {
+    json misses, fps;
+    for (const auto& c : miss_causes()) {
+      const auto it = d.miss_causes.find(m);
+      misses[c] = it == d.miss_causes.end() || !it->second.count(c) ? 0 : it->second.at(c);
+    }
+    for (const auto& c : false_positive_causes()) {
+      const auto it = d.false_positive_causes.find(m);
+      fps[c] = it == d.false_positive_causes.end() || !it->second.count(c) ? 0 : it->second.at(c);
+    }
+    causes[m] = {{"misses", misses}, {"false_positives", fps}};
+  }
+  j["causes"] = causes;
   return j;
 }
 
@@ -443,9 +388,12 @@ std::vector<std::string> write_report(const ReportData& d, const ReportOptions& 
       doc.push_back(t);
     }
   }
+  report::fidelity_section(d, doc, fig);
   heading(2, "Metrics against DistThresh");
   if (auto f = fig("curves.png")) doc.push_back(*f);
-  if (auto f = fig("clutter.png")) {
+  if (auto f = fig("clutter.png"); f && std::none_of(doc.begin(), doc.end(), [](const Block& b) {
+        return b.kind == Block::image && b.file == "clutter.png";
+      })) {
     heading(2, "Recall against clutter");
     doc.push_back(*f);
   }
@@ -453,6 +401,7 @@ std::vector<std::string> write_report(const ReportData& d, const ReportOptions& 
   for (const char* f : {"breakdown_visibility.png", "breakdown_proximity.png", "breakdown_speed.png",
                         "breakdown_kind.png"})
     if (auto b = fig(f)) doc.push_back(*b);
+  report::causes_section(d, o, doc, fig);
   heading(2, fmt::format("Table {}: runtime, ms per scan", roman(++table)));
   text("Mean over all results files (every frame, burn-in included) on the machine that produced them. "
        "Total is the wall time of the detector's `process()` per scan; for `storm`, GridNet runs in its own "

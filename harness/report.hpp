@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -40,6 +41,16 @@ struct ReportData {
   /// method -> attribute -> bins (in order) summed over the scored inputs
   std::map<std::string, std::map<std::string, std::vector<std::pair<std::string, BinCounts>>>> breakdowns;
   std::map<std::string, StageMeans> times;
+  /// method -> cause -> count, summed over the scored inputs (frame_score.hpp)
+  std::map<std::string, std::map<std::string, size_t>> miss_causes, false_positive_causes;
+  /// The longest episodes of one cause over all inputs, longest first (at most kEpisodes).
+  struct EpisodeRef {
+    std::string method, scenario_file, job, input;  // job: the input's folder name
+    std::optional<uint64_t> seed;
+    DetectorResult::Episode episode;
+  };
+  static constexpr size_t kEpisodes = 8;
+  std::vector<EpisodeRef> episodes;
   std::vector<MethodSetup> setups;
   std::set<std::string> versions, commands;
   std::vector<std::string> inputs;  // the results.json files

@@ -116,6 +116,11 @@ json results_json(const RunResult& r) {
     dj["causes"] = {{"dist", kCauseDist},
                     {"misses", causes_json(d.fn_causes, miss_causes())},
                     {"false_positives", causes_json(d.fp_causes, false_positive_causes())}};
+    json eps = json::array();
+    for (const auto& e : d.episodes)
+      eps.push_back({{"what", e.what}, {"cause", e.cause}, {"id", e.id}, {"first_frame", e.first},
+                     {"last_frame", e.last}, {"frames", e.frames}});
+    dj["episodes"] = eps;
     json bj;
     for (const auto& [attr, bins] : d.breakdown) {
       json arr = json::array();
@@ -281,6 +286,10 @@ RunResult read_results(const std::filesystem::path& file) {
           if (n.get<size_t>()) d.fn_causes[cause] = n.get<size_t>();
         for (const auto& [cause, n] : dj.at("causes").at("false_positives").items())
           if (n.get<size_t>()) d.fp_causes[cause] = n.get<size_t>();
+        for (const auto& e : dj.value("episodes", json::array()))
+          d.episodes.push_back({e.at("what").get<std::string>(), e.at("cause").get<std::string>(),
+                                e.at("id").get<int64_t>(), e.at("first_frame").get<uint64_t>(),
+                                e.at("last_frame").get<uint64_t>(), e.at("frames").get<size_t>()});
       }
       for (const auto& [attr, arr] : dj.at("breakdown").items()) {
         auto& out = d.breakdown[attr];

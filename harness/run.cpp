@@ -238,6 +238,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     r.ms_fusion /= n;
     r.ms_gridnet /= n;
     r.warnings = dets[d]->warnings();
+    r.episodes = worst_episodes(r.rows, 5);
     for (const char* attr : {"kind", "speed", "visibility", "proximity"}) {
       auto& out = r.breakdown[attr];
       const auto& got = bins[d][attr];

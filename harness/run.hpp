@@ -84,8 +84,17 @@ struct DetectorResult {
   detector::DetectorConfig config;
   std::array<Counts, kCurvePoints> curve;         // the paper's scoring, summed over the scored frames
   std::array<Counts, kCurvePoints> strict_curve;  // the strict scoring
-  /// Misses at 0.5 m (paper's scoring) and false positives, by cause (causes.hpp): cause -> count.
+  /// Misses at 0.5 m (paper's scoring) and false positives, by cause (frame_score.hpp): cause -> count.
   std::map<std::string, size_t> fn_causes, fp_causes;
+  /// The longest runs of frames with one cause (a truth missed, or a detection false), longest first.
+  struct Episode {
+    std::string what;   // "miss" | "false_positive"
+    std::string cause;
+    int64_t id = -1;    // the truth's id (misses) or the detection's (false positives)
+    uint64_t first = 0, last = 0;  // frames
+    size_t frames = 0;
+  };
+  std::vector<Episode> episodes;
   /// attribute ("kind", "speed", "visibility", "proximity") -> bin label -> counts (bins in order)
   std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
   // mean ms per scan over all frames: wall time of process() and the detector's own stages

@@ -167,7 +167,10 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
           auto src = simulated_source(mine[i].scenario_file, mine[i].seed, durations[i], info);
           RunOptions opt;
           opt.progress = [&](uint64_t, uint64_t) { bar.advance(); };
-          r = run_job(*src, info, specs, opt);
+          std::vector<DetectorSpec> job_specs = specs;
+          if (o.job_detectors)
+            for (auto& extra : o.job_detectors(mine[i])) job_specs.push_back(std::move(extra));
+          r = run_job(*src, info, job_specs, opt);
           if (!dir.empty()) write_results(dir, r);
         }
         jo.criteria = check_criteria(mine[i].criteria, r);

@@ -4,6 +4,7 @@
 // shards so one suite spreads over many machines, and merging of shard outputs.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ struct SuiteOptions {
   double exec_timeout = 10;     // s per frame for exec: detectors
   /// Where relative exec: paths start; none: the suite file's folder.
   std::optional<std::filesystem::path> exec_base;
+  /// Detectors a job adds to the suite's (storm fidelity --reference: the original's recorded
+  /// detections of that job); may throw InputError.
+  std::function<std::vector<DetectorSpec>(const SuiteJobSpec&)> job_detectors;
 };
 
 struct SuiteOutcome {

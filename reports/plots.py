@@ -21,14 +21,20 @@ dist/obstacles/bins array of its group):
                 "<method>": {"precision": [...], "recall": [...],
                              "f1": [...], "pos_err": [...]}},   # pos_err in m
      "clutter": [{"actors": "person", "dist": 0.5, "obstacles": [4, 16, ...],
-                  "recall": {"<method>": [...]}}, ...],
+                  "recall": {"<method>": [...]},
+                  "paper": {"<method>": [[obstacles, recall], ...]}}, ...],  # optional
+     "causes": {"<method>": {"misses": {"<cause>": n, ...},       # optional
+                             "false_positives": {"<cause>": n, ...}}},
      "breakdowns": {"<name>": {"dist": 0.5, "bins": ["0", "1-4", ...],
                                "truth": [12, 40, ...],
                                "recall": {"<method>": [...]}}, ...}}
 
 Breakdown names: visibility (LiDAR returns on the actor), proximity (m to the
 nearest obstacle), speed (m/s), kind (actor kind); each present one gives a
-breakdown_<name>.png. An empty "clutter" list gives no clutter.png.
+breakdown_<name>.png. An empty "clutter" list gives no clutter.png. The paper's
+points (hollow markers, the method's colour) are drawn on the clutter plot;
+"causes" gives causes.png (stacked bars: each method's misses and false
+positives by cause).
 """
 import json
 import math
@@ -147,6 +153,19 @@ def plot_clutter(groups, methods):
         recall = get(group, "recall", where, dict)
         for i, m in enumerate(methods):
             ax.plot(obst, series(recall, m, where + "recall.", len(obst)), label=m, **style(i))
+        paper = group.get("paper", {})
+        if not isinstance(paper, dict):
+            raise BadData(f"key '{where}paper' is not an object")
+        for i, m in enumerate(methods):
+            pts = paper.get(m, [])
+            if not isinstance(pts, list) or not all(
+                    isinstance(p, list) and len(p) == 2 and all(isnum(v) for v in p) for p in pts):
+                raise BadData(f"key '{where}paper.{m}' is not a list of [obstacles, recall]")
+            if pts:
+                st = style(i)
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], linestyle="none", marker=st["marker"],
+                        markersize=9, markerfacecolor="none", markeredgecolor=st["color"],
+                        markeredgewidth=1.6, label=f"{m} (paper)")
         ax.set_xticks(obst)
         ax.set_xticklabels([f"{o:g}" for o in obst])
         ax.set_xlabel("Static obstacles")
@@ -193,6 +212,39 @@ def plot_breakdown(name, bd, methods):
         f"Recall at DistThresh {dist:g} m by {wording} (all inputs summed)"
 
 
+def plot_causes(causes, methods):
+    """Misses and false positives by cause: one stacked bar per method and kind."""
+    kinds = [("misses", "Misses at 0.5 m"), ("false_positives", "False positives")]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    for (key, title), ax in zip(kinds, axes):
+        names = []
+        for m in methods:
+            entry = get(causes, m, "causes.", dict) if m in causes else {}
+            for c in (entry.get(key, {}) if isinstance(entry, dict) else {}):
+                if c not in names:
+                    names.append(c)
+        bottoms = [0.0] * len(methods)
+        for j, c in enumerate(names):
+            vals = []
+            for m in methods:
+                v = causes.get(m, {}).get(key, {}).get(c, 0)
+                if not isnum(v):
+                    raise BadData(f"key 'causes.{m}.{key}.{c}' is not a number")
+                vals.append(float(v))
+            ax.bar(range(len(methods)), vals, 0.6, bottom=bottoms, label=c,
+                   color=COLOURS[j % len(COLOURS)])
+            bottoms = [b + v for b, v in zip(bottoms, vals)]
+        ax.set_xticks(range(len(methods)))
+        ax.set_xticklabels(methods)
+        ax.set_ylabel("Frames")
+        ax.set_title(title + " by cause")
+        ax.grid(True, axis="y", alpha=0.3)
+        if names:
+            ax.legend(fontsize="small")
+    fig.tight_layout()
+    return fig, "causes.png", "Misses at DistThresh 0.5 m and false positives by cause (all inputs summed)"
+
+
 def main(argv):
     if len(argv) != 3:
         print("usage: plots.py DATA.json OUTDIR", file=sys.stderr)
@@ -216,6 +268,11 @@ def main(argv):
         figs = [plot_curves(data, methods)]
         if clutter:
             figs.append(plot_clutter(clutter, methods))
+        causes = data.get("causes", {})
+        if not isinstance(causes, dict):
+            raise BadData("key 'causes' is not an object")
+        if causes:
+            figs.append(plot_causes(causes, methods))
         for name in BREAKDOWNS:  # fixed order
             if name in breakdowns:
                 figs.append(plot_breakdown(
