@@ -148,22 +148,29 @@ class Coverage {
 // A pilot's flight for the whole run (path.type roam): random waypoints as for `random` (in the
 // altitude band, >= 2 m apart, turning by at most 120 degrees, the chord and the finished curve
 // segment clear), drawn until the timed flight lasts past the end of the run; of every
-// Coverage::kCandidates valid waypoints the one in the least visited part of the room is flown to. A quadcopter that
-// finds no way on (a corner, a dead end among obstacles) stops and turns back, as a pilot does:
-// after 300 rejected draws any turn is allowed, after 3000 the last waypoint is given up.
+// Coverage::kCandidates valid waypoints the one in the least visited part of the room is flown to.
+// A quadcopter that finds no way on (a corner, a dead end among obstacles) turns back, as a pilot does: after 300
+// rejected draws shorter legs and tighter turns are allowed, after 3000 the last waypoint is given
+// up (then two, four, ... while that does not get it out). One attempt, from a random start;
+// `complete`: it lasts past the end.
 template <typename Clear, typename SegmentClear>
-std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, double ry, double zmax,
-                              const Clear& clear_point, const SegmentClear& segment_clear, double t_end,
-                              const std::string& who) {
+std::vector<Vec3> roam_attempt(const ActorSpec& a, sim::Rng& rng, double rx, double ry, double zmax,
+                               const Clear& clear_point, const SegmentClear& segment_clear, double t_end,
+                               bool& complete) {
+  complete = false;
   std::vector<Vec3> wp;
-  int stuck = 0;
+  int stuck = 0, backtracks = 0;
+  size_t farthest = 0;
   Coverage seen(rx, ry);
   std::vector<Vec3> candidates;
   for (int tries = 0; tries < 400000; ++tries) {
     // Done when the flight lasts past the end and its last segment (its far end mirrored) is clear.
     if (wp.size() >= 4 && stuck == 0 && segment_clear(wp, wp.size() - 2)) {
       const FlightPath f = time_flight(wp, a.max_speed, a.max_accel, a.start);
-      if (f.t0 + f.dt * static_cast<double>(f.p.size()) > t_end + 1.0) break;
+      if (f.t0 + f.dt * static_cast<double>(f.p.size()) > t_end + 1.0) {
+        complete = true;
+        break;
+      }
     }
     // Waypoints keep 0.15 m inside the altitude band: the curve through them swings a little wider.
     const double z_in = std::min(0.15, 0.25 * (zmax - a.altitude[0]));
@@ -173,15 +180,22 @@ std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, doub
     const Vec3 p(rng.uniform(-hx, hx), rng.uniform(-hy, hy), rng.uniform(a.altitude[0] + z_in, zmax - z_in));
     ++stuck;
     if (stuck > 3000 && wp.size() > 2) {
-      wp.pop_back();
-      candidates.clear();  // they were drawn for the waypoint given up
+      // Back out of the dead end: one waypoint, then two, four, ... while no progress is made.
+      for (int k = 0; k < (1 << std::min(backtracks, 4)) && wp.size() > 2; ++k) wp.pop_back();
+      ++backtracks;
+      candidates.clear();  // they were drawn for the waypoints given up
       stuck = 0;
       continue;
     }
-    if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < 2.0)) continue;
-    if (wp.size() >= 2 && stuck <= 300) {
+    // Legs of at least 2 m turning by at most 120 degrees; when stuck, shorter legs (1.2 m) and
+    // tighter turns (150 degrees after 300 draws, 165 after 1500: still flyable at the speed limit
+    // the curve's curvature sets).
+    const double min_leg = stuck <= 300 ? 2.0 : 1.2;
+    const double min_cos = stuck <= 300 ? -0.5 : stuck <= 1500 ? -0.866 : -0.966;
+    if (!clear_point(p) || (!wp.empty() && (p - wp.back()).norm() < min_leg)) continue;
+    if (wp.size() >= 2) {
       const Vec3 d_in = wp.back() - wp[wp.size() - 2], d_out = p - wp.back();
-      if (d_in.dot(d_out) < -0.5 * d_in.norm() * d_out.norm()) continue;
+      if (d_in.dot(d_out) < min_cos * d_in.norm() * d_out.norm()) continue;
     }
     bool chord = true;
     for (int k = 1; chord && !wp.empty() && k < 20; ++k) chord = clear_point(wp.back() + (p - wp.back()) * (k / 20.0));
@@ -199,9 +213,31 @@ std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, doub
       wp.push_back(*best);
       candidates.clear();
       stuck = 0;
+      if (wp.size() > farthest) farthest = wp.size(), backtracks = 0;
     }
   }
-  while (wp.size() >= 2 && !segment_clear(wp, wp.size() - 2)) wp.pop_back();
+  return wp;
+}
+
+// A pilot's flight for the whole run: up to five attempts from other starts (one that begins in a
+// pocket the obstacles close may not get out), the first that lasts, else the longest.
+template <typename Clear, typename SegmentClear>
+std::vector<Vec3> roam_flight(const ActorSpec& a, sim::Rng& rng, double rx, double ry, double zmax,
+                              const Clear& clear_point, const SegmentClear& segment_clear, double t_end,
+                              const std::string& who) {
+  std::vector<Vec3> wp;
+  double longest = -1;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    bool complete = false;
+    auto got = roam_attempt(a, rng, rx, ry, zmax, clear_point, segment_clear, t_end, complete);
+    while (got.size() >= 2 && !segment_clear(got, got.size() - 2)) got.pop_back();
+    const double lasts = got.size() >= 2 ? [&] {
+      const FlightPath f = time_flight(got, a.max_speed, a.max_accel, a.start);
+      return f.dt * static_cast<double>(f.p.size());
+    }() : 0.0;
+    if (lasts > longest) longest = lasts, wp = std::move(got);
+    if (complete) break;
+  }
   if (wp.size() < 2)
     fail(a.path.origin, fmt::format("{}: no flight clear of the obstacles found; allowed: fewer obstacles or a "
                                     "wider altitude range",

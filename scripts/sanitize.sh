@@ -32,7 +32,7 @@ slow+="|example client wrapping|the shipped GridNet sees|NaN points, empty scans
 slow+="|people never walk into|an unwritable output folder|lvdot-nc: a static room|storm scenario check and show"
 slow+="|moving box is tracked|MOS: a static room stays|a recording without scans|an unreadable replay folder"
 slow+="|the Python example client|MOS: a hovering sensor|scans out of order|NaN points in a recording"
-slow+="|storm dataset writes|killed|the same suite and seeds"
+slow+="|storm dataset writes|killed|the same suite and seeds|storm fidelity --reference|lab layout: a room"
 (cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.

@@ -17,6 +17,7 @@ add_executable(storm_tests
   test_gridnet.cpp
   test_hardening.cpp
   test_harness.cpp
+  test_lab_worlds.cpp
   test_lvdot.cpp
   test_mid360.cpp
   test_report.cpp

@@ -1,7 +1,9 @@
-# The CI regression suite (run by .ci/run): short scenarios plus two of the paper's, the three
-# built detectors, two seeds. Thresholds sit a margin below what each detector measured here
-# (storm suite scenarios/suites/ci.yaml, 2026-12-13; the worst seed of two), so a regression
-# fails and noise does not. Upper bounds pin the baselines' known failure modes (the paper's):
+# The CI regression suite (run by .ci/run): short scenarios plus two of the paper's, the four
+# built detectors, two seeds, scored as the paper scores (harness/README.md). Thresholds sit a
+# margin below what each detector measured here (storm suite scenarios/suites/ci.yaml,
+# 2026-12-17; the worst seed of two: one seed's room can hide far more than another's), so a
+# regression fails and noise does not. The fidelity against the paper has its own suite
+# (fidelity.yaml). Upper bounds pin the baselines' known failure modes (the paper's):
 # LV-DOT's person-tuned filters never report a quadcopter; Dynablox's point-count filter loses
 # the sparse quadcopter among obstacles. storm (with the shipped GridNet) is held to its own
 # measured figures, not the paper's: here it does not beat storm-ng (models/README.md); its
@@ -35,19 +37,20 @@ jobs:
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.9}
       - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.05}
       - {detector: storm, metric: recall, dist: 0.5, min: 0.4}
-  - scenario: ../paper/humans_16.yaml          # measured: storm-ng R 0.74/0.98 P 0.88/0.99, storm R 0.75/0.98 P 0.80/0.98
+  - scenario: ../paper/humans_16.yaml          # measured: storm-ng R 0.93/0.53 P 1.00/1.00, storm R 0.95/0.53, dynablox R 0.77/0.38
     criteria:
-      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.65}
-      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.8}
-      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.65}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
+      - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
+      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.3}
+      - {detector: dynablox, metric: precision, dist: 0.5, min: 0.95}
       - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.9}
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.65}
-      - {detector: storm, metric: precision, dist: 0.5, min: 0.72}
-  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.54/0.84, storm R 0.54/0.85, dynablox R 0.04/0.21
-    criteria:
       - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
-      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
+  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.79/0.57, storm R 0.79/0.58 P 0.98/0.98, dynablox R 0.41/0.31
+    criteria:
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.5}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.9}
-      - {detector: dynablox, metric: recall, dist: 0.5, max: 0.35}
+      - {detector: dynablox, metric: recall, dist: 0.5, max: 0.5}
       - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.05}
