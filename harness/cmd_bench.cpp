@@ -140,10 +140,14 @@ int bench_sim(int argc, char** argv) {
 int bench_mos(int argc, char** argv) {
   cxxopts::Options opts(
       "storm bench detector",
-      "Time STORM NG's stages: moving-object segmentation (temporal occupancy grid, 0.2 m voxels,\n"
-      "11 m radius), clustering and tracking, on simulated scans, one thread (scans simulated first).\n\n"
-      "example:\n  storm bench detector --scenario scenarios/paper/humans_16.yaml --scans 200\n");
+      "Time a detector's stages (default STORM NG: moving-object segmentation on the temporal\n"
+      "occupancy grid, 0.2 m voxels, 11 m radius; clustering; tracking) on simulated scans, one\n"
+      "thread (scans simulated first).\n\n"
+      "example:\n  storm bench detector --scenario scenarios/paper/humans_16.yaml --scans 200\n"
+      "  storm bench detector --detector dynablox --cpu 1\n");
   auto add = opts.add_options();
+  add("detector", "a built-in detector (storm-ng, dynablox, lvdot-nc, storm)",
+      cxxopts::value<std::string>()->default_value("storm-ng"));
   add("scenario", "scenario file (default: the bench room, 31 obstacles, 3 moving boxes)",
       cxxopts::value<std::string>());
   add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("100"));
@@ -166,9 +170,16 @@ int bench_mos(int argc, char** argv) {
   std::vector<detector::Frame> frames;
   for (int k = 0; k < scans + kWarmup; ++k)
     frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
-  // STORM NG on the scans: the MOS alone is its first stage; Table III's rows per scan.
-  detector::StormNg detector;
-  std::vector<double> total, mos, clustering, fusion;
+  // The detector on the scans; Table III's rows per scan.
+  const std::string name = r["detector"].as<std::string>();
+  std::unique_ptr<detector::Detector> det;
+  try {
+    det = detector::make_detector(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--detector {}", e.what()));
+  }
+  detector::Detector& detector = *det;
+  std::vector<double> total, pre, mos, clustering, fusion;
   size_t tracks = 0;
   for (int k = 0; k < scans + kWarmup; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -180,6 +191,7 @@ int bench_mos(int argc, char** argv) {
       continue;
     }
     total.push_back(dt);
+    pre.push_back(detector.last_times().preprocess);
     mos.push_back(detector.last_times().mos);
     clustering.push_back(detector.last_times().clustering);
     fusion.push_back(detector.last_times().fusion);
@@ -187,14 +199,20 @@ int bench_mos(int argc, char** argv) {
   auto mean = [](const std::vector<double>& v) {
     return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
   };
-  fmt::print("storm bench detector: STORM NG on {} scans of {}, one thread on core {}\n", scans, what,
+  fmt::print("storm bench detector: {} on {} scans of {}, one thread on core {}\n", name, scans, what,
              sched_getcpu());
   fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
              percentile(total, 0.5), percentile(total, 0.95));
-  fmt::print(
-      "    MOS (de-skew, occupancy grid)   {:.3f}\n    clustering + filters            {:.3f}\n"
-      "    tracking (Algorithm 1, EKF)     {:.3f}\n",
-      mean(mos), mean(clustering), mean(fusion));
+  if (name == "dynablox")
+    fmt::print(
+        "    preprocessing, point map        {:.3f}\n    ever-free pass + TSDF           {:.3f}\n"
+        "    clustering                      {:.3f}\n    tracking                        {:.3f}\n",
+        mean(pre), mean(mos), mean(clustering), mean(fusion));
+  else
+    fmt::print(
+        "    pre-processing                  {:.3f}\n    MOS (de-skew, occupancy grid)   {:.3f}\n"
+        "    clustering + filters            {:.3f}\n    tracking (Algorithm 1, EKF)     {:.3f}\n",
+        mean(pre), mean(mos), mean(clustering), mean(fusion));
   fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
   return 0;
 }

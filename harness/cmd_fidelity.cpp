@@ -177,6 +177,8 @@ int cmd_fidelity(int argc, char** argv) {
     for (auto& j : suite.jobs) j.criteria.clear();
   }
   suite.seeds = seeds_flag(r["seeds"].as<std::string>());
+  if (reference)  // every job's recorded detections must be there before any job runs
+    for (const auto& j : expand_suite(suite)) o.job_detectors(j);
   const SuiteOutcome s = run_suite(suite, o);
   size_t errors = 0;
   for (const auto& jo : s.jobs)

@@ -158,6 +158,24 @@ TEST_CASE("fidelity: the paper's tables as data, rows matched by kind and clutte
   CHECK(harness::paper_method("exec:./mine").empty());
 }
 
+TEST_CASE("bad input: the scoring flag and key, a seed the original was not run on", "[fidelity][errors]") {
+  auto [rc, out] = test::shell("demo --seconds 3 --scoring 3d --quiet");
+  CHECK(rc == 2);
+  CHECK(out.find("--scoring scoring '3d': allowed paper, strict") != std::string::npos);
+  CHECK_THROWS_WITH(
+      scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/box_crossing.yaml\n    criteria:\n"
+                             "      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5, scoring: strictest}\n",
+                             std::string(STORM_SOURCE_DIR) + "/scenarios/suites/x.yaml"),
+      Catch::Contains("x.yaml:5: jobs[0].criteria[0].scoring = 'strictest'") && Catch::Contains("paper, strict"));
+  std::tie(rc, out) = test::shell("fidelity --reference --seeds 4 --seconds 3 --quiet --out " +
+                                  test::temp_dir("fidelity-seed4").string());
+  CHECK(rc == 2);
+  CHECK(out.find("humans_04-s4.csv: no recorded detections of the original for job humans_04-s4") != std::string::npos);
+  std::tie(rc, out) = test::shell("bench detector --detector yolo --scans 1");
+  CHECK(rc == 2);
+  CHECK(out.find("--detector detector 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc") != std::string::npos);
+}
+
 TEST_CASE("storm fidelity --reference: our dynablox gives the original's detections on its worlds",
           "[fidelity][dynablox]") {
   const auto dir = test::temp_dir("fidelity-reference");
