@@ -19,11 +19,12 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
 machine="$(nproc) cores ($cpu), $(($(grep MemTotal /proc/meminfo | awk '{print $2}') / 1048576)) GiB"
 
 echo "== paper suite (storm sweep, 3 seeds, --jobs 2)"
-$STORM sweep scenarios/suites/paper.yaml --jobs 2 --quiet --out "$WORK/paper" | tee "$WORK/sweep.txt"
+$STORM sweep scenarios/suites/paper.yaml --jobs 2 --quiet --views 3 --out "$WORK/paper" | tee "$WORK/sweep.txt"
 echo "== CI suite"
 $STORM suite scenarios/suites/ci.yaml --jobs 2 --quiet --out "$WORK/ci" | tee "$WORK/ci.txt" || true
 echo "== single-thread benchmarks"
 $STORM bench detector --cpu 1 | tee "$WORK/bench_detector.txt"
+$STORM bench detector --detector dynablox --cpu 1 | tee "$WORK/bench_dynablox.txt"
 $STORM bench gridnet --threads 1 --cpu 1 | tee "$WORK/bench_gridnet.txt"
 
 for suite in paper ci; do
@@ -48,7 +49,8 @@ mv "$WORK/report-ci" "$stage/ci"
   echo
   echo "- [The paper suite](paper/README.md) ([HTML](paper/index.html)): people among 4-31 obstacles and"
   echo "  a quadcopter among 0-26 (scenarios/suites/paper.yaml), seeds 1-3, 60 s each: Tables I and II,"
-  echo "  curves, recall against clutter, breakdowns, Table III."
+  echo "  curves, the fidelity page (every cell beside the paper's), recall against clutter, breakdowns,"
+  echo "  the causes of misses and false positives with the three worst episodes drawn, Table III."
   echo "- [The CI suite](ci/README.md) ([HTML](ci/index.html)): the short regression scenarios that"
   echo "  \`bash .ci/run\` gates on (scenarios/suites/ci.yaml)."
   echo
@@ -57,6 +59,9 @@ mv "$WORK/report-ci" "$stage/ci"
   echo '```'
   echo "\$ storm bench detector --cpu 1"
   cat "$WORK/bench_detector.txt"
+  echo
+  echo "\$ storm bench detector --detector dynablox --cpu 1"
+  cat "$WORK/bench_dynablox.txt"
   echo
   echo "\$ storm bench gridnet --threads 1 --cpu 1"
   cat "$WORK/bench_gridnet.txt"
