@@ -99,7 +99,7 @@ int reference_report(const SuiteOutcome& s, const fs::path& out) {
       const double dp = m.precision - o.precision, dr = m.recall - o.recall, de = m.pos_err - o.pos_err;
       const bool ok = std::abs(dp) <= 0.05 + 1e-9 && std::abs(dr) <= 0.05 + 1e-9 && std::abs(de) <= 0.02 + 1e-9;
       pass = pass && ok;
-      const std::string share = fmt::format("{:.1f} %", sum.frames ? 100.0 * sum.same / sum.frames : 0.0);
+      const std::string share = fmt::format("{:.1f} %", sum.frames ? 100.0 * static_cast<double>(sum.same) / static_cast<double>(sum.frames) : 0.0);
       fmt::print("{:<12} {:<7} {:>20} {:>20} {:>22} {:>12}{}\n", name, sc,
                  fmt::format("{:.2f}/{:.2f}/{:.2f}", o.precision, o.recall, o.pos_err),
                  fmt::format("{:.2f}/{:.2f}/{:.2f}", m.precision, m.recall, m.pos_err),
@@ -180,15 +180,9 @@ int cmd_fidelity(int argc, char** argv) {
   if (reference)  // every job's recorded detections must be there before any job runs
     for (const auto& j : expand_suite(suite)) o.job_detectors(j);
   const SuiteOutcome s = run_suite(suite, o);
-  size_t errors = 0;
-  for (const auto& jo : s.jobs)
-    if (!jo.error.empty()) fmt::print(stderr, "error: job {}: {}\n", jo.job.id, jo.error), ++errors;
-  if (errors) {
-    fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
-    return s.bad_input() ? 2 : 1;
-  }
-  std::vector<RunResult> runs;
-  for (const auto& jo : s.jobs) runs.push_back(jo.result);
+  int code = 0;
+  const std::vector<RunResult> runs = finished_runs(s, code);
+  if (code) return code;
   const ReportData data = collect_report(runs);
   const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
   FidelityBounds b;

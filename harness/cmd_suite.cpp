@@ -163,6 +163,20 @@ void draw_worst_episodes(const fs::path& out, size_t n) {
 
 }  // namespace
 
+std::vector<RunResult> finished_runs(const SuiteOutcome& s, int& exit_code) {
+  size_t errors = 0;
+  for (const auto& jo : s.jobs)
+    if (!jo.error.empty()) fmt::print(stderr, "error: job {}: {}\n", jo.job.id, jo.error), ++errors;
+  if (errors) {
+    fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
+    exit_code = s.bad_input() ? 2 : 1;
+    return {};
+  }
+  std::vector<RunResult> runs;
+  for (const auto& jo : s.jobs) runs.push_back(jo.result);
+  return runs;
+}
+
 std::vector<uint64_t> seeds_flag(const std::string& s) {
   std::vector<uint64_t> out;
   for (const auto& v : split_list(s)) {
@@ -215,16 +229,10 @@ int cmd_sweep(int argc, char** argv) {
                                     }),
                      j.criteria.end());
   const SuiteOutcome s = run_suite(suite, o);
-  size_t errors = 0;
-  for (const auto& jo : s.jobs)
-    if (!jo.error.empty()) fmt::print(stderr, "error: job {}: {}\n", jo.job.id, jo.error), ++errors;
-  if (errors) {
-    fmt::print(stderr, "{} of {} jobs did not finish: no tables\n", errors, s.jobs.size());
-    return s.bad_input() ? 2 : 1;
-  }
+  int code = 0;
+  const std::vector<RunResult> runs = finished_runs(s, code);
+  if (code) return code;
   // One clutter level per scenario file, counts summed over the seeds (harness/report.hpp).
-  std::vector<RunResult> runs;
-  for (const auto& jo : s.jobs) runs.push_back(jo.result);
   const ReportData data = collect_report(runs);
   int table = 0;
   for (size_t i = 0; i < data.levels.size();) {

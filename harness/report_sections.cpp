@@ -117,7 +117,7 @@ void causes_section(const ReportData& d, const ReportOptions& o, std::vector<Blo
       std::vector<std::string> row = {m};
       for (const auto& c : causes) {
         const size_t n = it == counts.end() || !it->second.count(c) ? 0 : it->second.at(c);
-        row.push_back(all ? fmt::format("{} ({:.0f} %)", n, 100.0 * n / all) : "0");
+        row.push_back(all ? fmt::format("{} ({:.0f} %)", n, 100.0 * static_cast<double>(n) / static_cast<double>(all)) : "0");
       }
       row.push_back(std::to_string(all));
       t.rows.push_back(row);

@@ -369,7 +369,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
         if (const auto m = Reader::get(c, "min")) crit.min = r.number(m, cw + ".min", -1e9, 1e9, "");
         if (const auto m = Reader::get(c, "max")) crit.max = r.number(m, cw + ".max", -1e9, 1e9, "");
         if (!crit.min && !crit.max) r.fail_at(c, cw + ": give min and/or max");
-        if (const auto sc = Reader::get(c, "scoring")) crit.scoring = r.choice(sc, cw + ".scoring", {"paper", "strict"});
+        if (const auto how = Reader::get(c, "scoring")) crit.scoring = r.choice(how, cw + ".scoring", {"paper", "strict"});
         job.criteria.push_back(crit);
       }
     }

@@ -193,6 +193,13 @@ double nearest_obstacle(const std::vector<Obstacle>& obstacles, const Vec2& p) {
 
 namespace {
 
+[[noreturn]] void too_full(const RandomObstacles& ro, int placed, double rx, double ry) {
+  fail(ro.origin, fmt::format("obstacles.random.count = {}: only {} fit in the {} x {} m room with min_gap {} m "
+                              "and keep_clear {} m, keeping the floor walkable ({} tries for the next one); "
+                              "allowed: fewer obstacles or a smaller min_gap",
+                              ro.count, placed, rx, ry, ro.min_gap, ro.keep_clear, kTries));
+}
+
 // The lab's way (layout: lab): obstacles come one after another, as the paper's were added 4-6 at
 // a time between experiments, each from its own random stream, so that a room of n obstacles is
 // the room of n - 4 with four more (the same seed gives nested rooms, like the lab's series). A
@@ -256,12 +263,7 @@ void place_lab(const ScenarioSpec& spec, std::vector<Obstacle>& out, WalkGrid& w
       }
       if (ok && walk.stays_connected(o.footprint)) chosen = std::move(o);
     }
-    if (!chosen)
-      fail(ro.origin,
-           fmt::format("obstacles.random.count = {}: only {} fit in the {} x {} m room with min_gap {} m "
-                       "and keep_clear {} m, keeping the floor walkable ({} tries for the next one); "
-                       "allowed: fewer obstacles or a smaller min_gap",
-                       ro.count, k, rx, ry, ro.min_gap, ro.keep_clear, kTries));
+    if (!chosen) too_full(ro, k, rx, ry);
     walk.add(chosen->footprint);
     out.push_back(std::move(*chosen));
   }
@@ -348,12 +350,7 @@ std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
           break;
         }
     }
-    if (!chosen)
-      fail(ro.origin,
-           fmt::format("obstacles.random.count = {}: only {} fit in the {} x {} m room with min_gap {} m "
-                       "and keep_clear {} m, keeping the floor walkable ({} tries for the next one); "
-                       "allowed: fewer obstacles or a smaller min_gap",
-                       ro.count, k, rx, ry, ro.min_gap, ro.keep_clear, kTries));
+    if (!chosen) too_full(ro, k, rx, ry);
     walk.add(chosen->footprint);
     out.push_back(std::move(*chosen));
   }
