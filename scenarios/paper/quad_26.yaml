@@ -1,6 +1,6 @@
 name: quad_26
 description: >-
-  A quadcopter flies fast among 26 obstacles (Table II, 26 obstacles).
+  A quadcopter flies among 26 obstacles, up to 3 m/s (Table II, 26 obstacles).
 seed: 26
 duration: 60.0
 burn_in: 2.0
@@ -17,7 +17,7 @@ sensor:
   motion: {type: static}
 actors:
   - kind: quadcopter
-    max_speed: 5.0
+    max_speed: 3.0         # among obstacles a pilot flies slower: "fast flight speeds, that are easily achieved in uncluttered spaces" (paper, Sec. IV-D)
     max_accel: 8.0
     altitude: [1.0, 2.2]   # a pilot's band: above the tables, below the ceiling's 0.8 m
     wall_margin: 0.2

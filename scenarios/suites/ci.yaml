@@ -46,7 +46,7 @@ jobs:
       - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.9}
       - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
-  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.79/0.57, storm R 0.79/0.58 P 0.98/0.98, dynablox R 0.41/0.31
+  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.84/0.63, dynablox R 0.42/0.34
     criteria:
       - {detector: storm, metric: recall, dist: 0.5, min: 0.5}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
