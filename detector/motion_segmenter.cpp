@@ -2,6 +2,7 @@
 
 #include "detector/voxel_walk.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -19,6 +20,11 @@ void MosConfig::validate() const {
     throw std::invalid_argument(fmt::format("mos.tau_o = {}: allowed (0, 60] s", tau_o));
   if (!(free_margin >= 0 && free_margin <= 2))
     throw std::invalid_argument(fmt::format("mos.free_margin = {}: allowed 0 .. 2 m", free_margin));
+  if (!(edge_margin >= 0 && edge_margin <= 20))
+    throw std::invalid_argument(fmt::format("mos.edge_margin = {}: allowed 0 .. 20 m", edge_margin));
+  if (!(fov_min_deg < fov_max_deg))
+    throw std::invalid_argument(
+        fmt::format("mos.fov_min = {}, fov_max = {}: need fov_min < fov_max (degrees)", fov_min_deg, fov_max_deg));
   if (!(min_range >= 0 && max_range > min_range))
     throw std::invalid_argument(
         fmt::format("mos.min_range = {}, max_range = {}: need 0 <= min < max", min_range, max_range));
@@ -57,6 +63,7 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     block_mark_.assign(cells, 0);
     touch_mark_.assign(cells, 0);
     ray_mark_.assign(cells, 0);
+    observed_.assign(cells, 0);
   }
   OccupancyGrid& g = *grid_;
   const uint32_t mark = ++scan_;
@@ -106,11 +113,34 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     ray_mark_[end] = mark;
     const Eigen::Vector3d d = out.world[i] - origin[i];
     const double len = d.norm();
-    if (len <= config_.free_margin) continue;
-    traverse_free(origin[i], origin[i] + d * ((len - config_.free_margin) / len), mark);
+    double margin = config_.free_margin;
+    if (config_.edge_guard_deg > 0) {
+      const FramePoint& p = frame.points[i];
+      const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+      const double elev = std::asin(std::clamp(p.z / r, -1.0, 1.0)) * (180.0 / M_PI);
+      if (elev < config_.fov_min_deg + config_.edge_guard_deg || elev > config_.fov_max_deg - config_.edge_guard_deg)
+        margin = std::max(margin, config_.edge_margin);
+    }
+    if (len <= margin) continue;
+    traverse_free(origin[i], origin[i] + d * ((len - margin) / len), mark);
   }
   // The update of a = {o, t_o, t_u, f} for every voxel this scan observed.
   const auto now = static_cast<float>(frame.stamp);
+  for (const size_t idx : touched_)
+    if (occ_mark_[idx] == mark || free_mark_[idx] == mark) observed_[idx] = 1;
+  const auto nx = static_cast<size_t>(dims.x()), ny = static_cast<size_t>(dims.y());
+  // Whether every neighbour of voxel idx has been observed (voxels outside the grid count as observed).
+  const auto neighbours_observed = [&](size_t idx) {
+    const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
+                            static_cast<int>(idx / (nx * ny)));
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+          if (g.inside(q) && !observed_[g.flat(q)]) return false;
+        }
+    return true;
+  };
   for (const size_t idx : touched_) {
     Voxel& v = g.at(idx);
     if (occ_mark_[idx] == mark) {
@@ -122,18 +152,21 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
         if (config_.static_spreads) unfree_.push_back(idx);
       }
     } else if (block_mark_[idx] == mark) {
-      v.free_since = -1.f;  // a neighbour is occupied: not free space (yet)
-      v.occupied = 0;
+      // A neighbour is occupied: not free space (yet). Nor is it seen empty, so an occupied
+      // streak goes on (a surface that returns a point in every other scan stays occupied).
+      v.free_since = -1.f;
+      if (!config_.blocked_keeps_occupied) v.occupied = 0;
     } else if (free_mark_[idx] == mark) {
       if (v.occupied || v.free_since < 0) v.free_since = now;
       v.occupied = 0;
       v.occupied_since = -1.f;
-      if (now - v.free_since >= config_.tau_u) v.free = 1;
+      if (!v.free && now - v.free_since >= config_.tau_u &&
+          (!config_.observed_neighbours || neighbours_observed(idx)))
+        v.free = 1;
     }
   }
   // Dynablox: a voxel that stopped being free space takes its neighbours along.
   for (const size_t idx : unfree_) {
-    const auto nx = static_cast<size_t>(dims.x()), ny = static_cast<size_t>(dims.y());
     const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
                             static_cast<int>(idx / (nx * ny)));
     for (int dz = -1; dz <= 1; ++dz)

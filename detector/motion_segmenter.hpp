@@ -18,6 +18,25 @@ struct MosConfig {
   double min_range = 0.3;       // m: nearer points are the sensor's own platform
   double max_range = 11.0;      // m: farther points are ignored (the grid's reach)
   bool static_spreads = false;  // a voxel that stops being free takes its 26 neighbours along (Dynablox)
+  /// A voxel becomes free space only once each of its 26 neighbours has been observed (a ray
+  /// crossed it or a point fell in it) at least once: the voxels beside a surface that the sensor
+  /// has only seen edge-on border the never-observed inside of the solid, and stay not free until
+  /// it is seen (Dynablox's rule; without it a moving sensor finds "dynamic" surfaces wherever a
+  /// face it saw edge-on turns towards it).
+  bool observed_neighbours = true;
+  /// A scan that only blocks a voxel (a point beside it, none in it) does not end its occupied
+  /// streak: a surface seen at a slant that returns a point in every other scan stays occupied
+  /// for tau_o and stops being free, instead of starting its streak over each time (and showing
+  /// "dynamic" points for ever wherever a moving sensor first saw it).
+  bool blocked_keeps_occupied = true;
+  /// Rays within edge_guard of the sensor's vertical field of view (fov_min .. fov_max, sensor
+  /// frame) stop marking free space edge_margin short of their point, not free_margin: where such
+  /// a ray grazes a surface (the floor, seen from above at the -7 deg edge) it crosses voxels just
+  /// in front of its end that lie beside the unseen region below the edge, where no point can
+  /// fall and keep them from turning free; a tilt of the platform then shows "dynamic" floor.
+  double fov_min_deg = -7.0, fov_max_deg = 52.0;
+  double edge_guard_deg = 3.0;
+  double edge_margin = 2.0;  // m
   void validate() const;
 };
 
@@ -55,6 +74,7 @@ class MotionSegmenter {
   // What this scan saw of each voxel, as the scan number that last did (kept apart from the
   // voxel states so that the ray walk touches 4 bytes a voxel).
   std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_, ray_mark_;
+  std::vector<uint8_t> observed_;  // per voxel: a ray crossed it or a point fell in it, ever
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
   std::vector<size_t> unfree_;  // voxels that stopped being free this scan

@@ -72,6 +72,8 @@ void add_suite_flags(cxxopts::OptionAdder& add) {
   add("h,help", "show this help");
 }
 
+std::vector<uint64_t> seeds_flag(const std::string& s);
+
 int cmd_suite(int argc, char** argv) {
   cxxopts::Options opts(
       "storm suite",
@@ -84,6 +86,7 @@ int cmd_suite(int argc, char** argv) {
       "  storm merge out/paper-* --out out/paper\n");
   auto add = opts.add_options();
   add_suite_flags(add);
+  add("seeds", "comma-separated seeds instead of the suite's", cxxopts::value<std::string>());
   add("suite", "suite file", cxxopts::value<std::vector<std::string>>());
   opts.parse_positional({"suite"});
   opts.positional_help("SUITE.yaml");
@@ -95,7 +98,8 @@ int cmd_suite(int argc, char** argv) {
   if (!r.count("suite") || r["suite"].as<std::vector<std::string>>().size() != 1)
     throw UsageError("name one suite file");
   const SuiteOptions o = suite_options(r);
-  const auto suite = scenarios::load_suite(r["suite"].as<std::vector<std::string>>().front());
+  auto suite = scenarios::load_suite(r["suite"].as<std::vector<std::string>>().front());
+  if (r.count("seeds")) suite.seeds = seeds_flag(r["seeds"].as<std::string>());
   const SuiteOutcome s = run_suite(suite, o);
   print_summary(stdout, s);
   if (!o.out.empty()) fmt::print("written: {0}/suite.json, {0}/junit.xml, {0}/jobs/\n", o.out.string());

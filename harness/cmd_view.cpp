@@ -258,7 +258,7 @@ int cmd_view(int argc, char** argv) {
     const SourceFrame sf = src->get(k);
     std::vector<TruthObject> truth;
     for (const auto& t : sf.truth)
-      if (counts_as_truth(sf.frame.T_world_sensor, t.center, ro)) truth.push_back(t);
+      if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), t.box_min, t.box_max, ro)) truth.push_back(t);
     std::vector<cv::Mat> row;
     for (auto& p : panels) {
       const auto tracks = p.det->process(sf.frame);

@@ -181,7 +181,8 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     const std::string p = w + ".mos";
     r.only_keys(m,
                 {"tau_u", "tau_o", "free_margin", "min_range", "max_range", "resolution", "radius", "z_min",
-                 "z_max", "static_spreads"},
+                 "z_max", "static_spreads", "observed_neighbours", "blocked_keeps_occupied", "fov_min", "fov_max",
+                 "edge_guard", "edge_margin"},
                 p);
     auto& o = c.mos;
     o.tau_u = r.number(m, "tau_u", p + ".tau_u", o.tau_u, 0.0, 60.0, "s", true);
@@ -195,6 +196,14 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
     o.grid.z_max = r.number(m, "z_max", p + ".z_max", o.grid.z_max, -100.0, 100.0, "m");
     if (const auto b = Reader::get(m, "static_spreads"))
       o.static_spreads = r.boolean(b, p + ".static_spreads");
+    if (const auto b = Reader::get(m, "observed_neighbours"))
+      o.observed_neighbours = r.boolean(b, p + ".observed_neighbours");
+    if (const auto b = Reader::get(m, "blocked_keeps_occupied"))
+      o.blocked_keeps_occupied = r.boolean(b, p + ".blocked_keeps_occupied");
+    o.fov_min_deg = r.number(m, "fov_min", p + ".fov_min", o.fov_min_deg, -90.0, 90.0, "deg");
+    o.fov_max_deg = r.number(m, "fov_max", p + ".fov_max", o.fov_max_deg, -90.0, 90.0, "deg");
+    o.edge_guard_deg = r.number(m, "edge_guard", p + ".edge_guard", o.edge_guard_deg, 0.0, 20.0, "deg");
+    o.edge_margin = r.number(m, "edge_margin", p + ".edge_margin", o.edge_margin, 0.0, 20.0, "m");
     validated(m, o, p);
   }
   if (const auto m = Reader::get(sec, "cluster")) {

@@ -134,11 +134,34 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
   for (const auto& t : tracks) det_pos.push_back(t.position);
   const auto strict = match_pairs(centers, det_pos, max_dist);
   const auto paper = match_pairs(markers, det_pos, max_dist, true);
-  std::vector<ActorExtent> extents;
-  for (const auto& a : f.present) extents.push_back({a.reference, a.box_min, a.box_max});
-  std::vector<int> belongs(tracks.size());
-  size_t hits = 0;
-  for (size_t j = 0; j < tracks.size(); ++j) hits += (belongs[j] = belongs_to(tracks[j].position, extents)) >= 0;
+  // Which actor each detection belongs to: a truth's (a hit), else one outside truth (ignored,
+  // neither true nor false, unless the strict matching paired it), else none (false).
+  std::vector<ActorExtent> in_truth, outside;
+  std::vector<size_t> in_idx, out_idx;
+  {
+    std::vector<bool> is_truth(f.present.size(), false);
+    for (const size_t i : f.truth) is_truth[i] = true;
+    for (size_t i = 0; i < f.present.size(); ++i) {
+      const auto& a = f.present[i];
+      (is_truth[i] ? in_truth : outside).push_back({a.reference, a.box_min, a.box_max});
+      (is_truth[i] ? in_idx : out_idx).push_back(i);
+    }
+  }
+  std::vector<bool> strict_paired(tracks.size(), false);
+  for (const auto& m : strict) strict_paired[m.detection] = true;
+  std::vector<int> belongs(tracks.size(), -1);
+  std::vector<bool> ignored(tracks.size(), false);
+  size_t hits = 0, n_ignored = 0;
+  for (size_t j = 0; j < tracks.size(); ++j) {
+    if (const int b = belongs_to(tracks[j].position, in_truth); b >= 0) {
+      belongs[j] = static_cast<int>(in_idx[static_cast<size_t>(b)]);
+      ++hits;
+    } else if (const int c = belongs_to(tracks[j].position, outside); c >= 0 && !strict_paired[j]) {
+      belongs[j] = static_cast<int>(out_idx[static_cast<size_t>(c)]);
+      ignored[j] = true;
+      ++n_ignored;
+    }
+  }
   for (int c = 0; c < kCurvePoints; ++c) {
     const double th = curve_threshold(c);
     Counts& s = r.strict_curve[static_cast<size_t>(c)];
@@ -149,14 +172,16 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     s.tp += tp;
     s.hits += tp;
     s.fn += f.truth.size() - tp;
-    s.fp += tracks.size() - tp;
+    s.fp += tracks.size() - tp - n_ignored;
+    s.ignored += n_ignored;
     tp = 0;
     for (const auto& m : paper)
       if (m.distance <= th) ++tp, p.err_sum += m.distance;
     p.tp += tp;
     p.fn += f.truth.size() - tp;
     p.hits += hits;
-    p.fp += tracks.size() - hits;
+    p.fp += tracks.size() - hits - n_ignored;
+    p.ignored += n_ignored;
   }
   std::vector<const Match*> paper_of(f.truth.size(), nullptr), strict_of(f.truth.size(), nullptr);
   std::vector<bool> det_matched(tracks.size(), false);
@@ -190,10 +215,15 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     }
     r.rows.push_back(row);
     const double found = m ? m->distance : -1.0;
-    const std::pair<std::string, std::string> keys[4] = {{"kind", t.kind},
+    if (t.returns > 0) {
+      ++r.visible.truth;
+      for (size_t j = 0; j < 3; ++j) r.visible.found[j] += found >= 0 && found <= kTableDist[j];
+    }
+    const std::pair<std::string, std::string> keys[5] = {{"kind", t.kind},
                                                          {"speed", speed_bin(speed)},
                                                          {"visibility", visibility_bin(t.returns)},
-                                                         {"proximity", proximity_bin(t.proximity)}};
+                                                         {"proximity", proximity_bin(t.proximity)},
+                                                         {"sensor_speed", sensor_speed_bin(f.sensor_speed)}};
     for (const auto& [attr, bin] : keys) {
       BinCounts& b = bins[attr][bin];
       ++b.truth;
@@ -208,6 +238,7 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     row.det_id = tracks[j].id;
     row.det_pos = tracks[j].position;
     row.belongs = belongs[j] >= 0 ? static_cast<int64_t>(f.present[static_cast<size_t>(belongs[j])].id) : -1;
+    row.ignored = ignored[j];
     if (belongs[j] < 0) {
       row.cause = false_positive_cause(f, tracks[j]);
       ++r.fp_causes[row.cause];

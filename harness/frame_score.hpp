@@ -53,6 +53,7 @@ struct FrameTruth {
   std::vector<size_t> truth;             // those that count as ground truth (indices into present)
   const std::vector<ObstacleFootprint>* obstacles = nullptr;
   const MarkerHistory* history = nullptr;
+  double sensor_speed = 0;  // m/s, the sensor's own, over the frame (true pose track)
 };
 
 /// recall bins under construction: attribute -> bin -> counts

@@ -333,7 +333,7 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
                     "or *.pcd + odometry.csv)",
                     dir.string()));
   info = {dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string(),
-          dir.string(), std::nullopt, 0.0, 0.0, -1, ""};
+          dir.string(), std::nullopt, 0.0, 0.0, -1, "", "unknown", "recorded"};
   std::vector<RecordedScan> scans;
   const bool kitti = fs::is_directory(dir / "velodyne");
   if (kitti) {

@@ -91,6 +91,8 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
       l.name = r.source.name;
       l.obstacles = r.source.obstacles;
       l.actors = r.source.actors;
+      l.platform = r.source.platform;
+      l.odometry = r.source.odometry;
       if (l.obstacles < 0 && !r.source.file.empty() && fs::is_regular_file(r.source.file)) try {
           // results.json of before these fields
           describe_clutter(scenarios::load_scenario(r.source.file), l.obstacles, l.actors);
@@ -252,7 +254,7 @@ json plot_data(const ReportData& d) {
   }
   j["clutter"] = clutter;
   json bd = json::object();
-  for (const char* attr : {"visibility", "proximity", "speed", "kind"}) {
+  for (const char* attr : {"visibility", "proximity", "speed", "kind", "sensor_speed"}) {
     std::vector<std::string> bins;
     std::vector<size_t> truth;
     for (const auto& m : d.methods) {
@@ -366,8 +368,11 @@ std::vector<std::string> write_report(const ReportData& d, const ReportOptions& 
       const LevelResult& l = d.levels[i];
       std::string seeds;
       for (const auto s : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
-      heading(3, l.obstacles >= 0 ? fmt::format("{} obstacles", l.obstacles) : l.name);
-      text(fmt::format("`{}`{}", l.scenario, seeds.empty() ? "" : ", seeds " + seeds));
+      const bool moving = l.platform != "static" || l.odometry != "exact";
+      heading(3, l.obstacles >= 0 ? fmt::format("{} obstacles{}", l.obstacles, moving ? ", " + l.name : "")
+                                  : l.name);
+      text(fmt::format("`{}`{}; sensor {}, {} odometry", l.scenario, seeds.empty() ? "" : ", seeds " + seeds,
+                       l.platform == "static" ? "at rest" : l.platform, l.odometry));
       std::vector<std::string> names;
       std::vector<std::array<Metrics, 3>> m;
       for (const auto& name : d.methods) {
@@ -397,9 +402,9 @@ std::vector<std::string> write_report(const ReportData& d, const ReportOptions& 
     heading(2, "Recall against clutter");
     doc.push_back(*f);
   }
-  heading(2, "Recall by visibility, proximity, speed and kind");
+  heading(2, "Recall by visibility, proximity, speed, kind and the sensor's own speed");
   for (const char* f : {"breakdown_visibility.png", "breakdown_proximity.png", "breakdown_speed.png",
-                        "breakdown_kind.png"})
+                        "breakdown_kind.png", "breakdown_sensor_speed.png"})
     if (auto b = fig(f)) doc.push_back(*b);
   report::causes_section(d, o, doc, fig);
   heading(2, fmt::format("Table {}: runtime, ms per scan", roman(++table)));

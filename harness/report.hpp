@@ -24,6 +24,7 @@ struct StageMeans {
 /// One clutter level: one scenario file, counts summed over its seeds.
 struct LevelResult {
   std::string scenario, name, actors;
+  std::string platform = "static", odometry = "exact";  // the sensor's motion, the poses the detectors got
   int obstacles = -1;
   std::vector<uint64_t> seeds;
   std::map<std::string, std::array<Counts, kCurvePoints>> counts;  // method -> curve

@@ -40,6 +40,7 @@ json metrics_json(const Metrics& m, const Counts& c) {
               {"fp", m.fp},
               {"fn", m.fn},
               {"hits", m.hits},
+              {"ignored", m.ignored},
               {"err_sum", c.err_sum}};
 }
 
@@ -80,6 +81,7 @@ void read_curve(const json& curve, std::array<Counts, kCurvePoints>& out, const 
     c.fp = e.at("fp").get<size_t>();
     c.fn = e.at("fn").get<size_t>();
     c.hits = e.contains("hits") ? e.at("hits").get<size_t>() : c.tp;
+    c.ignored = e.value("ignored", size_t{0});
     c.err_sum = e.at("err_sum").get<double>();
   }
 }
@@ -96,7 +98,9 @@ json results_json(const RunResult& r) {
                  {"duration", r.source.duration},
                  {"burn_in", r.source.burn_in},
                  {"obstacles", r.source.obstacles >= 0 ? json(r.source.obstacles) : json(nullptr)},
-                 {"actors", r.source.actors}};
+                 {"actors", r.source.actors},
+                 {"platform", r.source.platform},
+                 {"odometry", r.source.odometry}};
   j["frames"] = r.frames;
   j["scored_frames"] = r.scored_frames;
   j["has_truth"] = r.has_truth;
@@ -121,6 +125,15 @@ json results_json(const RunResult& r) {
       eps.push_back({{"what", e.what}, {"cause", e.cause}, {"id", e.id}, {"first_frame", e.first},
                      {"last_frame", e.last}, {"frames", e.frames}});
     dj["episodes"] = eps;
+    {
+      json found, recall;
+      for (size_t t = 0; t < 3; ++t) {
+        found[dist_key(kTableDist[t])] = d.visible.found[t];
+        recall[dist_key(kTableDist[t])] =
+            d.visible.truth ? static_cast<double>(d.visible.found[t]) / static_cast<double>(d.visible.truth) : 0.0;
+      }
+      dj["visible"] = {{"truth", d.visible.truth}, {"found", found}, {"recall", recall}};
+    }
     json bj;
     for (const auto& [attr, bins] : d.breakdown) {
       json arr = json::array();
@@ -167,7 +180,7 @@ json run_json(const RunResult& r) {
 std::string frames_csv(const RunResult& r) {
   std::string out =
       "detector,frame,stamp,truth_id,det_id,distance,kind,visibility,proximity,speed,truth_x,truth_y,truth_z,"
-      "det_x,det_y,det_z,strict_det_id,strict_distance,belongs,cause\n";
+      "det_x,det_y,det_z,strict_det_id,strict_distance,belongs,cause,ignored\n";
   const auto id = [](int64_t v) { return v < 0 ? std::string() : std::to_string(v); };
   for (const auto& d : r.detectors)
     for (const auto& row : d.rows) {
@@ -187,7 +200,7 @@ std::string frames_csv(const RunResult& r) {
         out += fmt::format(",{},{:.4f}", row.strict_det_id, row.strict_distance);
       else
         out += ",,";
-      out += fmt::format(",{},{}\n", id(row.belongs), row.cause);
+      out += fmt::format(",{},{},{}\n", id(row.belongs), row.cause, row.ignored ? "1" : "");
     }
   return out;
 }
@@ -264,6 +277,8 @@ RunResult read_results(const std::filesystem::path& file) {
     r.version = j.value("storm_version", std::string());
     if (s.contains("obstacles") && !s.at("obstacles").is_null()) r.source.obstacles = s.at("obstacles").get<int>();
     r.source.actors = s.value("actors", std::string());
+    r.source.platform = s.value("platform", std::string("static"));
+    r.source.odometry = s.value("odometry", std::string("exact"));
     r.frames = j.at("frames").get<uint64_t>();
     r.scored_frames = j.at("scored_frames").get<uint64_t>();
     r.has_truth = j.at("has_truth").get<bool>();
@@ -286,6 +301,11 @@ RunResult read_results(const std::filesystem::path& file) {
           if (n.get<size_t>()) d.fn_causes[cause] = n.get<size_t>();
         for (const auto& [cause, n] : dj.at("causes").at("false_positives").items())
           if (n.get<size_t>()) d.fp_causes[cause] = n.get<size_t>();
+        if (dj.contains("visible")) {
+          const auto& vj = dj.at("visible");
+          d.visible.truth = vj.at("truth").get<size_t>();
+          for (size_t t = 0; t < 3; ++t) d.visible.found[t] = vj.at("found").at(dist_key(kTableDist[t])).get<size_t>();
+        }
         for (const auto& e : dj.value("episodes", json::array()))
           d.episodes.push_back({e.at("what").get<std::string>(), e.at("cause").get<std::string>(),
                                 e.at("id").get<int64_t>(), e.at("first_frame").get<uint64_t>(),

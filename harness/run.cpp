@@ -122,11 +122,27 @@ bool counts_as_truth(const detector::Pose& T_world_sensor, const Eigen::Vector3d
   return elev >= o.fov_min_deg && elev <= o.fov_max_deg;
 }
 
+bool in_view(const detector::Pose& T, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const RunOptions& o) {
+  const Eigen::Vector3d s = T.translation();
+  if ((s.array() >= lo.array()).all() && (s.array() <= hi.array()).all()) return true;
+  constexpr int kN = 5;
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j)
+      for (int k = 0; k < kN; ++k) {
+        const Eigen::Vector3d u(i / (kN - 1.0), j / (kN - 1.0), k / (kN - 1.0));
+        if (counts_as_truth(T, lo + u.cwiseProduct(hi - lo), o)) return true;
+      }
+  return false;
+}
+
 std::string speed_bin(double v) {
   return v < 0.5 ? "0-0.5" : v < 1.0 ? "0.5-1" : v < 2.0 ? "1-2" : v < 4.0 ? "2-4" : "4+";
 }
 std::string visibility_bin(uint32_t n) {
   return n == 0 ? "0" : n < 5 ? "1-4" : n < 20 ? "5-19" : n < 50 ? "20-49" : n < 200 ? "50-199" : "200+";
+}
+std::string sensor_speed_bin(double v) {
+  return v < 0.1 ? "0-0.1" : v < 0.5 ? "0.1-0.5" : v < 1.0 ? "0.5-1" : v < 2.0 ? "1-2" : "2+";
 }
 std::string proximity_bin(double d) {
   return d < 0.25 ? "0-0.25" : d < 0.5 ? "0.25-0.5" : d < 1.0 ? "0.5-1" : d < 2.0 ? "1-2" : "2+";
@@ -139,6 +155,7 @@ const std::vector<std::string>& bin_order(const std::string& attribute) {
       {"speed", {"0-0.5", "0.5-1", "1-2", "2-4", "4+"}},
       {"visibility", {"0", "1-4", "5-19", "20-49", "50-199", "200+"}},
       {"proximity", {"0-0.25", "0.25-0.5", "0.5-1", "1-2", "2+"}},
+      {"sensor_speed", {"0-0.1", "0.1-0.5", "0.5-1", "1-2", "2+"}},
   };
   static const std::vector<std::string> none;
   const auto it = order.find(attribute);
@@ -186,8 +203,18 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     ft.since_start = sf.frame.stamp - t_first;
     ft.present = std::move(sf.truth);
     for (size_t i = 0; i < ft.present.size(); ++i)
-      if (counts_as_truth(sf.frame.T_world_sensor, ft.present[i].center, o)) ft.truth.push_back(i);
+      if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), ft.present[i].box_min, ft.present[i].box_max, o))
+        ft.truth.push_back(i);
     ft.obstacles = &obstacles;
+    {
+      // The sensor's own speed over the frame, from its pose track (an estimated track moves as
+      // the true one does within a frame; recordings without a track: 0).
+      const auto& poses = sf.frame.sensor_poses.poses;
+      const double span = sf.frame.stamp - sf.frame.t_start;
+      ft.sensor_speed = poses.size() >= 2 && span > 0
+                            ? (poses.back().translation() - poses.front().translation()).norm() / span
+                            : 0.0;
+    }
     ft.history = &history;
     res.scored_frames += scored;
     FrameReport rep;
@@ -239,7 +266,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     r.ms_gridnet /= n;
     r.warnings = dets[d]->warnings();
     r.episodes = worst_episodes(r.rows, 5);
-    for (const char* attr : {"kind", "speed", "visibility", "proximity"}) {
+    for (const char* attr : {"kind", "speed", "visibility", "proximity", "sensor_speed"}) {
       auto& out = r.breakdown[attr];
       const auto& got = bins[d][attr];
       const auto& order = bin_order(attr);

@@ -69,6 +69,7 @@ struct FrameRow {
   uint32_t visibility = 0;             // returns on the truth
   double proximity = 0, speed = 0;     // of the truth
   int64_t belongs = -1;                // detection rows: the actor it belongs to (-1: a false positive)
+  bool ignored = false;                // detection rows: it belongs to an actor outside truth (neither true nor false)
   std::string cause;                   // why a miss at 0.5 m or a false positive happened (causes.hpp)
   Eigen::Vector3d truth_pos = Eigen::Vector3d::Zero(), det_pos = Eigen::Vector3d::Zero();  // world; truth: marker
 };
@@ -86,6 +87,9 @@ struct DetectorResult {
   std::array<Counts, kCurvePoints> strict_curve;  // the strict scoring
   /// Misses at 0.5 m (paper's scoring) and false positives, by cause (frame_score.hpp): cause -> count.
   std::map<std::string, size_t> fn_causes, fp_causes;
+  /// The second view of recall: the truth with at least one return in its scan ("visible"), found
+  /// at the three table distances (the paper's matching), beside the whole truth ("in view").
+  BinCounts visible;
   /// The longest runs of frames with one cause (a truth missed, or a detection false), longest first.
   struct Episode {
     std::string what;   // "miss" | "false_positive"
@@ -95,7 +99,8 @@ struct DetectorResult {
     size_t frames = 0;
   };
   std::vector<Episode> episodes;
-  /// attribute ("kind", "speed", "visibility", "proximity") -> bin label -> counts (bins in order)
+  /// attribute ("kind", "speed", "visibility", "proximity", "sensor_speed") -> bin label -> counts
+  /// (bins in order)
   std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
   // mean ms per scan over all frames: wall time of process() and the detector's own stages
   double ms_total = 0, ms_preprocess = 0, ms_mos = 0, ms_clustering = 0, ms_fusion = 0;
@@ -141,10 +146,17 @@ struct RunOptions {
 const std::string& command_line();
 void set_command_line(int argc, char** argv);
 
-/// Whether an actor at `center` counts as ground truth for a sensor at T_world_sensor: within
-/// range and the vertical field of view, occluded or not (as motion capture sees it).
-bool counts_as_truth(const detector::Pose& T_world_sensor, const Eigen::Vector3d& center,
-                     const RunOptions& o);
+/// Whether the point `p` (world) is in view of a sensor at T_world_sensor: within range and the
+/// vertical field of view.
+bool counts_as_truth(const detector::Pose& T_world_sensor, const Eigen::Vector3d& p, const RunOptions& o);
+
+/// Whether an actor counts as ground truth ("in view"): some part of its box [box_min, box_max]
+/// (world, axis-aligned) is within range and the vertical field of view, occluded or not, as
+/// motion capture sees it; so a person walking under a raised sensor, whose box centre is below
+/// the -7 deg edge while head and shoulders are in view, is truth. Tested on the box's 5 x 5 x 5
+/// lattice (corners included) and, for a sensor inside the box, true.
+bool in_view(const detector::Pose& T_world_sensor, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max,
+             const RunOptions& o);
 
 RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector<DetectorSpec>& detectors,
                   const RunOptions& options = {});
@@ -153,5 +165,6 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
 std::string speed_bin(double speed);
 std::string visibility_bin(uint32_t returns);
 std::string proximity_bin(double proximity);
+std::string sensor_speed_bin(double speed);
 
 }  // namespace storm::harness

@@ -12,6 +12,7 @@ Counts& Counts::operator+=(const Counts& o) {
   fn += o.fn;
   err_sum += o.err_sum;
   hits += o.hits;
+  ignored += o.ignored;
   return *this;
 }
 
@@ -77,6 +78,7 @@ Metrics metrics(const Counts& c) {
   m.fp = c.fp;
   m.fn = c.fn;
   m.hits = c.hits;
+  m.ignored = c.ignored;
   if (c.hits + c.fp) m.precision = static_cast<double>(c.hits) / static_cast<double>(c.hits + c.fp);
   if (c.tp + c.fn) m.recall = static_cast<double>(c.tp) / static_cast<double>(c.tp + c.fn);
   if (m.precision + m.recall > 0) m.f1 = 2 * m.precision * m.recall / (m.precision + m.recall);

@@ -21,6 +21,8 @@ struct Counts {
   /// Detections that are not false: tp in the strict scoring; in the paper's, every detection that
   /// belongs to a moving object. Precision is hits / (hits + fp).
   size_t hits = 0;
+  /// Detections that belong to an actor outside truth (out of view): neither true nor false.
+  size_t ignored = 0;
   Counts& operator+=(const Counts& o);
 };
 
@@ -44,7 +46,7 @@ int belongs_to(const Eigen::Vector3d& p, const std::vector<ActorExtent>& actors)
 
 struct Metrics {
   double precision = 0, recall = 0, f1 = 0, pos_err = 0;  // 0 where undefined (no detections, ...)
-  size_t tp = 0, fp = 0, fn = 0, hits = 0;
+  size_t tp = 0, fp = 0, fn = 0, hits = 0, ignored = 0;
 };
 
 struct Match {

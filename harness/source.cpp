@@ -62,6 +62,7 @@ class SimSource final : public FrameSource {
     f.index = k;
     f.frame = frame_from_scan(scan);
     f.truth = truth_of(scan);
+    if (!scan.odometry.poses.poses.empty()) f.sensor_truth = scan.T_world_sensor;
     f.sim_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return f;
   }
@@ -110,6 +111,8 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
   auto built = std::make_unique<scenarios::BuiltScenario>(scenarios::build_scenario(spec, seed));
   info = {built->spec.name, scenario_file, built->spec.seed, built->spec.duration, built->spec.burn_in, -1, ""};
   describe_clutter(built->spec, info.obstacles, info.actors);
+  info.platform = built->spec.sensor.motion;
+  info.odometry = built->spec.sensor.odometry;
   if (seconds > 0) {
     if (seconds > built->spec.duration + 1e-9)
       throw InputError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", seconds,

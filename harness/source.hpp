@@ -41,6 +41,9 @@ struct SourceFrame {
   uint64_t index = 0;
   detector::Frame frame;
   std::vector<TruthObject> truth;
+  /// The sensor's true pose at the stamp, where it differs from the odometry in `frame` (truth's
+  /// field of view is the true sensor's).
+  std::optional<detector::Pose> sensor_truth;
   double sim_ms = 0;  // time spent producing the frame (simulation or reading)
 };
 
@@ -69,6 +72,8 @@ struct SourceInfo {
   double burn_in = 0;            // s from the first frame's start left out of the scores
   int obstacles = -1;            // static obstacles of the scenario (its clutter level); -1: unknown
   std::string actors;            // the actors' kinds, "person+quadcopter", in order of appearance
+  std::string platform = "static";  // the sensor's motion (static, hover, waypoints, flight; recorded: unknown)
+  std::string odometry = "exact";   // the poses the detectors get: exact, estimated (recorded: recorded)
 };
 
 /// A shipped file (scenarios/..., reports/plots.py): from the working folder when it is there, else

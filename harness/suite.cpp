@@ -77,6 +77,7 @@ std::string CriterionResult::describe() const {
   const auto& c = criterion;
   std::string s = c.detector + " " + c.metric;
   if (c.dist) s += fmt::format("@{}", *c.dist);
+  if (!c.against.empty()) s += " - " + c.against + (c.metric == "ms_per_scan" ? " (ratio - 1)" : "");
   if (c.min) s += fmt::format(" >= {}", *c.min);
   if (c.min && c.max) s += " and";
   if (c.max) s += fmt::format(" <= {}", *c.max);
@@ -99,25 +100,36 @@ size_t SuiteOutcome::bad_input() const {
       std::count_if(jobs.begin(), jobs.end(), [](const JobOutcome& j) { return j.bad_input; }));
 }
 
-std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criterion>& criteria,
-                                            const RunResult& r) {
+namespace {
+std::optional<double> criterion_value(const scenarios::Criterion& c, const RunResult& r) {
+  const auto d = std::find_if(r.detectors.begin(), r.detectors.end(),
+                              [&](const DetectorResult& x) { return x.name == c.detector; });
+  if (d == r.detectors.end()) return std::nullopt;
+  if (c.metric == "ms_per_scan") return d->ms_total;
+  const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0, parse_scoring(c.scoring));
+  return c.metric == "precision" ? m.precision
+         : c.metric == "recall"  ? m.recall
+         : c.metric == "f1"      ? m.f1
+                                 : m.pos_err;
+}
+}  // namespace
+
+std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criterion>& criteria, const RunResult& r,
+                                            const std::function<const RunResult*(const std::string&)>& find) {
   std::vector<CriterionResult> out;
   for (const auto& c : criteria) {
-    CriterionResult cr{c, std::nullopt, false};
-    const auto d = std::find_if(r.detectors.begin(), r.detectors.end(),
-                                [&](const DetectorResult& x) { return x.name == c.detector; });
-    if (d != r.detectors.end()) {
-      if (c.metric == "ms_per_scan") {
-        cr.actual = d->ms_total;
+    CriterionResult cr{c, criterion_value(c, r), false};
+    if (cr.actual && !c.against.empty()) {
+      const RunResult* ref = find ? find(c.against) : nullptr;
+      const auto base = ref ? criterion_value(c, *ref) : std::nullopt;
+      if (!base) {
+        cr.actual.reset();
       } else {
-        const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0, parse_scoring(c.scoring));
-        cr.actual = c.metric == "precision" ? m.precision
-                    : c.metric == "recall"  ? m.recall
-                    : c.metric == "f1"      ? m.f1
-                                            : m.pos_err;
+        cr.reference = *base;
+        cr.actual = c.metric == "ms_per_scan" ? (*base > 0 ? *cr.actual / *base - 1.0 : 0.0) : *cr.actual - *base;
       }
-      cr.pass = (!c.min || *cr.actual >= *c.min) && (!c.max || *cr.actual <= *c.max);
     }
+    if (cr.actual) cr.pass = (!c.min || *cr.actual >= *c.min) && (!c.max || *cr.actual <= *c.max);
     out.push_back(cr);
   }
   return out;
@@ -173,7 +185,6 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
           r = run_job(*src, info, job_specs, opt);
           if (!dir.empty()) write_results(dir, r);
         }
-        jo.criteria = check_criteria(mine[i].criteria, r);
         for (auto& d : r.detectors) d.rows = {}, d.detections = {};
         jo.result = std::move(r);
       } catch (const scenarios::ScenarioError& e) {  // parses, but does not build: bad input
@@ -191,6 +202,17 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   work();
   for (auto& t : pool) t.join();
   bar.finish();
+  // Criteria, once every job ran: one "against" another job needs that job's result (same seed).
+  for (auto& jo : outcomes) {
+    if (!jo.error.empty()) continue;
+    const auto find = [&](const std::string& name) -> const RunResult* {
+      for (const auto& other : outcomes)
+        if (other.error.empty() && other.result.source.name == name && other.job.seed == jo.job.seed)
+          return &other.result;
+      return nullptr;
+    };
+    jo.criteria = check_criteria(jo.job.criteria, jo.result, find);
+  }
   res.jobs = std::move(outcomes);
   if (!o.out.empty()) write_suite(o.out, res);
   return res;

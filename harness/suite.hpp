@@ -34,7 +34,8 @@ bool in_shard(size_t job_index, std::pair<size_t, size_t> shard);
 
 struct CriterionResult {
   scenarios::Criterion criterion;
-  std::optional<double> actual;  // none: the detector is not in the results
+  std::optional<double> actual;  // none: the detector is not in the results (or the job "against" is not)
+  std::optional<double> reference;  // "against": the other job's value (actual is then the difference)
   bool pass = false;
   [[nodiscard]] std::string describe() const;  // "storm-ng recall@0.5 >= 0.9"
 };
@@ -49,9 +50,11 @@ struct JobOutcome {
   [[nodiscard]] bool pass() const;
 };
 
-/// Checks a job's criteria against its results.
-std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criterion>& criteria,
-                                            const RunResult& r);
+/// Checks a job's criteria against its result; `find` gives the result of another job of the
+/// same seed by scenario name (for criteria "against" it; none: such criteria fail, value unknown).
+std::vector<CriterionResult> check_criteria(
+    const std::vector<scenarios::Criterion>& criteria, const RunResult& r,
+    const std::function<const RunResult*(const std::string&)>& find = {});
 
 struct SuiteOptions {
   std::filesystem::path out;  // jobs/<id>/results.json + frames.csv, suite.json, junit.xml

@@ -43,6 +43,10 @@ json suite_json(const SuiteOutcome& s) {
       cj["min"] = c.criterion.min ? json(*c.criterion.min) : json(nullptr);
       cj["max"] = c.criterion.max ? json(*c.criterion.max) : json(nullptr);
       cj["actual"] = c.actual ? json(*c.actual) : json(nullptr);
+      if (!c.criterion.against.empty()) {
+        cj["against"] = c.criterion.against;
+        cj["reference"] = c.reference ? json(*c.reference) : json(nullptr);
+      }
       cj["pass"] = c.pass;
       cj["where"] = c.criterion.origin.str();
       cs.push_back(cj);
@@ -116,7 +120,10 @@ std::string junit_xml(const SuiteOutcome& s) {
                                    c.criterion.min ? fmt::format(" >= {}", *c.criterion.min) : "",
                                    c.criterion.max ? fmt::format(" <= {}", *c.criterion.max) : "",
                                    c.criterion.origin.str())
-                     : fmt::format("detector {} not in the results", c.criterion.detector);
+                     : !c.criterion.against.empty()
+                         ? fmt::format("detector {} or job {} (same seed) not in the results", c.criterion.detector,
+                                       c.criterion.against)
+                         : fmt::format("detector {} not in the results", c.criterion.detector);
         cases += fmt::format(">\n      <failure message=\"{}\"/>\n    </testcase>\n", xml_escape(msg));
       }
     }
@@ -168,6 +175,8 @@ SuiteOutcome read_suite(const fs::path& file) {
         if (!cj.at("min").is_null()) c.criterion.min = cj.at("min").get<double>();
         if (!cj.at("max").is_null()) c.criterion.max = cj.at("max").get<double>();
         if (!cj.at("actual").is_null()) c.actual = cj.at("actual").get<double>();
+        c.criterion.against = cj.value("against", std::string());
+        if (cj.contains("reference") && !cj.at("reference").is_null()) c.reference = cj.at("reference").get<double>();
         c.pass = cj.at("pass").get<bool>();
         const std::string where = cj.at("where").get<std::string>();
         const size_t colon = where.rfind(':');
@@ -195,7 +204,8 @@ void print_summary(std::FILE* out, const SuiteOutcome& s) {
       fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  ran\n", jo.job.id, "(no criteria)", "", "");
     for (const auto& c : jo.criteria) {
       const auto& k = c.criterion;
-      const std::string name = k.detector + " " + k.metric + (k.dist ? fmt::format("@{}", *k.dist) : "");
+      const std::string name = k.detector + " " + k.metric + (k.dist ? fmt::format("@{}", *k.dist) : "") +
+                               (k.against.empty() ? "" : " - " + k.against);
       const std::string expected = (k.min ? fmt::format(">= {}", *k.min) : "") + (k.min && k.max ? " " : "") +
                                    (k.max ? fmt::format("<= {}", *k.max) : "");
       fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", jo.job.id, name, expected,

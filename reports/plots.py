@@ -59,6 +59,7 @@ BREAKDOWNS = {  # name -> (x axis label, caption wording)
                   "distance of the actor to the nearest obstacle"),
     "speed": ("Actor speed (m/s)", "actor speed"),
     "kind": ("Actor kind", "actor kind"),
+    "sensor_speed": ("Sensor's own speed (m/s)", "the sensor's own speed"),
 }
 
 

@@ -30,8 +30,9 @@ Obstacle sensor_keep_out(const SensorSpec& s) {
   Obstacle o;
   o.name = "sensor";
   o.kind = "sensor";
-  o.footprint = {Vec2(s.mount_at[0], s.mount_at[1]), Vec2(0.35, 0.35), 0.0};
+  o.footprint = {Vec2(s.mount_at[0], s.mount_at[1]), Vec2(s.keep_out, s.keep_out), 0.0};
   o.height = s.mount_at[2] + 0.2;
+  for (const auto& p : s.waypoints) o.height = std::max(o.height, p[2] + 0.2);
   return o;
 }
 
@@ -59,6 +60,41 @@ sim::SensorRig make_rig(const ScenarioSpec& spec, const std::vector<Obstacle>& o
     rig.platform = std::make_shared<sim::StaticTrajectory>(mount, "sensor", 0.0, t_end);
   } else if (s.motion == "hover") {
     rig.platform = std::make_shared<sim::HoverTrajectory>(mount, s.hover_amplitude, 0.0, t_end, "sensor");
+  } else if (s.motion == "flight") {
+    sim::FlightPlan plan;
+    plan.points = {at};
+    for (size_t i = 0; i < s.waypoints.size(); ++i) {
+      const Vec3 p(s.waypoints[i][0], s.waypoints[i][1], s.waypoints[i][2]);
+      const std::string what = fmt::format("sensor.motion.points[{}]", i);
+      inside(p, what);
+      if (std::max(std::abs(p.x() - at.x()), std::abs(p.y() - at.y())) > s.keep_out + 1e-9)
+        fail(s.origin, fmt::format("{} [{}, {}, {}] is {:.2f} m from sensor.mount.at: a flight stays within "
+                                   "sensor.keep_out ({} m, the square walkers keep off) of it",
+                                   what, p.x(), p.y(), p.z(),
+                                   std::max(std::abs(p.x() - at.x()), std::abs(p.y() - at.y())), s.keep_out));
+      if ((p - plan.points.back()).norm() < 1e-6)
+        fail(s.origin, fmt::format("sensor.motion.points[{}] repeats the point before it", i));
+      // The leg to it must stay clear of the obstacles too.
+      for (int k = 1; k < 20; ++k)
+        inside(plan.points.back() + (p - plan.points.back()) * (k / 20.0), "the leg to " + what + ", at");
+      plan.points.push_back(p);
+    }
+    plan.speed = s.waypoint_speed;
+    plan.max_accel = s.max_accel;
+    plan.loop = s.loop;
+    plan.heading = s.heading == "path"   ? sim::FlightPlan::Heading::path
+                   : s.heading == "spin" ? sim::FlightPlan::Heading::spin
+                                         : sim::FlightPlan::Heading::fixed;
+    plan.yaw_rate = s.yaw_rate_deg * sim::kDegToRad;
+    plan.yaw0 = s.mount_rpy_deg[2] * sim::kDegToRad;
+    plan.hover = s.hover_amplitude;
+    plan.seed = spec.seed;
+    plan.tilt = s.tilt;
+    rig.platform = std::make_shared<sim::FlightPlanTrajectory>(plan, 0.0, t_end, "sensor");
+    // The mount's roll and pitch relative to the airframe; its yaw is the plan's heading.
+    rig.T_platform_sensor.linear() =
+        sim::make_pose(Vec3::Zero(), s.mount_rpy_deg[0] * sim::kDegToRad, s.mount_rpy_deg[1] * sim::kDegToRad, 0)
+            .linear();
   } else {
     std::vector<Vec3> pts{at};
     for (size_t i = 0; i < s.waypoints.size(); ++i) {
@@ -263,6 +299,14 @@ BuiltScenario build_scenario(const ScenarioSpec& in, std::optional<uint64_t> see
   cfg.sensor.angle_sigma_deg = spec.sensor.angle_sigma_deg;
   cfg.sensor.dropout = spec.sensor.dropout;
   cfg.velocity_sigma = spec.sensor.velocity_sigma;
+  if (spec.sensor.odometry == "estimated") {
+    cfg.odometry.estimated = true;
+    cfg.odometry.position_sigma = spec.sensor.position_sigma;
+    cfg.odometry.yaw_sigma = spec.sensor.yaw_sigma_deg * sim::kDegToRad;
+    cfg.odometry.drift = spec.sensor.drift;
+    cfg.odometry.yaw_drift = spec.sensor.yaw_drift_deg * sim::kDegToRad;
+    cfg.odometry.latency = spec.sensor.latency;
+  }
 
   std::vector<Obstacle> keep_out = b.obstacles;
   keep_out.push_back(sensor_keep_out(spec.sensor));

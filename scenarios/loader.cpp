@@ -177,7 +177,8 @@ FixedObstacle parse_fixed(const Reader& r, const YAML::Node& n, const std::strin
 SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
   SensorSpec s;
   s.origin = r.at(n);
-  r.only_keys(n, {"model", "mount", "motion", "noise", "odometry_noise"}, "sensor");
+  r.only_keys(n, {"model", "mount", "keep_out", "motion", "noise", "odometry_noise"}, "sensor");
+  s.keep_out = r.number(n, "keep_out", "sensor.keep_out", s.keep_out, 0.2, 3.0, "m");
   if (const auto m = Reader::get(n, "model")) s.model = r.choice(m, "sensor.model", {"mid360"});
   if (const auto m = Reader::get(n, "mount")) {
     r.only_keys(m, {"at", "rpy"}, "sensor.mount");
@@ -189,8 +190,8 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
   if (const auto m = Reader::get(n, "motion")) {
     r.require_map(m, "sensor.motion");
     const YAML::Node type = Reader::get(m, "type");
-    if (!type) r.fail_at(m, "sensor.motion.type is required: static, hover or waypoints");
-    s.motion = r.choice(type, "sensor.motion.type", {"static", "hover", "waypoints"});
+    if (!type) r.fail_at(m, "sensor.motion.type is required: static, hover, waypoints or flight");
+    s.motion = r.choice(type, "sensor.motion.type", {"static", "hover", "waypoints", "flight"});
     if (s.motion == "static") r.only_keys(m, {"type"}, "sensor.motion (static)");
     if (s.motion == "hover") {
       r.only_keys(m, {"type", "amplitude"}, "sensor.motion (hover)");
@@ -208,6 +209,26 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
             r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
       s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
     }
+    if (s.motion == "flight") {
+      r.only_keys(m, {"type", "points", "speed", "max_accel", "loop", "heading", "yaw_rate", "hover", "tilt"},
+                  "sensor.motion (flight)");
+      if (const YAML::Node pts = Reader::get(m, "points")) {
+        r.require_sequence(pts, "sensor.motion.points");
+        for (size_t i = 0; i < pts.size(); ++i)
+          s.waypoints.push_back(
+              r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
+      }
+      s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
+      s.max_accel = r.number(m, "max_accel", "sensor.motion.max_accel", s.max_accel, 0.0, 10.0, "m/s^2", true);
+      if (const auto b = Reader::get(m, "loop")) s.loop = r.boolean(b, "sensor.motion.loop");
+      if (const auto h = Reader::get(m, "heading"))
+        s.heading = r.choice(h, "sensor.motion.heading", {"fixed", "path", "spin"});
+      s.yaw_rate_deg = r.number(m, "yaw_rate", "sensor.motion.yaw_rate", s.yaw_rate_deg, 0.0, 360.0, "deg/s");
+      s.hover_amplitude = r.number(m, "hover", "sensor.motion.hover", 0.0, 0.0, 0.5, "m");
+      if (const auto b = Reader::get(m, "tilt")) s.tilt = r.boolean(b, "sensor.motion.tilt");
+      if (s.heading == "path" && !(s.yaw_rate_deg > 0))
+        r.fail_at(m, "sensor.motion.yaw_rate must be above 0 for heading: path (the turn rate at each waypoint)");
+    }
   }
   if (const auto m = Reader::get(n, "noise")) {
     r.only_keys(m, {"range_sigma", "angle_sigma", "dropout"}, "sensor.noise");
@@ -217,9 +238,24 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
     s.dropout = r.number(m, "dropout", "sensor.noise.dropout", s.dropout, 0.0, 0.99, "(probability)");
   }
   if (const auto m = Reader::get(n, "odometry_noise")) {
-    r.only_keys(m, {"velocity_sigma"}, "sensor.odometry_noise");
+    r.only_keys(m, {"velocity_sigma", "model", "position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"},
+                "sensor.odometry_noise");
     s.velocity_sigma = r.number(m, "velocity_sigma", "sensor.odometry_noise.velocity_sigma", s.velocity_sigma,
                                 0.0, 10.0, "m/s");
+    if (const auto k = Reader::get(m, "model"))
+      s.odometry = r.choice(k, "sensor.odometry_noise.model", {"exact", "estimated"});
+    const bool est = s.odometry == "estimated";
+    for (const char* key : {"position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"})
+      if (Reader::get(m, key) && !est)
+        r.fail_at(Reader::get(m, key), fmt::format("sensor.odometry_noise.{} needs model: estimated (the pose "
+                                                   "is exact otherwise)", key));
+    s.position_sigma =
+        r.number(m, "position_sigma", "sensor.odometry_noise.position_sigma", s.position_sigma, 0.0, 1.0, "m");
+    s.yaw_sigma_deg = r.number(m, "yaw_sigma", "sensor.odometry_noise.yaw_sigma", s.yaw_sigma_deg, 0.0, 10.0, "deg");
+    s.drift = r.number(m, "drift", "sensor.odometry_noise.drift", s.drift, 0.0, 0.5, "(fraction of distance)");
+    s.yaw_drift_deg =
+        r.number(m, "yaw_drift", "sensor.odometry_noise.yaw_drift", s.yaw_drift_deg, 0.0, 10.0, "deg/m");
+    s.latency = r.number(m, "latency", "sensor.odometry_noise.latency", s.latency, 0.0, 0.5, "s");
   }
   return s;
 }
@@ -354,7 +390,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
       for (size_t k = 0; k < cr.size(); ++k) {
         const std::string cw = fmt::format("{}.criteria[{}]", where, k);
         const YAML::Node c = cr[k];
-        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring"}, cw);
+        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring", "against"}, cw);
         Criterion crit;
         crit.origin = r.at(c);
         const YAML::Node det = Reader::get(c, "detector"), met = Reader::get(c, "metric");
@@ -370,6 +406,12 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
         if (const auto m = Reader::get(c, "max")) crit.max = r.number(m, cw + ".max", -1e9, 1e9, "");
         if (!crit.min && !crit.max) r.fail_at(c, cw + ": give min and/or max");
         if (const auto how = Reader::get(c, "scoring")) crit.scoring = r.choice(how, cw + ".scoring", {"paper", "strict"});
+        if (const auto a = Reader::get(c, "against")) {
+          crit.against = r.string(a, cw + ".against");
+          if (!std::regex_match(crit.against, std::regex("[a-z0-9_-]+")))
+            r.fail_at(a, fmt::format("{}.against = '{}': a scenario name ([a-z0-9_-]+) of another job of the suite",
+                                     cw, crit.against.substr(0, 100)));
+        }
         job.criteria.push_back(crit);
       }
     }

@@ -51,10 +51,24 @@ struct SensorSpec {
   std::string model = "mid360";
   std::array<double, 3> mount_at{0.0, 0.0, 0.5};  // m, the sensor's pose at t = 0, world frame
   std::array<double, 3> mount_rpy_deg{0, 0, 0};
-  std::string motion = "static";                 // static | hover | waypoints
-  double hover_amplitude = 0.05;                 // m
+  double keep_out = 0.35;  // m, half side of the square about mount_at that walkers keep off (and a flight keeps in)
+  std::string motion = "static";                 // static | hover | waypoints | flight
+  double hover_amplitude = 0.05;                 // m (hover); flight: RMS position-hold error
   std::vector<std::array<double, 3>> waypoints;  // m, world frame, after mount_at
   double waypoint_speed = 1.0;                   // m/s
+  // flight (sim/README.md, "Platforms"): a multirotor's flight plan through mount_at + waypoints
+  double max_accel = 2.0;          // m/s^2
+  bool loop = false;
+  std::string heading = "fixed";   // fixed | path | spin
+  double yaw_rate_deg = 30.0;      // deg/s: spin's rate, path's turn rate at the waypoints
+  bool tilt = true;                // the body tilts with its acceleration
+  // odometry as a state estimator gives it (sim/README.md, "Odometry"); exact: the true pose
+  std::string odometry = "exact";  // exact | estimated
+  double position_sigma = 0.01;    // m per axis, per scan (estimated)
+  double yaw_sigma_deg = 0.1;      // deg, per scan
+  double drift = 0.005;            // position drift, fraction of the distance flown
+  double yaw_drift_deg = 0.05;     // deg of heading drift per metre flown
+  double latency = 0.02;           // s the estimate lags the truth
   double range_sigma = 0.02;                     // m
   double angle_sigma_deg = 0.15;
   double dropout = 0.0;
@@ -107,6 +121,10 @@ struct Criterion {
   std::optional<double> dist;  // m, required for all but ms_per_scan
   std::optional<double> min, max;
   std::string scoring = "paper";  // paper | strict (harness/README.md, "Scoring")
+  /// The name of another scenario of the suite: min/max then bound the difference from that
+  /// job's value at the same seed (ms_per_scan: the ratio minus 1), e.g. a moving platform's
+  /// precision against the one at rest.
+  std::string against;
   Origin origin;
 };
 

@@ -30,7 +30,8 @@ struct PoseSamples {
 
 /// The platform's motion as odometry would report it at the stamp.
 struct Odometry {
-  Pose T_world_sensor = Pose::Identity();
+  Pose T_world_sensor = Pose::Identity();  // the estimate at the stamp (the truth when exact)
+  PoseSamples poses;                       // the estimate over the frame; empty when exact
   Vec3 v_body = Vec3::Zero();  // m/s, linear velocity of the sensor in the sensor frame
   Vec3 w_body = Vec3::Zero();  // rad/s, angular velocity in the sensor frame
 };

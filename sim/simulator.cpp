@@ -14,6 +14,7 @@ namespace storm::sim {
 namespace {
 constexpr double kDiffStep = 1e-4;                // s, for velocities by differences
 constexpr uint64_t kOdometryStream = 1ULL << 40;  // RNG stream offset of the odometry noise
+constexpr uint64_t kEstimateStream = 1ULL << 41;  // ... and of the estimated poses
 
 // [a, b] around t within [lo, hi], for a central (or, at the ends, one-sided) difference.
 std::pair<double, double> diff_window(double t, double lo, double hi) {
@@ -68,6 +69,22 @@ void Simulator::check_covers(uint64_t frames) const {
   for (const auto& b : world_.bodies())  // a body is needed only from its appearance on
     for (const auto& p : b.parts)
       covers(*p.trajectory, std::max(0.0, b.appear), fmt::format("body '{}' part '{}'", b.name, p.name));
+}
+
+double Simulator::distance_flown(double t) const {
+  constexpr double kStep = 0.01;
+  const double t0 = rig_.platform->t_begin();
+  if (flown_.empty()) flown_.push_back(0.0);
+  const auto need = static_cast<size_t>(std::max(0.0, (t - t0) / kStep)) + 2;
+  while (flown_.size() < need) {
+    const double a = t0 + kStep * static_cast<double>(flown_.size() - 1);
+    const double b = std::min(a + kStep, rig_.platform->t_end());
+    flown_.push_back(flown_.back() + (rig_.pose(b).translation() - rig_.pose(std::min(a, b)).translation()).norm());
+  }
+  const double u = std::max(0.0, (t - t0) / kStep);
+  const auto i = std::min(static_cast<size_t>(u), flown_.size() - 2);
+  const double w = std::min(1.0, u - static_cast<double>(i));
+  return (1 - w) * flown_[i] + w * flown_[i + 1];
 }
 
 double Simulator::proximity(const Aabb& box) const {
@@ -193,6 +210,32 @@ Scan Simulator::scan(uint64_t frame) {
       Rng orng(config_.seed, kOdometryStream + frame);
       for (int k = 0; k < 3; ++k) out.odometry.v_body[k] += orng.normal() * config_.velocity_sigma;
     }
+  }
+
+  if (config_.odometry.estimated) {
+    const OdometryModel& m = config_.odometry;
+    const double t_lag = std::max(rig_.platform->t_begin(), out.stamp - m.latency);
+    const double flown = distance_flown(t_lag);
+    Rng drng(config_.seed, kEstimateStream);  // the run's drift direction and sense of turn
+    const double dir = 2 * M_PI * drng.uniform();
+    const double turn = drng.uniform() < 0.5 ? -1.0 : 1.0;
+    Rng nrng(config_.seed, kEstimateStream + 1 + frame);
+    Vec3 e(std::cos(dir), std::sin(dir), 0);
+    e *= m.drift * flown;
+    for (int k = 0; k < 3; ++k) e[k] += nrng.normal() * m.position_sigma;
+    const double yaw_err = turn * m.yaw_drift * flown + nrng.normal() * m.yaw_sigma;
+    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw_err, Vec3::UnitZ()).toRotationMatrix();
+    out.odometry.poses.t0 = out.sensor_poses.t0;
+    out.odometry.poses.dt = out.sensor_poses.dt;
+    for (size_t j = 0; j < ns; ++j) {
+      const double tj = out.sensor_poses.t0 + out.sensor_poses.dt * static_cast<double>(j);
+      const Pose T = rig_.pose(std::max(rig_.platform->t_begin(), tj - m.latency));
+      Pose E = Pose::Identity();
+      E.linear() = Rz * T.linear();
+      E.translation() = T.translation() + e;
+      out.odometry.poses.poses.push_back(E);
+    }
+    out.odometry.T_world_sensor = out.odometry.poses.poses.back();
   }
 
   // Ground truth at the stamp.

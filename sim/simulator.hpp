@@ -2,6 +2,7 @@
 // The Mid-360 simulator: casts every firing of a frame from the sensor pose at its own time into
 // the world as it is at that time, and applies the sensor's noise.
 #include <cstdint>
+#include <vector>
 
 #include "sim/mid360.hpp"
 #include "sim/scan.hpp"
@@ -16,10 +17,25 @@ struct SensorRig {
   [[nodiscard]] Pose pose(double t) const { return platform->pose(t) * T_platform_sensor; }
 };
 
+/// Odometry as a LiDAR-inertial state estimator gives it (sim/README.md, "Odometry"): per scan,
+/// the true pose of `latency` seconds ago, moved by a drift that grows with the distance flown
+/// (a fixed horizontal direction per run, and a heading drift) and by white noise drawn once per
+/// scan; within the scan the estimator's track follows the true relative motion (IMU
+/// propagation). Off (exact): the detectors get the true poses.
+struct OdometryModel {
+  bool estimated = false;
+  double position_sigma = 0.0;  // m per axis, per scan
+  double yaw_sigma = 0.0;       // rad, per scan
+  double drift = 0.0;           // m per m flown
+  double yaw_drift = 0.0;       // rad per m flown
+  double latency = 0.0;         // s
+};
+
 struct SimulatorConfig {
   Mid360Config sensor;
   uint64_t seed = 0;
   double velocity_sigma = 0.0;  // m/s, 1 sigma, added to the odometry's v_body
+  OdometryModel odometry;
   int pose_samples = 101;       // sensor poses per frame (1 ms apart at 10 Hz), >= 2
 };
 
@@ -53,10 +69,14 @@ class Simulator {
   /// between the footprints, combined with the height above the obstacle's top; inf if none.
   [[nodiscard]] double proximity(const Aabb& box) const;
 
+  /// Path length of the sensor over [0, t] (10 ms steps), for the odometry's drift.
+  [[nodiscard]] double distance_flown(double t) const;
+
  private:
   World& world_;
   SensorRig rig_;
   SimulatorConfig config_;
+  mutable std::vector<double> flown_;  // distance_flown at 0, 10 ms, 20 ms, ...
   Mid360Pattern pattern_;
   std::vector<Ray> rays_;  // reused across frames
   std::vector<RayHit> hits_;

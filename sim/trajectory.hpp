@@ -2,6 +2,7 @@
 // Trajectories: where a rigid frame is at time t. Sensors, rigid bodies and every part of an
 // articulated body move along one. Each has a validity interval; asking outside it is an error
 // (std::out_of_range naming the trajectory, the time and the interval), never an extrapolation.
+#include <array>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -94,6 +95,51 @@ class WaypointTrajectory final : public Trajectory {
   double speed_;
   bool loop_;
   bool face_travel_;
+};
+
+/// A multirotor's flight plan (sim/README.md, "Platforms"): straight legs through the points, each
+/// flown from rest to rest with a raised-cosine speed profile (peak acceleration max_accel,
+/// cruise at speed where the leg is long enough), optionally looping; a heading mode; the body
+/// tilted to the thrust it needs for its acceleration (differential flatness: body z along
+/// a + g z); and the position-hold error of a hovering multirotor added throughout. One point:
+/// it holds that position (with heading spin: turns in place).
+struct FlightPlan {
+  std::vector<Vec3> points;  // the first is the start
+  double speed = 1.0;        // m/s cruise
+  double max_accel = 2.0;    // m/s^2
+  bool loop = false;
+  enum class Heading { fixed, path, spin } heading = Heading::fixed;
+  double yaw_rate = 0.5236;  // rad/s: spin's rate; path's turn rate in place at each waypoint
+  double yaw0 = 0.0;         // rad, the heading at t = 0 (fixed: always)
+  double hover = 0.0;        // m, RMS horizontal position-hold error (vertical: half)
+  uint64_t seed = 0;         // phases of the position-hold error
+  bool tilt = true;          // body tilts with its acceleration
+};
+
+class FlightPlanTrajectory final : public Trajectory {
+ public:
+  /// Throws std::invalid_argument naming the trajectory and the bad value.
+  FlightPlanTrajectory(FlightPlan plan, double t_begin, double t_end, std::string name = "flight");
+  /// The time one loop (or the whole plan) takes, s.
+  [[nodiscard]] double plan_time() const { return times_.empty() ? 0.0 : times_.back(); }
+
+ private:
+  Pose pose_unchecked(double t) const override;
+  struct Seg {
+    Vec3 a, b;        // a leg from a to b (a == b: a turn in place)
+    double yaw_a, yaw_b;
+    double t0, dur;   // start since the cycle's start, duration
+    double v, ramp;   // peak speed, ramp time (move)
+  };
+  // Position, acceleration and heading of the plan (no hover) at cycle time u.
+  void state(double u, Vec3& p, Vec3& acc, double& yaw) const;
+  FlightPlan plan_;
+  std::vector<Seg> segs_;
+  std::vector<double> times_;  // segment end times
+  struct Wave {
+    double amp, freq, phase;
+  };
+  std::array<std::vector<Wave>, 4> waves_;  // x, y, z, yaw
 };
 
 /// Any callable; used for articulated parts whose pose comes from an animation.

@@ -66,3 +66,22 @@ TEST_CASE("detector config: lvdot-nc's own section", "[detector][config]") {
       harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    z_ceiling: 0.1\n", "c.yaml", "lvdot-nc"),
       Catch::Contains("c.yaml:3: lvdot.z_ceiling = 0.1: allowed above z_floor"));
 }
+
+TEST_CASE("detector config: the moving-platform rules of the MOS", "[detector][config]") {
+  const detector::MosConfig def;
+  CHECK(def.observed_neighbours);
+  CHECK(def.blocked_keeps_occupied);
+  CHECK(def.edge_guard_deg == 3.0);
+  const auto c = harness::parse_detector_config(
+      "storm-ng:\n  mos: {observed_neighbours: false, blocked_keeps_occupied: false, edge_guard: 0, fov_min: -10}\n",
+      "c.yaml", "storm-ng");
+  CHECK_FALSE(c.mos.observed_neighbours);
+  CHECK_FALSE(c.mos.blocked_keeps_occupied);
+  CHECK(c.mos.edge_guard_deg == 0.0);
+  CHECK(c.mos.fov_min_deg == -10.0);
+  CHECK_THROWS_WITH(harness::parse_detector_config("storm-ng:\n  mos: {edge_guard: 30}\n", "c.yaml", "storm-ng"),
+                    Catch::Contains("c.yaml:2: storm-ng.mos.edge_guard = 30") && Catch::Contains("0 .. 20"));
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("storm-ng:\n  mos: {fov_min: 60, fov_max: 52}\n", "c.yaml", "storm-ng"),
+      Catch::Contains("fov_min") && Catch::Contains("fov_max"));
+}

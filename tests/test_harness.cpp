@@ -90,10 +90,11 @@ TEST_CASE("frames.csv sums to the totals in results.json, which read back exactl
   REQUIRE(rows[0][16] == "strict_det_id");
   REQUIRE(rows[0][18] == "belongs");
   REQUIRE(rows[0][19] == "cause");
+  REQUIRE(rows[0][20] == "ignored");
   for (const auto& d : r.detectors) {
     size_t causes = 0;
     for (size_t t = 0; t < 3; ++t) {
-      size_t tp = 0, strict_tp = 0, truth = 0, dets = 0, false_pos = 0;
+      size_t tp = 0, strict_tp = 0, truth = 0, dets = 0, false_pos = 0, ignored = 0;
       for (size_t i = 1; i < rows.size(); ++i) {
         if (rows[i][0] != d.name) continue;
         const bool has_truth = !rows[i][3].empty(), has_det = !rows[i][4].empty();
@@ -102,6 +103,7 @@ TEST_CASE("frames.csv sums to the totals in results.json, which read back exactl
         tp += has_truth && has_det && std::stod(rows[i][5]) <= kTableDist[t];
         strict_tp += has_truth && !rows[i][17].empty() && std::stod(rows[i][17]) <= kTableDist[t];
         false_pos += !has_truth && rows[i][18].empty();
+        ignored += rows[i][20] == "1";
         if (t == 0) causes += !rows[i][19].empty();
       }
       const Metrics m = d.at(kTableDist[t]);
@@ -110,10 +112,11 @@ TEST_CASE("frames.csv sums to the totals in results.json, which read back exactl
       CHECK(tp == m.tp);
       CHECK(truth - tp == m.fn);
       CHECK(false_pos == m.fp);
-      CHECK(dets - false_pos == m.hits);
+      CHECK(dets - false_pos - ignored == m.hits);
+      CHECK(ignored == m.ignored);
       CHECK(strict_tp == s.tp);
       CHECK(truth - strict_tp == s.fn);
-      CHECK(dets - strict_tp == s.fp);
+      CHECK(dets - strict_tp - ignored == s.fp);
     }
     size_t explained = 0;
     for (const auto& [cause, n] : d.fn_causes) explained += n;
@@ -280,4 +283,33 @@ TEST_CASE("storm run writes results.json and frames.csv and prints the table", "
   const RunResult r = read_results(dir / "results.json");
   CHECK(r.detectors.size() == 4);          // all: storm, storm-ng, dynablox, lvdot-nc
   CHECK(r.detectors[1].at(0.5).tp == 20);  // storm-ng
+}
+
+TEST_CASE("a person walking below a sensor mounted at 2 m is truth and found, though the box centre is out of view",
+          "[harness][mount]") {
+  // A 16 x 16 m room, the sensor 2 m up; a person walks a line 6 m from it, to and fro. The box
+  // centre (0.88 m up) stays 7.5-10.5 deg below the horizon, under the Mid-360's -7 deg edge; head
+  // and shoulders are in view. Truth by the box centre had no truth here, and every detection of
+  // the person was false.
+  const auto dir = test::temp_dir("mount");
+  test::write_text(dir / "high.yaml",
+                   "name: high_mount\nseed: 3\nduration: 15\nburn_in: 3\nroom: {size: [16, 16, 3]}\n"
+                   "sensor:\n  mount: {at: [0, 0, 2.0]}\n"
+                   "actors:\n  - kind: human\n    speed: 1.2\n    path: {type: waypoints, points: [[-6, 6], [6, 6]], loop: true}\n");
+  const RunResult r = run_scenario((dir / "high.yaml").string(), 15.0, "storm-ng");
+  const auto& d = r.detectors.front();
+  const Metrics m = d.at(0.5);
+  INFO("tp " << m.tp << " fp " << m.fp << " fn " << m.fn);
+  CHECK(m.tp + m.fn == r.scored_frames);  // in view in every scored frame
+  CHECK(m.recall > 0.6);
+  CHECK(m.fp == 0);
+  size_t below = 0, rows = 0;
+  for (const auto& row : d.rows) {
+    if (row.truth_id < 0) continue;
+    ++rows;
+    const double horiz = row.truth_pos.head<2>().norm();
+    below += std::atan2(0.88 - 2.0, horiz) * 180 / M_PI < -7.0;
+  }
+  CHECK(rows > 0);
+  CHECK(below == rows);  // the box centre was never in view
 }

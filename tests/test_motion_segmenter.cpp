@@ -92,7 +92,10 @@ TEST_CASE("MOS: a box appearing in observed free space is dynamic at once, stati
   }
   REQUIRE(!share.empty());
   CHECK(stamps.front() == Approx(2.1).margin(0.06));  // the first scan after it appears
-  CHECK(share.front() > 0.8);                         // dynamic in that very scan
+  // Not all of it: the box's lowest visible layer (0.2-0.4 m up, 2 m away) borders the layer
+  // below the field of view's edge, which no ray ever observed, so it never turned free
+  // (observed_neighbours; 1.0 without that rule).
+  CHECK(share.front() > 0.75);                         // dynamic in that very scan
   for (size_t i = 0; i < share.size(); ++i) {
     INFO("t = " << stamps[i] << " s: " << share[i] << " dynamic");
     if (stamps[i] - stamps.front() >= cfg.tau_o + 0.1 + 1e-6) CHECK(share[i] < 0.05);  // parked: static
@@ -106,6 +109,39 @@ TEST_CASE("MOS: a hovering sensor's own motion is compensated", "[mos]") {
   const Counts c = run(scene.world, scene.rig, 40, 15);
   INFO(c.static_dynamic << " of " << c.static_points << " static points called dynamic");
   CHECK(c.static_dynamic <= c.static_points / 500);
+}
+
+TEST_CASE("MOS: a static room with a pillar seen from a flying sensor stays static", "[mos][platform]") {
+  // A box room with a foam-pillar-sized box, the sensor on a multirotor flying a loop at 1 m/s
+  // (2 m/s^2: the airframe tilts up to 11 deg), facing along its path and turning at 30 deg/s.
+  // Tilting shows the floor (below the -7 deg edge when level) and moving shows the pillar's
+  // faces from new sides: none of it may turn "dynamic". Before the edge guard, the observed-
+  // neighbours rule and the occupied streak that survives blocked scans (detector/README.md,
+  // "Moving platforms"), thousands of points did.
+  auto scene = test::make_room_scene(sim::Vec3(8, 6, 3), sim::Vec3::Zero());
+  const sim::Vec3 pillar(0.6, 0.6, 1.4);
+  sim::Mesh mesh;
+  mesh.append(sim::make_box(pillar), sim::make_pose({2.8, 1.2, 0.7}));
+  scene.world.add_obstacle("pillar", mesh, sim::Rect{{2.8, 1.2}, {0.3, 0.3}, 0.0}, 1.4, 0.5f);
+  sim::FlightPlan plan;
+  plan.points = {{0, 0, 1.0}, {1.5, 0, 1.0}, {1.5, 1.0, 1.2}, {-1.0, 1.0, 1.0}};
+  plan.loop = true;
+  plan.speed = 1.0;
+  plan.max_accel = 2.0;
+  plan.heading = sim::FlightPlan::Heading::path;
+  plan.yaw_rate = 30 * sim::kDegToRad;
+  scene.rig.platform = std::make_shared<sim::FlightPlanTrajectory>(plan, 0.0, 20.0);
+  const Counts now = run(scene.world, scene.rig, 150, 30);
+  INFO(now.static_dynamic << " of " << now.static_points << " static points called dynamic");
+  CHECK(now.static_points > 500000);
+  CHECK(now.static_dynamic <= now.static_points / 100000);
+  detector::MosConfig before;
+  before.observed_neighbours = false;
+  before.blocked_keeps_occupied = false;
+  before.edge_guard_deg = 0;  // edge_margin then applies to no ray
+  const Counts old = run(scene.world, scene.rig, 150, 30, before);
+  INFO("before: " << old.static_dynamic);
+  CHECK(old.static_dynamic > 100 * std::max<size_t>(1, now.static_dynamic));
 }
 
 TEST_CASE("MOS: bad configuration names the field", "[mos][errors]") {

@@ -203,6 +203,38 @@ TEST_CASE("bad scenario files: clear errors with file:line and what is allowed",
       "[0.2, 2.4, 1.0]}\n"
       "actors:\n  - kind: human\n    path: {type: waypoints, points: [[-3, -3], [3, 3]]}\n",
       "cannot be reached from [-3.00, -3.00] without passing through an obstacle");
+  // Flight plans and estimated odometry (sim/README.md, "Platforms", "Odometry").
+  fails("name: a\nsensor:\n  motion: {type: flight, heading: sideways}\n",
+        "sensor.motion.heading = 'sideways': allowed fixed, path, spin");
+  fails("name: a\nsensor:\n  motion: {type: flight, heading: path, yaw_rate: 0}\n",
+        "sensor.motion.yaw_rate must be above 0 for heading: path");
+  fails("name: a\nsensor:\n  motion: {type: flight, points: [[2, 0, 0.5]]}\n",
+        "sensor.motion.points[0] [2, 0, 0.5] is 2.00 m from sensor.mount.at: a flight stays within sensor.keep_out");
+  fails("name: a\nobstacles:\n  fixed:\n    - {kind: box, at: [0.5, 0], size: [0.2, 2, 2]}\nsensor:\n"
+        "  keep_out: 1.0\n  motion: {type: flight, points: [[0.9, 0, 0.5]]}\n",
+        "the leg to sensor.motion.points[0], at [");
+  fails("name: a\nsensor:\n  motion: {type: flight, amplitude: 0.05}\n",
+        "unknown key 'amplitude' in sensor.motion (flight)");
+  fails("name: a\nsensor:\n  odometry_noise: {drift: 0.01}\n",
+        "sensor.odometry_noise.drift needs model: estimated");
+  fails("name: a\nsensor:\n  odometry_noise: {model: kalman}\n",
+        "sensor.odometry_noise.model = 'kalman': allowed exact, estimated");
+  {
+    const auto spec = parse(
+        "name: a\nsensor:\n  keep_out: 1.0\n  motion: {type: flight, points: [[0.8, 0, 0.5], [0.8, 0.8, 0.7]], "
+        "loop: true, speed: 1.0, max_accel: 2.0, heading: path, yaw_rate: 45, hover: 0.03}\n"
+        "  odometry_noise: {model: estimated, drift: 0.01}\n");
+    CHECK(spec.sensor.motion == "flight");
+    CHECK(spec.sensor.heading == "path");
+    CHECK(spec.sensor.yaw_rate_deg == 45.0);
+    CHECK(spec.sensor.odometry == "estimated");
+    CHECK(spec.sensor.drift == 0.01);
+    CHECK(spec.sensor.latency == 0.02);  // the default
+    const auto built = scenarios::build_scenario(spec);
+    CHECK(built.sim_config.odometry.estimated);
+    // The plan starts at the mount and comes round.
+    CHECK((built.rig.pose(0).translation() - sim::Vec3(0, 0, 0.5)).norm() < 0.1);
+  }
   CHECK_THROWS_WITH(scenarios::parse_scenario("name: a\nroom: [1, 2\n", "broken.yaml"),
                     Catch::Contains("broken.yaml:") && Catch::Contains("YAML syntax error"));
   CHECK_THROWS_WITH(scenarios::load_scenario("/nonexistent/x.yaml"),
@@ -228,6 +260,12 @@ TEST_CASE("suite files: detectors, metrics and scenario paths are checked", "[sc
                              "      - {detector: storm, metric: recall, min: 0.9}\n",
                              dir),
       Catch::Contains("x.yaml:5: jobs[0].criteria[0]: metric recall needs dist"));
+  // A criterion against another job names a scenario.
+  CHECK_THROWS_WITH(
+      scenarios::parse_suite("name: s\njobs:\n  - scenario: ../ci/box_crossing.yaml\n    criteria:\n"
+                             "      - {detector: storm, metric: recall, dist: 0.5, against: Box Crossing, min: 0}\n",
+                             dir),
+      Catch::Contains("x.yaml:5: jobs[0].criteria[0].against = 'Box Crossing': a scenario name"));
 }
 
 TEST_CASE("a quadcopter 4 m away gives a sparse handful of returns per scan", "[scenarios][quad]") {

@@ -1,4 +1,6 @@
 // Scoring: greedy one-to-one matching within DistThresh, and the metrics.
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 
 #include "harness/frame_score.hpp"
@@ -178,4 +180,69 @@ TEST_CASE("scoring: causes of misses and false positives", "[scoring][causes]") 
   CHECK(st.fp_causes.at("static") == 1);
   CHECK(st.fp_causes.at("trail") == 1);
   CHECK(st.fn_causes.empty());
+}
+
+TEST_CASE("scoring: truth is any actor with part of its box in view, whatever the mount height",
+          "[scoring][mount]") {
+  // A 1.76 m person 2.5 m from a sensor mounted at 2 m: the box centre (0.88 m up) is 24 deg
+  // below the horizon, far under the Mid-360's -7 deg edge; the top of the box, 0.24 m below the
+  // sensor, is at 5-6 deg: head and shoulders are in view.
+  detector::Pose T = detector::Pose::Identity();
+  T.translation() = Vector3d(0, 0, 2.0);
+  const harness::RunOptions o;
+  const Vector3d lo(2.25, -0.25, 0.0), hi(2.75, 0.25, 1.76);
+  CHECK_FALSE(harness::counts_as_truth(T, 0.5 * (lo + hi), o));
+  CHECK(harness::in_view(T, lo, hi, o));
+  // Directly under the sensor: every part of the box is below -7 deg.
+  CHECK_FALSE(harness::in_view(T, {-0.25, -0.25, 0.0}, {0.25, 0.25, 1.75}, o));
+  // A box that reaches 11 m is in view; one that begins beyond it is not.
+  CHECK(harness::in_view(T, {10.5, -0.2, 1.5}, {11.5, 0.2, 2.0}, o));
+  CHECK_FALSE(harness::in_view(T, {11.1, -0.2, 1.5}, {11.5, 0.2, 2.0}, o));
+  // A sensor inside a box sees it.
+  CHECK(harness::in_view(T, {-1, -1, 1}, {1, 1, 3}, o));
+}
+
+TEST_CASE("scoring: a detection of an actor outside truth is ignored, neither true nor false",
+          "[scoring][mount]") {
+  // Two people; the second is not truth (out of view). A detection on each, and one on nothing.
+  auto f = frame_of({person(1, 2.0, 0.0), person(2, -1.0, 0.0)});
+  f.truth = {0};
+  const std::vector<storm::detector::Track> tracks = {track(4, {2.05, 0.0, 1.0}), track(5, {-1.0, 0.1, 1.0}),
+                                                      track(6, {0.0, 4.0, 1.0})};
+  harness::DetectorResult r;
+  harness::BinMap bins;
+  harness::score_frame(f, tracks, r, bins);
+  const auto p = r.at(0.5);
+  CHECK(p.tp == 1);
+  CHECK(p.fn == 0);
+  CHECK(p.hits == 1);
+  CHECK(p.ignored == 1);
+  CHECK(p.fp == 1);  // the one on nothing
+  CHECK(p.precision == Approx(0.5));
+  const auto s = r.at(0.5, harness::Scoring::strict);
+  CHECK(s.tp == 1);
+  CHECK(s.fp == 1);
+  CHECK(s.ignored == 1);
+  // Without the ignored rule the detection of person 2 would have been a hit (paper) and a false
+  // positive (strict); once person 2 is truth it is a true positive in both.
+  f.truth = {0, 1};
+  harness::DetectorResult both;
+  harness::score_frame(f, tracks, both, bins);
+  CHECK(both.at(0.5).tp == 2);
+  CHECK(both.at(0.5).ignored == 0);
+  CHECK(both.at(0.5, harness::Scoring::strict).fp == 1);
+  // frames.csv: the ignored row names its actor and has no cause.
+  const auto row = std::find_if(r.rows.begin(), r.rows.end(), [](const auto& x) { return x.det_id == 5; });
+  REQUIRE(row != r.rows.end());
+  CHECK(row->ignored);
+  CHECK(row->belongs == 2);
+  CHECK(row->cause.empty());
+  // The visible view counts truth with returns only.
+  CHECK(r.visible.truth == 1);
+  CHECK(r.visible.found[1] == 1);
+  harness::DetectorResult dark;
+  auto unseen = frame_of({person(1, 2.0, 0.0, 0)});
+  harness::score_frame(unseen, {}, dark, bins);
+  CHECK(dark.visible.truth == 0);
+  CHECK(dark.at(0.5).fn == 1);
 }

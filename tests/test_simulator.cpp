@@ -164,6 +164,54 @@ TEST_CASE("a moving sensor: each ray starts from the pose at its own firing time
   CHECK(scan.odometry.w_body.norm() < 1e-9);
 }
 
+TEST_CASE("estimated odometry: the true pose of latency ago, drifting with the distance flown", "[sim][platform]") {
+  const Vec3 room(8, 6, 3);
+  auto scene = test::make_room_scene(room, Vec3::Zero());
+  const Vec3 v(1.5, 0.0, 0.0);
+  scene.rig.platform = std::make_shared<sim::ConstantVelocityTrajectory>(sim::make_pose(Vec3(-2, 0, 1)), v, 0.0, 3.0);
+  sim::SimulatorConfig cfg = test::noiseless();
+  // Exact: no estimated track, the odometry pose is the true one.
+  {
+    sim::Simulator exact(scene.world, scene.rig, cfg);
+    const sim::Scan s = exact.scan(10);
+    CHECK(s.odometry.poses.poses.empty());
+    CHECK(s.odometry.T_world_sensor.isApprox(s.T_world_sensor));
+  }
+  // Drift only: the estimate is off by drift x distance flown (1.5 m/s x t), horizontally.
+  cfg.odometry.estimated = true;
+  cfg.odometry.drift = 0.01;
+  sim::Simulator drifting(scene.world, scene.rig, cfg);
+  for (const uint64_t k : {5u, 20u}) {
+    const sim::Scan s = drifting.scan(k);
+    REQUIRE(s.odometry.poses.poses.size() == s.sensor_poses.poses.size());
+    const Vec3 off = s.odometry.T_world_sensor.translation() - s.T_world_sensor.translation();
+    CHECK(off.norm() == Approx(0.01 * 1.5 * s.stamp).epsilon(1e-3));
+    CHECK(std::abs(off.z()) < 1e-12);
+    CHECK(drifting.distance_flown(s.stamp) == Approx(1.5 * s.stamp).epsilon(1e-9));
+    // Within the scan the estimate moves as the truth does.
+    const Vec3 true_move = s.sensor_poses.poses.back().translation() - s.sensor_poses.poses.front().translation();
+    const Vec3 est_move = s.odometry.poses.poses.back().translation() - s.odometry.poses.poses.front().translation();
+    CHECK((true_move - est_move).norm() < 1e-9);
+  }
+  // Latency only: the estimate is where the sensor was `latency` ago.
+  cfg.odometry.drift = 0;
+  cfg.odometry.latency = 0.05;
+  sim::Simulator late(scene.world, scene.rig, cfg);
+  const sim::Scan s = late.scan(10);
+  CHECK((s.odometry.T_world_sensor.translation() - (s.T_world_sensor.translation() - 0.05 * v)).norm() < 1e-9);
+  // Noise: drawn per scan from the seed (same seed, same estimate), about position_sigma.
+  cfg.odometry.latency = 0;
+  cfg.odometry.position_sigma = 0.01;
+  sim::Simulator noisy(scene.world, scene.rig, cfg), again(scene.world, scene.rig, cfg);
+  double sq = 0;
+  for (uint64_t k = 0; k < 25; ++k) {
+    const sim::Scan a = noisy.scan(k), b = again.scan(k);
+    CHECK(a.odometry.T_world_sensor.isApprox(b.odometry.T_world_sensor));
+    sq += (a.odometry.T_world_sensor.translation() - a.T_world_sensor.translation()).squaredNorm();
+  }
+  CHECK(std::sqrt(sq / 25 / 3) == Approx(0.01).epsilon(0.4));
+}
+
 TEST_CASE("labels name the body hit, ground truth counts and boxes agree with the returns", "[sim][labels]") {
   const Vec3 room(10, 10, 3);
   auto scene = test::make_room_scene(room, Vec3(0, 0, 0.5));

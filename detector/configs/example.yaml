@@ -12,6 +12,12 @@ storm-ng:
     z_min: -1.0         # m, world z range of the grid
     z_max: 4.0
     static_spreads: false
+    observed_neighbours: true     # a voxel turns free only once its 26 neighbours were observed
+    blocked_keeps_occupied: true  # a scan with a point beside a voxel (none in it) keeps its occupied streak
+    fov_min: -7.0       # deg, the sensor's vertical field of view (sensor frame)
+    fov_max: 52.0
+    edge_guard: 3.0     # deg: rays this close to the field of view's edges ...
+    edge_margin: 2.0    # m: ... stop marking free space this far short of their point
   cluster:
     voxel: 0.2          # m, 26-neighbour connectivity
     min_points: 3

@@ -1,0 +1,23 @@
+name: platform_rest
+description: >-
+  The platform suite's room (scenarios/README.md, "Platforms"): three people and a quadcopter
+  among 18 tables, pillars and panels, the sensor 1 m up on a quadcopter resting at the centre.
+  Every other platform job flies the same room with the same walkers (keep_out 1 m: they keep
+  off the square the flights stay in), so their figures compare with these, seed by seed.
+seed: 21
+duration: 30.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 18, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 1.2}
+sensor:
+  mount: {at: [0.0, 0.0, 1.0], rpy: [0, 0, 0]}
+  keep_out: 1.0
+  motion: {type: static}
+actors:
+  - {kind: human, height: 1.78, speed: 1.3, path: {type: roam}}
+  - {kind: human, height: 1.65, speed: 1.1, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.72, speed: 1.2, path: {type: roam}, start: 4.0}
+  - {kind: quadcopter, max_speed: 3.0, altitude: [1.0, 2.2], wall_margin: 0.2, path: {type: roam}}
