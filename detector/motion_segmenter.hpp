@@ -36,7 +36,7 @@ struct MosConfig {
   /// fall and keep them from turning free; a tilt of the platform then shows "dynamic" floor.
   double fov_min_deg = -7.0, fov_max_deg = 52.0;
   double edge_guard_deg = 3.0;
-  double edge_margin = 2.0;  // m
+  double edge_margin = 11.0;  // m (the grid's reach: such rays carve nothing)
   void validate() const;
 };
 

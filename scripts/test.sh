@@ -11,3 +11,6 @@ BUILD_DIR=${STORM_BUILD_DIR:-build}
 "$BUILD_DIR/harness/storm" suite scenarios/suites/ci.yaml --jobs 2 --out "$BUILD_DIR/ci-suite"
 # Fidelity against the paper on a short run: dynablox on the paper's rows at seed 1, in bands.
 "$BUILD_DIR/harness/storm" suite scenarios/suites/fidelity.yaml --jobs 2 --out "$BUILD_DIR/fidelity-suite"
+# Moving platforms: the platform room flown six ways, each against the room at rest (seed 1 here;
+# the suite's own three seeds: storm suite scenarios/suites/platform.yaml --jobs 2).
+"$BUILD_DIR/harness/storm" suite scenarios/suites/platform.yaml --seeds 1 --jobs 2 --out "$BUILD_DIR/platform-suite"

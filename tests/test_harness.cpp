@@ -301,7 +301,7 @@ TEST_CASE("a person walking below a sensor mounted at 2 m is truth and found, th
   const Metrics m = d.at(0.5);
   INFO("tp " << m.tp << " fp " << m.fp << " fn " << m.fn);
   CHECK(m.tp + m.fn == r.scored_frames);  // in view in every scored frame
-  CHECK(m.recall > 0.6);
+  CHECK(m.recall > 0.5);  // shoulders and head only, partly within 3 deg of the lower edge (no free space there)
   CHECK(m.fp == 0);
   size_t below = 0, rows = 0;
   for (const auto& row : d.rows) {
@@ -312,4 +312,46 @@ TEST_CASE("a person walking below a sensor mounted at 2 m is truth and found, th
   }
   CHECK(rows > 0);
   CHECK(below == rows);  // the box centre was never in view
+}
+
+TEST_CASE("criteria against another job: the difference from it at the same seed", "[harness][suite]") {
+  const auto dir = test::temp_dir("against");
+  const std::string file = (dir / "pair.yaml").string();
+  test::write_text(file,
+                   "name: pair\ndetectors: [storm-ng]\nseeds: [1, 2]\njobs:\n"
+                   "  - scenario: " + kSrc + "/scenarios/ci/box_crossing.yaml\n"
+                   "  - scenario: " + kSrc + "/scenarios/ci/human_04_short.yaml\n    criteria:\n"
+                   "      - {detector: storm-ng, metric: recall, dist: 0.5, against: box_crossing, min: -1, max: 1}\n"
+                   "      - {detector: storm-ng, metric: ms_per_scan, against: box_crossing, min: -1}\n"
+                   "      - {detector: storm-ng, metric: recall, dist: 0.5, against: nope, min: -1}\n");
+  SuiteOptions o;
+  o.seconds = 4.0;
+  o.quiet = true;
+  o.out = dir / "out";
+  const SuiteOutcome s = run_suite(scenarios::load_suite(file), o);
+  REQUIRE(s.jobs.size() == 4);
+  for (const auto& j : s.jobs) {
+    if (j.job.criteria.empty()) continue;
+    const auto base = std::find_if(s.jobs.begin(), s.jobs.end(), [&](const JobOutcome& x) {
+      return x.result.source.name == "box_crossing" && x.job.seed == j.job.seed;
+    });
+    REQUIRE(base != s.jobs.end());
+    REQUIRE(j.criteria.size() == 3);
+    const double mine = j.result.detectors.front().at(0.5).recall, theirs = base->result.detectors.front().at(0.5).recall;
+    REQUIRE(j.criteria[0].actual);
+    CHECK(*j.criteria[0].actual == Approx(mine - theirs));
+    CHECK(*j.criteria[0].reference == Approx(theirs));
+    CHECK(j.criteria[0].pass);
+    REQUIRE(j.criteria[1].actual);
+    CHECK(*j.criteria[1].actual ==
+          Approx(j.result.detectors.front().ms_total / base->result.detectors.front().ms_total - 1.0));
+    CHECK_FALSE(j.criteria[2].actual);  // no job of that name: the criterion fails, value unknown
+    CHECK_FALSE(j.criteria[2].pass);
+    CHECK(j.criteria[2].describe() == "storm-ng recall@0.5 - nope >= -1");
+  }
+  // suite.json keeps the reference, and reads back.
+  const SuiteOutcome back = read_suite(dir / "out" / "suite.json");
+  CHECK(back.jobs[2].criteria[0].criterion.against == "box_crossing");
+  CHECK(back.jobs[2].criteria[0].reference);
+  CHECK(test::read_file(dir / "out" / "junit.xml").find("job nope (same seed) not in the results") != std::string::npos);
 }

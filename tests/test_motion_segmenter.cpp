@@ -57,8 +57,15 @@ TEST_CASE("MOS: a box moving through free space is dynamic, the room around it i
   INFO("box: " << c.moving_dynamic << " of " << c.moving << "; static: " << c.static_dynamic << " of "
                << c.static_points);
   CHECK(c.moving > 2000);
-  CHECK(double(c.moving_dynamic) > 0.7 * double(c.moving));
+  // 0.67 (0.75 before the edge guard): the box's lowest 0.2-0.3 m, 2-4 m from a sensor 0.5 m up,
+  // lies where only rays within 3 deg of the field of view's lower edge reach, and those carve no
+  // free space (detector/README.md, "Moving platforms": grazing the floor, they cannot be trusted).
+  CHECK(double(c.moving_dynamic) > 0.62 * double(c.moving));
   CHECK(double(c.static_dynamic) < 0.002 * double(c.static_points));
+  detector::MosConfig no_guard;
+  no_guard.edge_guard_deg = 0;
+  const Counts all = run(scene.world, scene.rig, 45, 20, no_guard);
+  CHECK(double(all.moving_dynamic) > 0.7 * double(all.moving));
 }
 
 TEST_CASE("MOS: a box appearing in observed free space is dynamic at once, static tau_o after it parks",

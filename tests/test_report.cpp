@@ -83,7 +83,8 @@ TEST_CASE("storm report writes every file and its tables equal results.json", "[
   INFO(log);
   REQUIRE(rc == 0);
   for (const char* f : {"README.md", "index.html", "report.json", "curves.png", "breakdown_visibility.png",
-                        "breakdown_proximity.png", "breakdown_speed.png", "breakdown_kind.png"}) {
+                        "breakdown_proximity.png", "breakdown_speed.png", "breakdown_kind.png",
+                        "breakdown_sensor_speed.png"}) {
     INFO(f);
     CHECK(fs::file_size(out / f) > 100);
   }
@@ -119,7 +120,7 @@ TEST_CASE("storm report writes every file and its tables equal results.json", "[
     ++images;
     rest = m.suffix();
   }
-  CHECK(images == 5);
+  CHECK(images == 6);
   // Runtime table and provenance.
   CHECK(md.find("## Table III: runtime, ms per scan") != std::string::npos);
   CHECK(md.find("storm-sil version ") != std::string::npos);

@@ -62,8 +62,8 @@ TEST_CASE("every file under scenarios/ loads and builds", "[scenarios]") {
       CHECK(built.world.bodies().size() == built.spec.actors.size());
     }
   }
-  CHECK(files >= 25);   // paper, reference, stress, ci
-  CHECK(suites == 3);   // ci, fidelity, paper
+  CHECK(files >= 33);   // paper, reference, stress, ci, platform
+  CHECK(suites == 4);   // ci, fidelity, paper, platform
 }
 
 TEST_CASE("procedural placement: deterministic per seed, overlap-free, for every count up to 31",

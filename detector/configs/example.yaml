@@ -17,7 +17,7 @@ storm-ng:
     fov_min: -7.0       # deg, the sensor's vertical field of view (sensor frame)
     fov_max: 52.0
     edge_guard: 3.0     # deg: rays this close to the field of view's edges ...
-    edge_margin: 2.0    # m: ... stop marking free space this far short of their point
+    edge_margin: 11.0   # m: ... stop marking free space this far short of their point (11: none)
   cluster:
     voxel: 0.2          # m, 26-neighbour connectivity
     min_points: 3

@@ -1,5 +1,7 @@
 name: quad_11_short
-description: A quadcopter at up to 4 m/s among 11 obstacles for 15 s.
+description: >-
+  A quadcopter at up to 4 m/s among 11 obstacles for 15 s, roaming (it keeps moving: a random
+  path's quadcopter could stall and hover still, and a still quadcopter is static to the MOS).
 seed: 203
 duration: 15.0
 room:
@@ -9,4 +11,4 @@ obstacles:
 sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
 actors:
-  - {kind: quadcopter, max_speed: 4.0, max_accel: 8.0, path: {type: random, goals: 15}}
+  - {kind: quadcopter, max_speed: 4.0, max_accel: 8.0, path: {type: roam}}

@@ -31,13 +31,13 @@ jobs:
       - {detector: storm, metric: recall, dist: 0.5, min: 0.85}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
       - {detector: storm, metric: ms_per_scan, max: 200}
-  - scenario: ../ci/quad_11_short.yaml         # measured: storm-ng R 0.52/0.92 P 0.95/1.00
+  - scenario: ../ci/quad_11_short.yaml         # measured (roaming since issue 21): storm-ng R 0.82/0.86 P 1.00/1.00, storm R 0.81/0.86
     criteria:
-      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.4}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.7}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.9}
       - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.05}
-      - {detector: storm, metric: recall, dist: 0.5, min: 0.4}
-  - scenario: ../paper/humans_16.yaml          # measured: storm-ng R 0.93/0.53 P 1.00/1.00, storm R 0.95/0.53, dynablox R 0.77/0.38
+      - {detector: storm, metric: recall, dist: 0.5, min: 0.7}
+  - scenario: ../paper/humans_16.yaml          # measured: storm-ng R 0.92/0.51 P 1.00/1.00, storm R 0.94/0.51, dynablox R 0.77/0.38
     criteria:
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
@@ -46,7 +46,7 @@ jobs:
       - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.9}
       - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
-  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.84/0.63, dynablox R 0.42/0.34
+  - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.77/0.58, storm R 0.77/0.58, dynablox R 0.42/0.34
     criteria:
       - {detector: storm, metric: recall, dist: 0.5, min: 0.5}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
