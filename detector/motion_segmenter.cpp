@@ -30,6 +30,24 @@ void MosConfig::validate() const {
         fmt::format("mos.min_range = {}, max_range = {}: need 0 <= min < max", min_range, max_range));
 }
 
+namespace {
+// Calls visit(flat index) for voxel idx and each of its 26 neighbours inside the grid, in order,
+// until visit returns false; returns whether none did.
+template <typename Visit>
+bool each_neighbour(const OccupancyGrid& g, size_t idx, Visit&& visit) {
+  const auto nx = static_cast<size_t>(g.dims().x()), ny = static_cast<size_t>(g.dims().y());
+  const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
+                          static_cast<int>(idx / (nx * ny)));
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+        if (g.inside(q) && !visit(g.flat(q))) return false;
+      }
+  return true;
+}
+}  // namespace
+
 MotionSegmenter::MotionSegmenter(const MosConfig& config) : config_(config) { config_.validate(); }
 
 void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark) {
@@ -128,18 +146,9 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   const auto now = static_cast<float>(frame.stamp);
   for (const size_t idx : touched_)
     if (occ_mark_[idx] == mark || free_mark_[idx] == mark) observed_[idx] = 1;
-  const auto nx = static_cast<size_t>(dims.x()), ny = static_cast<size_t>(dims.y());
   // Whether every neighbour of voxel idx has been observed (voxels outside the grid count as observed).
   const auto neighbours_observed = [&](size_t idx) {
-    const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
-                            static_cast<int>(idx / (nx * ny)));
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-          if (g.inside(q) && !observed_[g.flat(q)]) return false;
-        }
-    return true;
+    return each_neighbour(g, idx, [&](size_t q) { return observed_[q] != 0; });
   };
   for (const size_t idx : touched_) {
     Voxel& v = g.at(idx);
@@ -166,16 +175,11 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     }
   }
   // Dynablox: a voxel that stopped being free space takes its neighbours along.
-  for (const size_t idx : unfree_) {
-    const Eigen::Vector3i c(static_cast<int>(idx % nx), static_cast<int>(idx / nx % ny),
-                            static_cast<int>(idx / (nx * ny)));
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-          if (g.inside(q)) g.at(g.flat(q)).free = 0;
-        }
-  }
+  for (const size_t idx : unfree_)
+    each_neighbour(g, idx, [&](size_t q) {
+      g.at(q).free = 0;
+      return true;
+    });
   unfree_.clear();
   return out;
 }
