@@ -19,5 +19,5 @@ YAML
 "$STORM" suite scenarios/suites/platform.yaml --jobs 2 --quiet --resume --out "$WORK/after" > "$WORK/after.txt" || true
 "$STORM" suite scenarios/suites/platform.yaml --jobs 2 --quiet --resume --detector-config "$WORK/before.yaml" \
   --out "$WORK/before" > "$WORK/before.txt" || true
-tail -1 "$WORK/after.txt"
+grep "^suite " "$WORK/after.txt"
 python3 reports/platform_table.py "$WORK/after" "$WORK/before"
