@@ -122,6 +122,9 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
           touch(qi, mark);
         }
   }
+  const auto sine_deg = [](double deg) { return std::sin(std::clamp(deg, -90.0, 90.0) * (M_PI / 180.0)); };
+  const double sin_edge_lo = sine_deg(config_.fov_min_deg + config_.edge_guard_deg);
+  const double sin_edge_hi = sine_deg(config_.fov_max_deg - config_.edge_guard_deg);
   // Free space: from the sensor to free_margin before each point; one ray per end voxel (the
   // rays into one 0.2 m voxel cross nearly the same voxels: casting each cost 2-3x the time).
   for (size_t i = 0; i < n; ++i) {
@@ -132,12 +135,10 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     const Eigen::Vector3d d = out.world[i] - origin[i];
     const double len = d.norm();
     double margin = config_.free_margin;
-    if (config_.edge_guard_deg > 0) {
+    if (config_.edge_guard_deg > 0) {  // elevation < lo or > hi, as z / r against their sines
       const FramePoint& p = frame.points[i];
       const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
-      const double elev = std::asin(std::clamp(p.z / r, -1.0, 1.0)) * (180.0 / M_PI);
-      if (elev < config_.fov_min_deg + config_.edge_guard_deg || elev > config_.fov_max_deg - config_.edge_guard_deg)
-        margin = std::max(margin, config_.edge_margin);
+      if (p.z < r * sin_edge_lo || p.z > r * sin_edge_hi) margin = std::max(margin, config_.edge_margin);
     }
     if (len <= margin) continue;
     traverse_free(origin[i], origin[i] + d * ((len - margin) / len), mark);

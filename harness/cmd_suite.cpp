@@ -72,8 +72,6 @@ void add_suite_flags(cxxopts::OptionAdder& add) {
   add("h,help", "show this help");
 }
 
-std::vector<uint64_t> seeds_flag(const std::string& s);
-
 int cmd_suite(int argc, char** argv) {
   cxxopts::Options opts(
       "storm suite",

@@ -62,6 +62,23 @@ void scoring_json(json& into, const std::array<Counts, kCurvePoints>& counts) {
   into["curve"] = curve;
 }
 
+// A recall bin: its truth, and those found and the recall at the three table distances.
+json bin_json(const BinCounts& c) {
+  json found, recall;
+  for (size_t t = 0; t < 3; ++t) {
+    found[dist_key(kTableDist[t])] = c.found[t];
+    recall[dist_key(kTableDist[t])] =
+        c.truth ? static_cast<double>(c.found[t]) / static_cast<double>(c.truth) : 0.0;
+  }
+  return {{"truth", c.truth}, {"found", found}, {"recall", recall}};
+}
+BinCounts read_bin(const json& b) {
+  BinCounts c;
+  c.truth = b.at("truth").get<size_t>();
+  for (size_t t = 0; t < 3; ++t) c.found[t] = b.at("found").at(dist_key(kTableDist[t])).get<size_t>();
+  return c;
+}
+
 json causes_json(const std::map<std::string, size_t>& got, const std::vector<std::string>& names) {
   json j;
   for (const auto& n : names) {
@@ -125,26 +142,14 @@ json results_json(const RunResult& r) {
       eps.push_back({{"what", e.what}, {"cause", e.cause}, {"id", e.id}, {"first_frame", e.first},
                      {"last_frame", e.last}, {"frames", e.frames}});
     dj["episodes"] = eps;
-    {
-      json found, recall;
-      for (size_t t = 0; t < 3; ++t) {
-        found[dist_key(kTableDist[t])] = d.visible.found[t];
-        recall[dist_key(kTableDist[t])] =
-            d.visible.truth ? static_cast<double>(d.visible.found[t]) / static_cast<double>(d.visible.truth) : 0.0;
-      }
-      dj["visible"] = {{"truth", d.visible.truth}, {"found", found}, {"recall", recall}};
-    }
+    dj["visible"] = bin_json(d.visible);
     json bj;
     for (const auto& [attr, bins] : d.breakdown) {
       json arr = json::array();
       for (const auto& [bin, c] : bins) {
-        json found, recall;
-        for (size_t t = 0; t < 3; ++t) {
-          found[dist_key(kTableDist[t])] = c.found[t];
-          recall[dist_key(kTableDist[t])] =
-              c.truth ? static_cast<double>(c.found[t]) / static_cast<double>(c.truth) : 0.0;
-        }
-        arr.push_back({{"bin", bin}, {"truth", c.truth}, {"found", found}, {"recall", recall}});
+        json e = {{"bin", bin}};
+        e.update(bin_json(c));
+        arr.push_back(e);
       }
       bj[attr] = arr;
     }
@@ -301,11 +306,7 @@ RunResult read_results(const std::filesystem::path& file) {
           if (n.get<size_t>()) d.fn_causes[cause] = n.get<size_t>();
         for (const auto& [cause, n] : dj.at("causes").at("false_positives").items())
           if (n.get<size_t>()) d.fp_causes[cause] = n.get<size_t>();
-        if (dj.contains("visible")) {
-          const auto& vj = dj.at("visible");
-          d.visible.truth = vj.at("truth").get<size_t>();
-          for (size_t t = 0; t < 3; ++t) d.visible.found[t] = vj.at("found").at(dist_key(kTableDist[t])).get<size_t>();
-        }
+        if (dj.contains("visible")) d.visible = read_bin(dj.at("visible"));
         for (const auto& e : dj.value("episodes", json::array()))
           d.episodes.push_back({e.at("what").get<std::string>(), e.at("cause").get<std::string>(),
                                 e.at("id").get<int64_t>(), e.at("first_frame").get<uint64_t>(),
@@ -313,12 +314,7 @@ RunResult read_results(const std::filesystem::path& file) {
       }
       for (const auto& [attr, arr] : dj.at("breakdown").items()) {
         auto& out = d.breakdown[attr];
-        for (const auto& b : arr) {
-          BinCounts c;
-          c.truth = b.at("truth").get<size_t>();
-          for (size_t t = 0; t < 3; ++t) c.found[t] = b.at("found").at(dist_key(kTableDist[t])).get<size_t>();
-          out.emplace_back(b.at("bin").get<std::string>(), c);
-        }
+        for (const auto& b : arr) out.emplace_back(b.at("bin").get<std::string>(), read_bin(b));
       }
       const auto& w = dj.at("warnings");
       d.warnings.rejected_frames = w.at("rejected_frames").get<size_t>();

@@ -44,6 +44,10 @@ Simulator::Simulator(World& world, SensorRig rig, const SimulatorConfig& config)
   if (!(config_.velocity_sigma >= 0 && config_.velocity_sigma <= 10))
     throw std::invalid_argument(fmt::format("sensor.odometry_noise.velocity_sigma = {}: allowed 0 .. 10 m/s",
                                             config_.velocity_sigma));
+  Rng drng(config_.seed, kEstimateStream);  // the run's drift direction and sense of turn
+  const double dir = 2 * M_PI * drng.uniform();
+  drift_dir_ = Vec3(std::cos(dir), std::sin(dir), 0);
+  drift_turn_ = drng.uniform() < 0.5 ? -1.0 : 1.0;
 }
 
 double Simulator::frame_start(uint64_t frame) const {
@@ -216,14 +220,10 @@ Scan Simulator::scan(uint64_t frame) {
     const OdometryModel& m = config_.odometry;
     const double t_lag = std::max(rig_.platform->t_begin(), out.stamp - m.latency);
     const double flown = distance_flown(t_lag);
-    Rng drng(config_.seed, kEstimateStream);  // the run's drift direction and sense of turn
-    const double dir = 2 * M_PI * drng.uniform();
-    const double turn = drng.uniform() < 0.5 ? -1.0 : 1.0;
     Rng nrng(config_.seed, kEstimateStream + 1 + frame);
-    Vec3 e(std::cos(dir), std::sin(dir), 0);
-    e *= m.drift * flown;
+    Vec3 e = drift_dir_ * (m.drift * flown);
     for (int k = 0; k < 3; ++k) e[k] += nrng.normal() * m.position_sigma;
-    const double yaw_err = turn * m.yaw_drift * flown + nrng.normal() * m.yaw_sigma;
+    const double yaw_err = drift_turn_ * m.yaw_drift * flown + nrng.normal() * m.yaw_sigma;
     const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw_err, Vec3::UnitZ()).toRotationMatrix();
     out.odometry.poses.t0 = out.sensor_poses.t0;
     out.odometry.poses.dt = out.sensor_poses.dt;

@@ -77,6 +77,8 @@ class Simulator {
   SensorRig rig_;
   SimulatorConfig config_;
   mutable std::vector<double> flown_;  // distance_flown at 0, 10 ms, 20 ms, ...
+  Vec3 drift_dir_ = Vec3::UnitX();     // estimated odometry: the run's horizontal drift direction
+  double drift_turn_ = 1.0;            // ... and its heading drift's sense
   Mid360Pattern pattern_;
   std::vector<Ray> rays_;  // reused across frames
   std::vector<RayHit> hits_;
