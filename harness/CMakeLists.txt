@@ -1,5 +1,6 @@
 add_library(storm_harness STATIC
   cmd_bench.cpp
+  cmd_evaluate.cpp
   cmd_fidelity.cpp
   cmd_report.cpp
   external.cpp

@@ -32,6 +32,8 @@ const std::vector<Verb>& verbs() {
       {"dataset", "write GridNet's training data (SemanticKITTI-MOS layout + BEV targets) from a recipe",
        cmd_dataset},
       {"train", "train GridNet on a dataset (models/gridnet.pt)", cmd_train},
+      {"evaluate", "GridNet on a dataset's val/test: cells, false blobs, storm-ng misses it recovers",
+       cmd_evaluate},
       {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
        cmd_simulate},
       {"scenario", "check scenario and suite files, draw a scenario's top view", cmd_scenario},

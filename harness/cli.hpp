@@ -42,6 +42,7 @@ int cmd_sweep(int argc, char** argv);
 int cmd_fidelity(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);
 int cmd_train(int argc, char** argv);
+int cmd_evaluate(int argc, char** argv);
 int cmd_simulate(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_scenario(int argc, char** argv);

@@ -1,9 +1,12 @@
 // storm dataset / storm train: GridNet's training data from the simulator, and training it.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include <unistd.h>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -34,6 +37,7 @@ struct RecipeEntry {
 struct Recipe {
   std::string name;
   double seconds = 0;  // 0: each scenario's duration
+  std::string target = "footprint";  // footprint: every moving actor's xy box; visible: cells of its returns
   std::vector<RecipeEntry> entries;
 };
 
@@ -49,10 +53,17 @@ Recipe load_recipe(const std::string& file) {
     scenarios::fail({file, e.mark.line + 1}, "YAML syntax error: " + e.msg);
   }
   const scenarios::detail::Reader r(file);
-  r.only_keys(root, {"name", "description", "seconds", "splits"}, "the recipe");
+  r.only_keys(root, {"name", "description", "seconds", "target", "splits"}, "the recipe");
   Recipe rec;
   if (const auto n = scenarios::detail::Reader::get(root, "name")) rec.name = r.string(n, "name");
   rec.seconds = r.number(root, "seconds", "seconds", 0.0, 0.0, 3600.0, "s");
+  if (const auto t = scenarios::detail::Reader::get(root, "target")) {
+    rec.target = r.string(t, "target");
+    if (rec.target != "footprint" && rec.target != "visible")
+      r.fail_at(t, fmt::format("target '{}': allowed footprint (every moving actor's xy box) or visible (the "
+                               "cells of its returns in the scan)",
+                               rec.target));
+  }
   const auto splits = scenarios::detail::Reader::get(root, "splits");
   if (!splits) r.fail_at(root, "splits is required: train, val and test lists of {scenario, seeds}");
   r.only_keys(splits, {"train", "val", "test"}, "splits");
@@ -140,11 +151,23 @@ int cmd_dataset(int argc, char** argv) {
     sim::ensure_writable_dir(dir / "bev");
     for (uint64_t k = 0; k < frames; ++k) {
       const sim::Scan scan = simulator.scan(k);
-      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
-      for (const auto& t : scan.truth)
-        if (t.velocity.norm() > 0.2) boxes.emplace_back(t.box.min, t.box.max);  // moving actors only
-      const auto grid =
-          models::target_grid(bev, models::grid_center(bev, scan.T_world_sensor.translation()), boxes);
+      const Eigen::Vector2d center = models::grid_center(bev, scan.T_world_sensor.translation());
+      std::vector<uint8_t> grid;
+      if (rec.target == "visible") {
+        std::vector<uint32_t> moving;
+        for (const auto& t : scan.truth)
+          if (t.velocity.norm() > 0.2) moving.push_back(t.id);
+        std::vector<Eigen::Vector3d> returns;
+        for (const auto& p : scan.points)
+          if (p.label != 0 && std::find(moving.begin(), moving.end(), p.label) != moving.end())
+            returns.push_back(scan.T_world_sensor * Eigen::Vector3d(p.x, p.y, p.z));
+        grid = models::visible_target_grid(bev, center, scan.T_world_sensor.translation(), returns);
+      } else {
+        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
+        for (const auto& t : scan.truth)
+          if (t.velocity.norm() > 0.2) boxes.emplace_back(t.box.min, t.box.max);  // moving actors only
+        grid = models::target_grid(bev, center, boxes);
+      }
       sim::write_file_atomic(dir / "bev" / fmt::format("{:06d}.bin", k), models::encode_target(grid));
       writer.write(scan);
     }
@@ -162,8 +185,9 @@ int cmd_dataset(int argc, char** argv) {
         out / "bev.yaml",
         fmt::format("# BEV target grids in <split>/<sequence>/bev/NNNNNN.bin: uint8, row-major\n"
                     "resolution: {}\ncells: {}\ncentre: sensor position snapped to the cell lattice\n"
-                    "moving_speed: 0.2  # m/s: actors faster than this are dynamic\n",
-                    bev.resolution, bev.cells));
+                    "moving_speed: 0.2  # m/s: actors faster than this are dynamic\n"
+                    "target: {}  # footprint: each moving actor's xy box; visible: the cells of its returns\n",
+                    bev.resolution, bev.cells, rec.target));
   }
   size_t total = 0;
   for (const auto& [s, n] : scans_per_split) total += n;
@@ -242,13 +266,27 @@ int cmd_train(int argc, char** argv) {
     std::fflush(stdout);
   };
   const bool quiet = r.count("quiet") > 0;
+  // Without a terminal (a background run writing a log) a line every 250 steps instead of the bar.
+  const bool tty = ::isatty(2) == 1;
+  auto t_epoch = std::chrono::steady_clock::now();
   o.progress = [&](int step, int steps, double loss) {
     if (quiet) return;
-    if (!bar)
-      bar = std::make_unique<Progress>(fmt::format("epoch {}", ++epoch), static_cast<uint64_t>(steps), true);
+    if (step == 1) {
+      ++epoch;
+      t_epoch = std::chrono::steady_clock::now();
+    }
+    if (!tty) {
+      if (step % 250 == 0 || step == steps) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
+        fmt::print("epoch {} step {}/{}: train loss {:.4f}, {:.1f} samples/s\n", epoch, step, steps, loss,
+                   s > 0 ? step * o.batch / s : 0.0);
+        std::fflush(stdout);
+      }
+      return;
+    }
+    if (!bar) bar = std::make_unique<Progress>(fmt::format("epoch {}", epoch), static_cast<uint64_t>(steps), true);
     bar->set_label(fmt::format("epoch {} loss {:.4f}", epoch, loss));
     bar->advance();
-    (void)step;
   };
   const auto rep = models::train_gridnet(dataset, out, o);
   fmt::print(

@@ -25,8 +25,15 @@ Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, i
 }
 
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
-  // Points of each cell, in scan order, at most max_points.
-  std::map<int64_t, std::vector<Eigen::Vector4d>> by_cell;  // grid-frame x y z, intensity
+  // Points of each cell, in scan order, at most max_points: one stable sort by cell (a map of
+  // vectors cost as much as the training step's convolutions).
+  struct Q {
+    int64_t cell;
+    double x, y, z;  // grid frame
+    float i;         // intensity
+  };
+  std::vector<Q> q;
+  q.reserve(scan.points.size());
   for (const auto& p : scan.points) {
     const Eigen::Vector3d ps(p[0], p[1], p[2]);
     const double r = ps.norm();
@@ -35,38 +42,43 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
     if (w.z() < c.z_min || w.z() > c.z_max) continue;
     const int64_t cell = cell_of(c, center, w.head<2>());
     if (cell < 0) continue;
-    auto& v = by_cell[cell];
-    if (static_cast<int>(v.size()) < c.max_points)
-      v.emplace_back(w.x() - center.x(), w.y() - center.y(), w.z(), std::isfinite(p[3]) ? p[3] : 0.f);
+    q.push_back({cell, w.x() - center.x(), w.y() - center.y(), w.z(), std::isfinite(p[3]) ? p[3] : 0.f});
   }
+  std::stable_sort(q.begin(), q.end(), [](const Q& a, const Q& b) { return a.cell < b.cell; });
+  size_t P = 0;
+  for (size_t i = 0; i < q.size(); ++i) P += i == 0 || q[i].cell != q[i - 1].cell;
   Pillars out;
-  out.pillars = static_cast<int>(by_cell.size());
-  const size_t P = by_cell.size(), N = static_cast<size_t>(c.max_points);
+  out.pillars = static_cast<int>(P);
+  const size_t N = static_cast<size_t>(c.max_points);
   out.features.assign(kPointFeatures * N * P, 0.f);
   out.mask.assign(N * P, 0.f);
   out.cells.reserve(P);
   size_t pi = 0;
-  for (const auto& [cell, pts] : by_cell) {
+  for (size_t a = 0; a < q.size(); ++pi) {
+    size_t e = a;
+    while (e < q.size() && q[e].cell == q[a].cell) ++e;
+    const size_t b = std::min(e, a + N);  // the first max_points in scan order
+    const int64_t cell = q[a].cell;
     out.cells.push_back(cell);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& q : pts) mean += q.head<3>();
-    mean /= static_cast<double>(pts.size());
+    for (size_t k = a; k < b; ++k) mean += Eigen::Vector3d(q[k].x, q[k].y, q[k].z);
+    mean /= static_cast<double>(b - a);
     const Eigen::Vector2d cc = cell_center(c, Eigen::Vector2d::Zero(), cell);
-    for (size_t n = 0; n < pts.size(); ++n) {
-      const auto& q = pts[n];
-      const float f[kPointFeatures] = {static_cast<float>(0.1 * q.x()),
-                                       static_cast<float>(0.1 * q.y()),
-                                       static_cast<float>(0.5 * q.z()),
-                                       static_cast<float>(q[3] / 255.0),
-                                       static_cast<float>(5.0 * (q.x() - mean.x())),
-                                       static_cast<float>(5.0 * (q.y() - mean.y())),
-                                       static_cast<float>(5.0 * (q.z() - mean.z())),
-                                       static_cast<float>(5.0 * (q.x() - cc.x())),
-                                       static_cast<float>(5.0 * (q.y() - cc.y()))};
+    for (size_t n = 0; n < b - a; ++n) {
+      const Eigen::Vector4d v(q[a + n].x, q[a + n].y, q[a + n].z, q[a + n].i);
+      const float f[kPointFeatures] = {static_cast<float>(0.1 * v.x()),
+                                       static_cast<float>(0.1 * v.y()),
+                                       static_cast<float>(0.5 * v.z()),
+                                       static_cast<float>(v[3] / 255.0),
+                                       static_cast<float>(5.0 * (v.x() - mean.x())),
+                                       static_cast<float>(5.0 * (v.y() - mean.y())),
+                                       static_cast<float>(5.0 * (v.z() - mean.z())),
+                                       static_cast<float>(5.0 * (v.x() - cc.x())),
+                                       static_cast<float>(5.0 * (v.y() - cc.y()))};
       for (int k = 0; k < kPointFeatures; ++k) out.features[(static_cast<size_t>(k) * N + n) * P + pi] = f[k];
       out.mask[n * P + pi] = 1.f;
     }
-    ++pi;
+    a = e;
   }
   return out;
 }
@@ -89,6 +101,18 @@ std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& cent
         if (cc.x() >= lo.x() && cc.x() <= hi.x() && cc.y() >= lo.y() && cc.y() <= hi.y())
           g[static_cast<size_t>(cell)] = 1;
       }
+  }
+  return g;
+}
+
+std::vector<uint8_t> visible_target_grid(const BevConfig& c, const Eigen::Vector2d& center,
+                                         const Eigen::Vector3d& sensor_position,
+                                         const std::vector<Eigen::Vector3d>& returns) {
+  std::vector<uint8_t> g(static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells), 0);
+  for (const auto& p : returns) {
+    if (p.z() < c.z_min || p.z() > c.z_max || (p - sensor_position).norm() < c.min_range) continue;
+    const int64_t cell = cell_of(c, center, p.head<2>());
+    if (cell >= 0) g[static_cast<size_t>(cell)] = 1;
   }
   return g;
 }

@@ -64,6 +64,14 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
 std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& center,
                                  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& boxes);
 
+/// The visible target: 1 for every cell that holds a return of a moving actor in this scan
+/// (`returns`: those returns, world frame, as pillarize places them: by the scan's pose; the
+/// points pillarize drops, outside z_min .. z_max or nearer than min_range, are dropped here too).
+/// A hidden mover is no target: the network is not taught to paint people where none is seen.
+std::vector<uint8_t> visible_target_grid(const BevConfig& c, const Eigen::Vector2d& center,
+                                         const Eigen::Vector3d& sensor_position,
+                                         const std::vector<Eigen::Vector3d>& returns);
+
 /// 1 inside the radius (cells the loss and the output use).
 std::vector<uint8_t> radius_mask(const BevConfig& c);
 

@@ -42,9 +42,20 @@ std::vector<fs::path> list_sequences(const fs::path& split_dir) {
   return out;
 }
 
-Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
+std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k) {
+  const fs::path f = s.dir / "velodyne" / fmt::format("{:06d}.bin", k);
+  const std::string bin = read_all(f);
+  if (bin.size() % 16) throw DatasetError(fmt::format("{}: not whole float32 x4 points", f.string()));
+  std::vector<std::array<float, 4>> pts(bin.size() / 16);
+  std::memcpy(pts.data(), bin.data(), bin.size());
+  for (auto& p : pts) p[3] *= 255.f;
+  return pts;
+}
+
+Sequence load_sequence(const fs::path& dir, const BevConfig& c, bool points) {
   Sequence s;
   s.name = dir.filename().string();
+  s.dir = dir;
   const auto poses = lines_of(dir / "poses.txt");
   const auto odo = lines_of(dir / "odometry.csv");
   const size_t n = poses.size();
@@ -68,12 +79,9 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c) {
       throw DatasetError(fmt::format("{}:{}: short row", (dir / "odometry.csv").string(), k + 2));
     in.v_body = {row[9], row[10], row[11]};
     const std::string stem = fmt::format("{:06d}", k);
-    const std::string bin = read_all(dir / "velodyne" / (stem + ".bin"));
-    if (bin.size() % 16) throw DatasetError(
-          fmt::format("{}: not whole float32 x4 points", (dir / "velodyne" / (stem + ".bin")).string()));
-    in.points.resize(bin.size() / 16);
-    std::memcpy(in.points.data(), bin.data(), bin.size());
-    for (auto& p : in.points) p[3] *= 255.f;
+    if (points) in.points = read_points(s, k);
+    else if (!fs::is_regular_file(dir / "velodyne" / (stem + ".bin")))
+      throw DatasetError(fmt::format("{}: cannot read the file", (dir / "velodyne" / (stem + ".bin")).string()));
     std::string t = read_all(dir / "bev" / (stem + ".bin"));
     if (t.size() != cells)
       throw DatasetError(fmt::format("{}: {} bytes, expected {} (cells^2): a dataset of another grid?",

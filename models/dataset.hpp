@@ -20,13 +20,17 @@ struct DatasetError : std::runtime_error {
 
 struct Sequence {
   std::string name;
-  std::vector<ScanInput> scans;
+  std::filesystem::path dir;
+  std::vector<ScanInput> scans;               // without points when loaded with points = false
   std::vector<std::vector<uint8_t>> targets;  // per scan, cells^2
 };
 
 /// Reads one complete sequence (poses.txt marks it complete). Throws DatasetError naming
-/// the file on anything missing or inconsistent.
-Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config);
+/// the file on anything missing or inconsistent. With `points` false the scans' points stay on
+/// disk (30,000 training scans are 10 GB of points): read_points fetches them per sample.
+Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config, bool points = true);
+/// Scan k's points (velodyne/NNNNNN.bin, intensity scaled back to 0..255).
+std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k);
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
 std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
 

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "models/gridnet_net.hpp"
 #include "models/model_file.hpp"
 
 namespace storm::models {
@@ -40,7 +41,13 @@ void GridNetConfig::validate() const {
     throw std::invalid_argument(
         "gridnet: channel counts: allowed 1 .. 1024 (pfn, latent, velocity), 1 .. 4096 (lstm_hidden), 2 .. 256 "
         "(width)");
-  const double lstm_weights = 4.0 * lstm_hidden * (latent_channels * std::pow(bev.cells / 8.0, 2) + lstm_hidden);
+  if (temporal != 0 && temporal != 1)
+    throw std::invalid_argument(
+        fmt::format("gridnet: temporal = {}: allowed 0 (flat LSTM) or 1 (convolutional LSTM)", temporal));
+  if (temporal == 1 && lstm_hidden > 512)
+    throw std::invalid_argument(fmt::format(
+        "gridnet: a convolutional LSTM of {} state channels: allowed up to 512", lstm_hidden));
+  const double lstm_weights = temporal == 1 ? 0.0 : 4.0 * lstm_hidden * (latent_channels * std::pow(bev.cells / 8.0, 2) + lstm_hidden);
   if (lstm_weights > 2e8)  // 0.8 GB of LSTM weights; the shipped model has 3.3 M
     throw std::invalid_argument(fmt::format(
         "gridnet: an LSTM of {:.0f} M weights (latent {} x {} cells, hidden {}): allowed up to 200 M",
@@ -51,80 +58,14 @@ std::string torch_config() { return at::show_config(); }
 
 namespace {
 
-struct NetImpl : nn::Module {
-  GridNetConfig c;
-  int g, g8;
-  nn::Conv2d pfn{nullptr}, e1{nullptr}, e2{nullptr}, e3{nullptr}, fuse{nullptr}, head{nullptr};
-  nn::Linear vel1{nullptr}, vel2{nullptr}, fc{nullptr};
-  nn::LSTM lstm{nullptr};
-  nn::ConvTranspose2d d3{nullptr}, d2{nullptr}, d1{nullptr};
-
-  explicit NetImpl(const GridNetConfig& cfg) : c(cfg), g(cfg.bev.cells), g8(cfg.bev.cells / 8) {
-    const int C = c.pfn_channels, L = c.latent_channels, T = c.history, W = c.width;
-    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, C, 1)));
-    e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, W, 3).stride(2).padding(1)));
-    e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(W, 2 * W, 3).stride(2).padding(1)));
-    e3 = register_module("e3", nn::Conv2d(nn::Conv2dOptions(2 * W, L, 3).stride(2).padding(1)));
-    vel1 = register_module("vel1", nn::Linear(3, c.velocity_features));
-    vel2 = register_module("vel2", nn::Linear(c.velocity_features, c.velocity_features));
-    lstm = register_module(
-        "lstm",
-        nn::LSTM(nn::LSTMOptions(L * g8 * g8 + c.velocity_features, c.lstm_hidden).batch_first(true)));
-    fc = register_module("fc", nn::Linear(c.lstm_hidden, L * g8 * g8));
-    d3 = register_module(
-        "d3", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(L + T * L, W, 4).stride(2).padding(1)));
-    d2 = register_module(
-        "d2", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(W + T * 2 * W, W, 4).stride(2).padding(1)));
-    d1 = register_module(
-        "d1", nn::ConvTranspose2d(nn::ConvTranspose2dOptions(W + T * W, W / 2, 4).stride(2).padding(1)));
-    // Full resolution: the decoder's output with every scan's pillar canvas (1x1: per-cell
-    // differences between the aligned scans, where a walker moves a cell in 0.2 s).
-    fuse = register_module("fuse", nn::Conv2d(nn::Conv2dOptions(W / 2 + T * C, W, 1)));
-    head = register_module("head", nn::Conv2d(nn::Conv2dOptions(W, 1, 1)));
-  }
-
-  struct Enc {
-    Tensor canvas, a, b, z;  // [n, C, g, g], [n, W, g/2, g/2], [n, 2W, g/4, g/4], [n, L, g/8, g/8]
-  };
-  // feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding)
-  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells) {
-    const int64_t n = feats.size(0), P = feats.size(3);
-    Tensor x = torch::relu(pfn->forward(feats)) * mask;  // padded points -> 0, below every real ReLU output
-    x = std::get<0>(x.max(2));                           // [n, C, P]
-    Tensor canvas = torch::zeros({n, c.pfn_channels, static_cast<int64_t>(g) * g + 1}, x.options());
-    canvas = canvas.scatter(2, cells.unsqueeze(1).expand({n, c.pfn_channels, P}), x);
-    canvas = canvas.narrow(2, 0, static_cast<int64_t>(g) * g).view({n, c.pfn_channels, g, g});
-    Enc e;
-    e.canvas = canvas;
-    e.a = torch::relu(e1->forward(canvas));
-    e.b = torch::relu(e2->forward(e.a));
-    e.z = torch::relu(e3->forward(e.b));
-    return e;
-  }
-  // Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] -> logits [B, g*g].
-  Tensor decode(const Enc& e, const Tensor& vel, int64_t B) {
-    const int64_t T = c.history, L = c.latent_channels, W = c.width;
-    const Tensor lat = e.z.reshape({B, T, -1});
-    const Tensor v = torch::relu(vel2->forward(torch::relu(vel1->forward(vel))));
-    const Tensor out = std::get<0>(lstm->forward(torch::cat({lat, v}, 2)));
-    const Tensor h = out.select(1, T - 1);
-    Tensor x = torch::relu(fc->forward(h)).view({B, L, g8, g8});
-    x = torch::relu(d3->forward(torch::cat({x, e.z.reshape({B, T * L, g8, g8})}, 1)));
-    x = torch::relu(d2->forward(torch::cat({x, e.b.reshape({B, T * 2 * W, 2 * g8, 2 * g8})}, 1)));
-    x = torch::relu(d1->forward(torch::cat({x, e.a.reshape({B, T * W, 4 * g8, 4 * g8})}, 1)));
-    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, T * c.pfn_channels, g, g})}, 1)));
-    return head->forward(x).view({B, static_cast<int64_t>(g) * g});
-  }
-};
-TORCH_MODULE(Net);
-
 std::string config_string(const GridNetConfig& c) {
   return fmt::format(
       "storm-gridnet/2 resolution={} cells={} max_points={} z_min={} z_max={} min_range={} radius={} "
       "history={} "
-      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={} width={}",
+      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={} width={}{}",
       c.bev.resolution, c.bev.cells, c.bev.max_points, c.bev.z_min, c.bev.z_max, c.bev.min_range,
-      c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden, c.width);
+      c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden, c.width,
+      c.temporal == 0 ? "" : fmt::format(" temporal={}", c.temporal));
 }
 
 GridNetConfig parse_config(const std::string& s, const std::string& file) {
@@ -134,6 +75,7 @@ GridNetConfig parse_config(const std::string& s, const std::string& file) {
   if (tag != "storm-gridnet/2")
     throw ModelError(fmt::format("{}: format '{}': expected storm-gridnet/2", file, tag.substr(0, 40)));
   GridNetConfig c;
+  c.temporal = 0;  // files without the key hold the flat LSTM (they were written before it existed)
   for (std::string kv; in >> kv;) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) throw ModelError(fmt::format("{}: bad configuration entry '{}'", file, kv));
@@ -165,6 +107,8 @@ GridNetConfig parse_config(const std::string& s, const std::string& file) {
       c.velocity_features = static_cast<int>(v);
     else if (k == "lstm_hidden")
       c.lstm_hidden = static_cast<int>(v);
+    else if (k == "temporal")
+      c.temporal = static_cast<int>(v);
     else if (k == "width")  // absent in files before it existed: 32, their size
       c.width = static_cast<int>(v);
     else
@@ -221,16 +165,16 @@ Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& sa
 
 struct GridNet::Impl {
   GridNetConfig cfg;
-  Net net{nullptr};
+  std::shared_ptr<net::Base> net;
   std::unique_ptr<torch::optim::Adam> adam;
   std::string card;
   Tensor radius_mask;
   // inference cache
   std::deque<ScanInput> raw;
-  std::deque<NetImpl::Enc> enc;
+  std::deque<net::Enc> enc;
   Eigen::Vector2d cache_center = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 
-  explicit Impl(const GridNetConfig& c) : cfg(c), net(Net(c)) {
+  explicit Impl(const GridNetConfig& c) : cfg(c), net(net::make(c)) {
     const auto m = models::radius_mask(c.bev);
     std::vector<float> mf(m.begin(), m.end());
     radius_mask = from(mf, {static_cast<int64_t>(mf.size())});
@@ -440,7 +384,7 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   m.enc.push_back(encode_one(scan));
   while (static_cast<int>(m.raw.size()) > m.cfg.history) m.raw.pop_front(), m.enc.pop_front();
   if (static_cast<int>(m.raw.size()) < m.cfg.history) return {};
-  NetImpl::Enc e;
+  net::Enc e;
   std::vector<Tensor> cv, a, b2, z;
   std::vector<float> vel;
   for (size_t t = 0; t < m.enc.size(); ++t) {

@@ -1,12 +1,12 @@
 #pragma once
 // GridNet (paper, Sec. III-B), behind an interface free of LibTorch headers: a PointPillars pillar
 // feature net (a 1x1 convolution over [scans, 9, points, pillars], max over points) scattered to
-// the BEV grid, a 2D conv encoder to a 16 x 14 x 14 latent per scan, concatenated with an MLP
-// embedding of the body velocity, an LSTM over the last T = 3 scans, and a 2D conv decoder to one
-// dynamic logit per cell. Differs from the paper: the decoder also takes skip connections from
-// every scan's encoder levels and, at full resolution, every scan's pillar canvas (U-Net style;
-// the scans are ego-aligned, so their differences show motion where it is, which a 256-wide LSTM
-// state cannot localise to 0.2 m).
+// the BEV grid, a 2D conv encoder per scan, an MLP embedding of the body velocity, an LSTM over the
+// last T = 3 scans, and a 2D conv decoder to one dynamic logit per cell. The LSTM is convolutional
+// by default (`temporal` 1: its state is a 28 x 28 map, so it can say where, not only whether);
+// `temporal` 0 is the first shipped model's flat 256-wide LSTM. Differs from the paper: the
+// decoder also takes skips from every scan's encoder and, at full resolution, every scan's
+// pillar canvas (the scans are ego-aligned, so their differences show motion where it is).
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -20,11 +20,12 @@ namespace storm::models {
 
 struct GridNetConfig {
   BevConfig bev;
+  int temporal = 1;       // 1: convolutional LSTM (the default); 0: the flat LSTM of the first model
   int history = 3;        // T scans
-  int pfn_channels = 32;  // C
-  int latent_channels = 16;
-  int velocity_features = 32;
-  int lstm_hidden = 256;
+  int pfn_channels = 16;  // C
+  int latent_channels = 16;    // temporal 0 only: the flat latent's channels at 1/8 resolution
+  int velocity_features = 16;
+  int lstm_hidden = 32;   // temporal 1: the state's channels at 1/4 resolution; 0: the LSTM's width
   int width = 32;  // encoder/decoder channels: W, 2W at 1/2 and 1/4 resolution, W and W/2 back up
   void validate() const;
 };

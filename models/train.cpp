@@ -26,7 +26,7 @@ struct Loaded {
 
 Loaded load_split(const fs::path& dir, const GridNetConfig& c) {
   Loaded l;
-  for (const auto& p : list_sequences(dir)) l.seqs.push_back(load_sequence(p, c.bev));
+  for (const auto& p : list_sequences(dir)) l.seqs.push_back(load_sequence(p, c.bev, false));
   for (size_t s = 0; s < l.seqs.size(); ++s)
     for (size_t k = static_cast<size_t>(c.history - 1); k < l.seqs[s].scans.size(); ++k)
       l.samples.emplace_back(s, k);
@@ -36,8 +36,18 @@ Loaded load_split(const fs::path& dir, const GridNetConfig& c) {
 Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::pair<size_t, size_t>>& which) {
   std::vector<std::vector<Pillars>> pil(which.size());
   std::vector<std::vector<Eigen::Vector3d>> vel(which.size());
-  for (size_t i = 0; i < which.size(); ++i)
-    make_sample(c.bev, l.seqs[which[i].first].scans, which[i].second, c.history, pil[i], vel[i]);
+  for (size_t i = 0; i < which.size(); ++i) {
+    // The sample's window of T scans with their points, read from disk (scan 0 repeated before
+    // the start, as make_sample does).
+    const auto& [s, k] = which[i];
+    std::vector<ScanInput> window;
+    for (int t = c.history - 1; t >= 0; --t) {
+      const size_t j = k >= static_cast<size_t>(t) ? k - static_cast<size_t>(t) : 0;
+      window.push_back(l.seqs[s].scans[j]);
+      window.back().points = read_points(l.seqs[s], j);
+    }
+    make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i]);
+  }
   Batch b = make_batch(c.bev, pil, vel);
   b.target.clear();
   for (const auto& [s, k] : which) {

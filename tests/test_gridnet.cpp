@@ -83,6 +83,16 @@ TEST_CASE("pillarisation: each point's features land in its cell", "[gridnet]") 
   size_t on = 0;
   for (auto v : t) on += v;
   CHECK(on == 2);  // centres (1.1, 2.1) and (1.3, 2.1)
+  // The visible target: only the cells holding the mover's returns, in the scan's z band and
+  // beyond min_range of the sensor.
+  const Vector3d sensor(1.0, 2.0, 0.5);
+  const auto v = models::visible_target_grid(
+      c, center, sensor,
+      {Vector3d(1.05, 2.05, 1.0), Vector3d(1.15, 2.1, 0.4), Vector3d(1.3, 2.1, 5.0), Vector3d(1.1, 2.1, 0.55)});
+  on = 0;
+  for (auto x : v) on += x;
+  CHECK(on == 1);  // (1.3, 2.1) is above z_max; (1.1, 2.1, 0.55) is 0.12 m from the sensor but shares the cell
+  CHECK(v[static_cast<size_t>(cell_a)] == 1);
   std::vector<float> prob(t.begin(), t.end());
   const auto dets = models::dynamic_cells_to_detections(c, center, prob, 0.5f);
   REQUIRE(dets.size() == 1);
@@ -102,7 +112,9 @@ TEST_CASE("the loss equals a hand computation on 2 x 2 cells", "[gridnet]") {
 
 TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical outputs", "[gridnet]") {
   models::set_torch_threads(1);
-  const auto c = tiny();
+  auto c = tiny();
+  SECTION("the convolutional LSTM (the default)") { c.temporal = 1; }
+  SECTION("the flat LSTM of the first model") { c.temporal = 0; }
   models::GridNet net(c, 7);
   // Two samples of 3 scans: a "person" column of points moving 0.5 m per scan past a wall.
   std::vector<std::vector<models::Pillars>> pil(2);
@@ -168,7 +180,17 @@ TEST_CASE("model files: missing, truncated or foreign files are clear errors", "
   const std::string good =
       "resolution=0.5 cells=16 max_points=4 z_min=-0.5 z_max=2.5 min_range=0.5 radius=4 history=3 "
       "pfn_channels=8 latent_channels=4 velocity_features=4 lstm_hidden=16";
-  CHECK(models::GridNet::load(with_config("same.pt", "storm-gridnet/2 " + good)).parameters() == net.parameters());
+  CHECK(models::GridNet::load(with_config("same.pt", "storm-gridnet/2 " + good + " temporal=1")).parameters() ==
+        net.parameters());
+  // A file without the key holds the flat LSTM (the first shipped model's), and loads as one.
+  auto flat_cfg = tiny();
+  flat_cfg.temporal = 0;
+  models::GridNet flat(flat_cfg, 1);
+  test::write_text(dir / "flat.pt", models::model_file("storm-gridnet/2 " + good, flat.archive()));
+  CHECK(models::GridNet::load((dir / "flat.pt").string()).parameters() == flat.parameters());
+  CHECK(models::GridNet::load((dir / "flat.pt").string()).config().temporal == 0);
+  CHECK_THROWS_WITH(models::GridNet::load(with_config("t2.pt", "storm-gridnet/2 " + good + " temporal=2")),
+                    Catch::Contains("temporal = 2: allowed 0 (flat LSTM) or 1 (convolutional LSTM)"));
   CHECK_THROWS_WITH(models::GridNet::load(with_config("v9.pt", "storm-gridnet/9 " + good)),
                     Catch::Contains("v9.pt: format 'storm-gridnet/9': expected storm-gridnet/2"));
   CHECK_THROWS_WITH(models::GridNet::load(with_config("key.pt", "storm-gridnet/2 cells=16 colour=3")),
@@ -181,8 +203,8 @@ TEST_CASE("model files: missing, truncated or foreign files are clear errors", "
                     Catch::Contains("odd.pt: gridnet: cells = 20: allowed a multiple of 8"));
   CHECK_THROWS_WITH(models::GridNet::load(with_config("big.pt", "storm-gridnet/2 cells=1024 lstm_hidden=4096")),
                     Catch::Contains("allowed up to 200 M"));
-  std::string other = "storm-gridnet/2 " + good;
-  other.replace(other.find("cells=16"), 8, "cells=24");
+  std::string other = "storm-gridnet/2 " + good + " temporal=1";
+  other.replace(other.find("lstm_hidden=16"), 14, "lstm_hidden=12");  // the state's channels
   CHECK_THROWS_WITH(models::GridNet::load(with_config("shape.pt", other)),
                     Catch::Contains("shape.pt: weights do not match the configuration"));
   // The header guards the archive: truncation, a flipped byte, another header are caught before
@@ -288,7 +310,7 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   const std::string data = (dir / "d").string(), a = (dir / "a.pt").string(), b = (dir / "b.pt").string();
   std::tie(rc, out) = test::shell("train " + data + " --epochs 2 --threads 1 --quiet --out " + a);
   REQUIRE(rc == 0);
-  CHECK(out.find("trained 4536609 parameters, 2 epochs") != std::string::npos);
+  CHECK(out.find("trained 167121 parameters, 2 epochs") != std::string::npos);
   std::tie(rc, out) =
       test::shell("train " + data + " --epochs 2 --threads 1 --quiet --max-minutes 0.00001 --out " + b);
   REQUIRE(rc == 0);
@@ -310,6 +332,36 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
       test::shell("dataset " + (dir / "leak.yaml").string() + " --out " + (dir / "e").string());
   CHECK(rc == 2);
   CHECK(out.find("seed 5 is in both train and test") != std::string::npos);
+  // target: visible marks only the cells that hold the walker's returns: near its footprint, fewer.
+  test::write_text(dir / "visible.yaml", "seconds: 1.0\ntarget: visible\nsplits:\n  train:\n    - {scenario: " +
+                                             src + "/scenarios/ci/human_04_short.yaml, seeds: [5]}\n");
+  std::tie(rc, out) =
+      test::shell("dataset " + (dir / "visible.yaml").string() + " --quiet --out " + (dir / "v").string());
+  REQUIRE(rc == 0);
+  CHECK(test::read_file(dir / "v" / "bev.yaml").find("target: visible") != std::string::npos);
+  const auto vis = models::load_sequence(dir / "v" / "train" / "human_04_short-s5", c, false);
+  CHECK(vis.scans.front().points.empty());  // the points stay on disk
+  CHECK(models::read_points(vis, 9).size() == s.scans[9].points.size());
+  size_t vis_on = 0, far = 0;
+  for (size_t cell = 0; cell < vis.targets.back().size(); ++cell) {
+    if (!vis.targets.back()[cell]) continue;
+    ++vis_on;
+    bool near = false;  // within one cell of a footprint cell
+    for (size_t o = 0; o < s.targets.back().size(); ++o)
+      near = near || (s.targets.back()[o] &&
+                      (models::cell_center(c, {0, 0}, static_cast<int64_t>(cell)) -
+                       models::cell_center(c, {0, 0}, static_cast<int64_t>(o)))
+                              .cwiseAbs()
+                              .maxCoeff() <= 0.21);
+    far += !near;
+  }
+  CHECK(vis_on >= 1);
+  CHECK(vis_on <= on + 4);
+  CHECK(far == 0);
+  test::write_text(dir / "bad.yaml", "target: boxes\nsplits:\n  train: []\n");
+  std::tie(rc, out) = test::shell("dataset " + (dir / "bad.yaml").string() + " --out " + (dir / "w").string());
+  CHECK(rc == 2);
+  CHECK(out.find("target 'boxes': allowed footprint") != std::string::npos);
 }
 
 TEST_CASE("storm, the full detector, tracks a walker with the shipped model and reports GridNet's time",

@@ -1,0 +1,157 @@
+// storm evaluate: GridNet measured where it matters (issue 17): cell scores against the dataset's
+// targets, blobs and false blobs per scan, and the share of storm-ng's missed visible movers that
+// a GridNet blob would recover, on the validation and test splits of a dataset.
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "detector/detector.hpp"
+#include "harness/cli.hpp"
+#include "harness/progress.hpp"
+#include "harness/source.hpp"
+#include "models/dataset.hpp"
+#include "models/gridnet.hpp"
+
+namespace storm::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct EvalCounts {
+  size_t scans = 0, tp = 0, fp = 0, fn = 0;  // cells at the threshold, against the dataset's targets
+  size_t blobs = 0, false_blobs = 0;         // blobs: components of >= min_cells cells
+  size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
+};
+
+double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
+
+// One sequence: storm-ng and GridNet side by side on its frames (the first `skip` frames are the
+// maps' warm-up and are not counted).
+void evaluate_sequence(const fs::path& dir, models::GridNet& net, double threshold, int min_cells,
+                       double gate, uint64_t skip, EvalCounts& n) {
+  SourceInfo info;
+  auto src = recorded_source(dir, info);
+  if (!src->has_truth()) throw InputError(fmt::format("{}: no truth.csv: not a dataset sequence", dir.string()));
+  models::Sequence seq = models::load_sequence(dir, net.config().bev, false);
+  auto ng = detector::make_detector("storm-ng");
+  net.reset_cache();
+  const auto& bev = net.config().bev;
+  const auto mask = models::radius_mask(bev);
+  for (uint64_t k = 0; k < src->frames(); ++k) {
+    const SourceFrame f = src->get(k);
+    const auto tracks = ng->process(f.frame);
+    Eigen::Vector2d center;
+    const auto prob = net.infer(detector::gridnet_input(f.frame), center);
+    if (k < skip || prob.empty()) continue;
+    ++n.scans;
+    const auto& target = seq.targets[static_cast<size_t>(k)];
+    for (size_t c = 0; c < prob.size(); ++c) {
+      if (!mask[c]) continue;
+      const bool p = prob[c] >= static_cast<float>(threshold), y = target[c] != 0;
+      n.tp += p && y;
+      n.fp += p && !y;
+      n.fn += !p && y;
+    }
+    const auto blobs = models::dynamic_cells_to_detections(bev, center, prob, static_cast<float>(threshold), min_cells);
+    std::vector<const TruthObject*> moving;
+    for (const auto& t : f.truth)
+      if (t.velocity.norm() > 0.2 && xy_dist(t.center, center) <= bev.radius) moving.push_back(&t);
+    n.blobs += blobs.size();
+    for (const auto& b : blobs) {
+      bool near = false;
+      for (const auto* t : moving) near = near || xy_dist(t->center, b) <= gate;
+      n.false_blobs += !near;
+    }
+    for (const auto* t : moving) {
+      if (t->returns == 0) continue;  // hidden: nobody's miss
+      ++n.visible;
+      bool hit = false;
+      for (const auto& tr : tracks) hit = hit || xy_dist(t->center, tr.position.head<2>()) <= gate;
+      if (hit) {
+        ++n.ng_hit;
+        continue;
+      }
+      ++n.ng_missed;
+      bool rec = false;
+      for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
+      n.recovered += rec;
+    }
+  }
+}
+
+double ratio(size_t a, size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+}  // namespace
+
+int cmd_evaluate(int argc, char** argv) {
+  cxxopts::Options opts(
+      "storm evaluate",
+      "GridNet where it matters, on a dataset of storm dataset: per split, cell precision / recall /\n"
+      "IoU against the targets, blobs and false blobs per scan (a blob: a component of --min-cells\n"
+      "cells at --threshold; false: no moving actor's centre within --gate), and of the visible\n"
+      "movers storm-ng misses (no track within --gate), the share a GridNet blob within --gate\n"
+      "would recover. Choose thresholds on val; report test.\n\n"
+      "example:\n  storm evaluate data/gridnet --model models/gridnet.pt --splits val,test\n");
+  auto add = opts.add_options();
+  add("model", "model file", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
+  add("splits", "comma-separated splits", cxxopts::value<std::string>()->default_value("val,test"));
+  add("threshold", "cell probability", cxxopts::value<double>()->default_value("0.5"));
+  add("min-cells", "cells of a blob", cxxopts::value<int>()->default_value("1"));
+  add("gate", "m, xy: a blob or track this near a mover's centre is on it", cxxopts::value<double>()->default_value("0.5"));
+  add("skip", "first frames of each sequence left out (the maps' warm-up)", cxxopts::value<uint64_t>()->default_value("20"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("quiet", "no progress bar");
+  add("h,help", "show this help");
+  add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
+  opts.parse_positional({"dataset"});
+  opts.positional_help("DATASET");
+  const auto r = opts.parse(argc, argv);
+  if (r.count("help")) {
+    fmt::print("{}\n", opts.help());
+    return 0;
+  }
+  if (!r.count("dataset") || r["dataset"].as<std::vector<std::string>>().size() != 1)
+    throw UsageError("name one dataset folder (storm dataset writes one)");
+  const fs::path dataset = r["dataset"].as<std::vector<std::string>>().front();
+  const double threshold = r["threshold"].as<double>(), gate = r["gate"].as<double>();
+  const int min_cells = r["min-cells"].as<int>();
+  if (!(threshold > 0 && threshold < 1)) throw UsageError(fmt::format("--threshold {}: allowed (0, 1)", threshold));
+  if (!(gate > 0 && gate <= 5)) throw UsageError(fmt::format("--gate {}: allowed (0, 5] m", gate));
+  if (min_cells < 1 || min_cells > 1000) throw UsageError(fmt::format("--min-cells {}: allowed 1 .. 1000", min_cells));
+  models::set_torch_threads(r["threads"].as<int>());
+  models::GridNet net = models::GridNet::load(detector::model_path(r["model"].as<std::string>()));
+  std::vector<std::string> splits;
+  {
+    std::string s = r["splits"].as<std::string>();
+    for (size_t a = 0; a <= s.size();) {
+      const size_t b = std::min(s.find(',', a), s.size());
+      if (b > a) splits.push_back(s.substr(a, b - a));
+      a = b + 1;
+    }
+  }
+  fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
+             r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
+  fmt::print("{:<6} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>8} {:>8} {:>10}\n", "split", "scans", "IoU", "P",
+             "R", "blobs/s", "false/s", "visible", "ng miss", "recovered");
+  for (const auto& split : splits) {
+    const auto seqs = models::list_sequences(dataset / split);
+    if (seqs.empty()) throw InputError(fmt::format("{}: no complete sequences", (dataset / split).string()));
+    EvalCounts n;
+    Progress bar(split, seqs.size(), !r.count("quiet"));
+    for (const auto& dir : seqs) {
+      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), n);
+      bar.advance();
+    }
+    bar.finish();
+    fmt::print("{:<6} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>8} {:>8} {:>5} {:>4.0f}%\n", split,
+               n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp), ratio(n.tp, n.tp + n.fn),
+               ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans), n.visible, n.ng_missed, n.recovered,
+               100 * ratio(n.recovered, n.ng_missed));
+  }
+  return 0;
+}
+
+}  // namespace storm::harness

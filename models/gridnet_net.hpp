@@ -1,0 +1,36 @@
+#pragma once
+// GridNet's LibTorch modules (internal to models/: gridnet.cpp and gridnet_net.cpp include it, and
+// nothing else should: LibTorch headers compile slowly). Two temporal parts share one interface:
+//   temporal 0 ("lstm", the first shipped model): a 256-wide LSTM over the flattened 14 x 14
+//     latent of each scan, a linear layer back, a decoder with skips from every scan's encoder;
+//   temporal 1 ("convlstm", the default): a convolutional LSTM over the 28 x 28 feature maps of
+//     the aligned scans (space kept in the state: MotionBEV's, 4DMOS's and LiDAR-MOS's lesson),
+//     a decoder with skips from every scan's 56 x 56 features and full-resolution canvases.
+#include <memory>
+
+#include <torch/torch.h>
+
+#include "models/gridnet.hpp"
+
+namespace storm::models::net {
+
+/// One scan's (or a batch of scans') encodings, what the inference cache keeps per scan.
+struct Enc {
+  torch::Tensor canvas;  // [n, C, g, g]: the pillar canvas
+  torch::Tensor a;       // [n, W, g/2, g/2]
+  torch::Tensor b;       // [n, 2W, g/4, g/4]
+  torch::Tensor z;       // lstm: [n, L, g/8, g/8]; convlstm: the input half of the gates [n, 4H, g/4, g/4]
+};
+
+struct Base : torch::nn::Module {
+  /// feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding).
+  virtual Enc encode(const torch::Tensor& feats, const torch::Tensor& mask, const torch::Tensor& cells) = 0;
+  /// Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] ->
+  /// logits [B, g*g].
+  virtual torch::Tensor decode(const Enc& e, const torch::Tensor& vel, int64_t B) = 0;
+};
+
+/// The network of a configuration (its `temporal` picks the kind).
+std::shared_ptr<Base> make(const GridNetConfig& c);
+
+}  // namespace storm::models::net

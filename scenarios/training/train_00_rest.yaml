@@ -1,0 +1,14 @@
+name: train_00_rest
+description: >-
+  GridNet's training worlds (models/recipe.yaml): 1 person walks among 0 obstacles, the sensor resting on a quadcopter at the room centre (the paper's setting).
+seed: 1
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
+  motion: {type: static}
+actors:
+  - {kind: human, height: 1.73, speed: 1.4, path: {type: roam}}

@@ -1,0 +1,18 @@
+name: train_10_flight
+description: >-
+  GridNet's training worlds (models/recipe.yaml): 1 person walks among 10 obstacles, the sensor flying a 1.0 m square at 1.0 m/s, heading fixed.
+seed: 11
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 10, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 2.2}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 1.0], rpy: [0, 0, 0]}
+  keep_out: 1.3
+  motion: {type: flight, points: [[1.0, 0, 1.0], [1.0, 1.0, 1.0], [0, 1.0, 1.0]], loop: true, speed: 1.0, max_accel: 1.0, heading: fixed, hover: 0.03}
+actors:
+  - {kind: human, height: 1.85, speed: 0.8, path: {type: roam}}

@@ -1,0 +1,21 @@
+name: train_10_hover
+description: >-
+  GridNet's training worlds (models/recipe.yaml): 4 people walk among 10 obstacles, the sensor's quadcopter holding position at 1 m (5 cm RMS wander).
+seed: 11
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 10, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 1.2}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 1.0], rpy: [0, 0, 0]}
+  keep_out: 1.0
+  motion: {type: flight, hover: 0.05}
+actors:
+  - {kind: human, height: 1.83, speed: 1.5, path: {type: roam}}
+  - {kind: human, height: 1.56, speed: 0.9, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.57, speed: 1.3, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.67, speed: 1.6, path: {type: roam}, start: 6.0}

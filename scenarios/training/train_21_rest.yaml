@@ -1,0 +1,17 @@
+name: train_21_rest
+description: >-
+  GridNet's training worlds (models/recipe.yaml): 1 person walks among 21 obstacles, the sensor resting on a quadcopter at the room centre (the paper's setting).
+seed: 22
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 21, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 0.8}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
+  motion: {type: static}
+actors:
+  - {kind: human, height: 1.67, speed: 1.0, path: {type: roam}}

@@ -1,0 +1,20 @@
+name: train_26_rest
+description: >-
+  GridNet's training worlds (models/recipe.yaml): 4 people walk among 26 obstacles, the sensor resting on a quadcopter at the room centre (the paper's setting).
+seed: 27
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 26, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 0.8}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
+  motion: {type: static}
+actors:
+  - {kind: human, height: 1.76, speed: 0.9, path: {type: roam}}
+  - {kind: human, height: 1.62, speed: 0.8, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.6, speed: 0.6, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.62, speed: 1.4, path: {type: roam}, start: 6.0}
