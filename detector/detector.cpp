@@ -153,7 +153,12 @@ DetectorConfig default_config(const std::string& name) {
   if (name == "storm-ng") return c;
   if (name == "dynablox") return c;  // its own section, `dynablox` (the original's defaults)
   if (name == "lvdot-nc") return c;  // its own section, `lvdot`
-  if (name == "storm") return c;     // STORM NG's defaults plus gridnet
+  if (name == "storm") {  // STORM NG's defaults plus gridnet
+    // Chosen on the validation seeds (models/README.md): without it a 2D cell beside a person's
+    // new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict precision.
+    c.tracker.explained_2d = true;
+    return c;
+  }
   throw std::invalid_argument(
       fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc", name));
 }

@@ -22,7 +22,7 @@ struct TrackerConfig {
   // after max_2d_only s without a 3D detection (a static false cell must not hold a track forever).
   double max_2d_only = 1.0;
   double min_speed_2d = 0.3;  // m/s: a track that does not move is not recovered by 2D cells
-  bool explained_2d = false;  // a 2D cell within the gate of a 3D detection recovers nothing
+  bool explained_2d = false;  // a 2D cell within the gate of a 3D detection recovers nothing (storm: true)
   void validate() const;
 };
 

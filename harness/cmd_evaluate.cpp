@@ -23,6 +23,7 @@ namespace {
 struct EvalCounts {
   size_t scans = 0, tp = 0, fp = 0, fn = 0;  // cells at the threshold, against the dataset's targets
   size_t blobs = 0, false_blobs = 0;         // blobs: components of >= min_cells cells
+  size_t far_blobs = 0;                      // false and more than 1 m from every actor, moving or not
   size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
 };
 
@@ -61,9 +62,11 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
       if (t.velocity.norm() > 0.2 && xy_dist(t.center, center) <= bev.radius) moving.push_back(&t);
     n.blobs += blobs.size();
     for (const auto& b : blobs) {
-      bool near = false;
+      bool near = false, any = false;
       for (const auto* t : moving) near = near || xy_dist(t->center, b) <= gate;
+      for (const auto& t : f.truth) any = any || xy_dist(t.center, b) <= 1.0;
       n.false_blobs += !near;
+      n.far_blobs += !near && !any;
     }
     for (const auto* t : moving) {
       if (t->returns == 0) continue;  // hidden: nobody's miss
@@ -93,7 +96,7 @@ int cmd_evaluate(int argc, char** argv) {
       "IoU against the targets, blobs and false blobs per scan (a blob: a component of --min-cells\n"
       "cells at --threshold; false: no moving actor's centre within --gate), and of the visible\n"
       "movers storm-ng misses (no track within --gate), the share a GridNet blob within --gate\n"
-      "would recover. Choose thresholds on val; report test.\n\n"
+      "would recover. far/s: false blobs more than 1 m from every actor, moving or not. Choose thresholds on val; report test.\n\n"
       "example:\n  storm evaluate data/gridnet --model models/gridnet.pt --splits val,test\n");
   auto add = opts.add_options();
   add("model", "model file", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
@@ -103,6 +106,7 @@ int cmd_evaluate(int argc, char** argv) {
   add("gate", "m, xy: a blob or track this near a mover's centre is on it", cxxopts::value<double>()->default_value("0.5"));
   add("skip", "first frames of each sequence left out (the maps' warm-up)", cxxopts::value<uint64_t>()->default_value("20"));
   add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("per-sequence", "a row per sequence too");
   add("quiet", "no progress bar");
   add("h,help", "show this help");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
@@ -134,22 +138,36 @@ int cmd_evaluate(int argc, char** argv) {
   }
   fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
-  fmt::print("{:<6} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>8} {:>8} {:>10}\n", "split", "scans", "IoU", "P",
-             "R", "blobs/s", "false/s", "visible", "ng miss", "recovered");
+  const bool per_sequence = r.count("per-sequence") > 0;
+  const auto row = [](const std::string& what, const EvalCounts& n) {
+    fmt::print("{:<24} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>6.2f} {:>8} {:>8} {:>5} {:>4.0f}%\n",
+               what.substr(0, 24), n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp),
+               ratio(n.tp, n.tp + n.fn), ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans),
+               ratio(n.far_blobs, n.scans), n.visible, n.ng_missed, n.recovered, 100 * ratio(n.recovered, n.ng_missed));
+  };
+  fmt::print("{:<24} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>6} {:>8} {:>8} {:>10}\n", "split", "scans", "IoU", "P",
+             "R", "blobs/s", "false/s", "far/s", "visible", "ng miss", "recovered");
   for (const auto& split : splits) {
     const auto seqs = models::list_sequences(dataset / split);
     if (seqs.empty()) throw InputError(fmt::format("{}: no complete sequences", (dataset / split).string()));
     EvalCounts n;
     Progress bar(split, seqs.size(), !r.count("quiet"));
+    std::vector<std::pair<std::string, EvalCounts>> each;
     for (const auto& dir : seqs) {
-      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), n);
+      EvalCounts one;
+      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), one);
+      for (auto [to, from] : {std::pair{&n.scans, one.scans}, {&n.tp, one.tp}, {&n.fp, one.fp}, {&n.fn, one.fn},
+                              {&n.blobs, one.blobs}, {&n.false_blobs, one.false_blobs}, {&n.far_blobs, one.far_blobs},
+                              {&n.visible, one.visible}, {&n.ng_missed, one.ng_missed},
+                              {&n.recovered, one.recovered}, {&n.ng_hit, one.ng_hit}})
+        *to += from;
+      each.emplace_back(dir.filename().string(), one);
       bar.advance();
     }
     bar.finish();
-    fmt::print("{:<6} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>8} {:>8} {:>5} {:>4.0f}%\n", split,
-               n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp), ratio(n.tp, n.tp + n.fn),
-               ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans), n.visible, n.ng_missed, n.recovered,
-               100 * ratio(n.recovered, n.ng_missed));
+    if (per_sequence)
+      for (const auto& [name, one] : each) row("  " + name, one);
+    row(split, n);
   }
   return 0;
 }

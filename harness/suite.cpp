@@ -78,6 +78,7 @@ std::string CriterionResult::describe() const {
   std::string s = c.detector + " " + c.metric;
   if (c.dist) s += fmt::format("@{}", *c.dist);
   if (!c.against.empty()) s += " - " + c.against + (c.metric == "ms_per_scan" ? " (ratio - 1)" : "");
+  if (!c.versus.empty()) s += " - " + c.versus + (c.metric == "ms_per_scan" ? " (ratio - 1)" : "");
   if (c.min) s += fmt::format(" >= {}", *c.min);
   if (c.min && c.max) s += " and";
   if (c.max) s += fmt::format(" <= {}", *c.max);
@@ -101,9 +102,10 @@ size_t SuiteOutcome::bad_input() const {
 }
 
 namespace {
-std::optional<double> criterion_value(const scenarios::Criterion& c, const RunResult& r) {
+std::optional<double> criterion_value(const scenarios::Criterion& c, const RunResult& r,
+                                      const std::string& detector) {
   const auto d = std::find_if(r.detectors.begin(), r.detectors.end(),
-                              [&](const DetectorResult& x) { return x.name == c.detector; });
+                              [&](const DetectorResult& x) { return x.name == detector; });
   if (d == r.detectors.end()) return std::nullopt;
   if (c.metric == "ms_per_scan") return d->ms_total;
   const Metrics m = d->at(std::round(*c.dist * 20.0) / 20.0, parse_scoring(c.scoring));
@@ -118,10 +120,10 @@ std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criteri
                                             const std::function<const RunResult*(const std::string&)>& find) {
   std::vector<CriterionResult> out;
   for (const auto& c : criteria) {
-    CriterionResult cr{c, criterion_value(c, r), false};
-    if (cr.actual && !c.against.empty()) {
-      const RunResult* ref = find ? find(c.against) : nullptr;
-      const auto base = ref ? criterion_value(c, *ref) : std::nullopt;
+    CriterionResult cr{c, criterion_value(c, r, c.detector), false};
+    if (cr.actual && (!c.against.empty() || !c.versus.empty())) {
+      const RunResult* ref = c.versus.empty() ? (find ? find(c.against) : nullptr) : &r;
+      const auto base = ref ? criterion_value(c, *ref, c.versus.empty() ? c.detector : c.versus) : std::nullopt;
       if (!base) {
         cr.actual.reset();
       } else {

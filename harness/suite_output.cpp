@@ -43,8 +43,9 @@ json suite_json(const SuiteOutcome& s) {
       cj["min"] = c.criterion.min ? json(*c.criterion.min) : json(nullptr);
       cj["max"] = c.criterion.max ? json(*c.criterion.max) : json(nullptr);
       cj["actual"] = c.actual ? json(*c.actual) : json(nullptr);
-      if (!c.criterion.against.empty()) {
-        cj["against"] = c.criterion.against;
+      if (!c.criterion.against.empty() || !c.criterion.versus.empty()) {
+        if (!c.criterion.against.empty()) cj["against"] = c.criterion.against;
+        if (!c.criterion.versus.empty()) cj["versus"] = c.criterion.versus;
         cj["reference"] = c.reference ? json(*c.reference) : json(nullptr);
       }
       cj["pass"] = c.pass;
@@ -123,6 +124,9 @@ std::string junit_xml(const SuiteOutcome& s) {
                      : !c.criterion.against.empty()
                          ? fmt::format("detector {} or job {} (same seed) not in the results", c.criterion.detector,
                                        c.criterion.against)
+                     : !c.criterion.versus.empty()
+                         ? fmt::format("detector {} or {} not in the results", c.criterion.detector,
+                                       c.criterion.versus)
                          : fmt::format("detector {} not in the results", c.criterion.detector);
         cases += fmt::format(">\n      <failure message=\"{}\"/>\n    </testcase>\n", xml_escape(msg));
       }
@@ -176,6 +180,7 @@ SuiteOutcome read_suite(const fs::path& file) {
         if (!cj.at("max").is_null()) c.criterion.max = cj.at("max").get<double>();
         if (!cj.at("actual").is_null()) c.actual = cj.at("actual").get<double>();
         c.criterion.against = cj.value("against", std::string());
+        c.criterion.versus = cj.value("versus", std::string());
         if (cj.contains("reference") && !cj.at("reference").is_null()) c.reference = cj.at("reference").get<double>();
         c.pass = cj.at("pass").get<bool>();
         const std::string where = cj.at("where").get<std::string>();
@@ -205,7 +210,9 @@ void print_summary(std::FILE* out, const SuiteOutcome& s) {
     for (const auto& c : jo.criteria) {
       const auto& k = c.criterion;
       const std::string name = k.detector + " " + k.metric + (k.dist ? fmt::format("@{}", *k.dist) : "") +
-                               (k.against.empty() ? "" : " - " + k.against);
+                               (k.against.empty() ? "" : " - " + k.against) +
+                               (k.versus.empty() ? "" : " - " + k.versus) +
+                               (k.scoring == "paper" ? "" : " (" + k.scoring + ")");
       const std::string expected = (k.min ? fmt::format(">= {}", *k.min) : "") + (k.min && k.max ? " " : "") +
                                    (k.max ? fmt::format("<= {}", *k.max) : "");
       fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", jo.job.id, name, expected,

@@ -390,7 +390,7 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
       for (size_t k = 0; k < cr.size(); ++k) {
         const std::string cw = fmt::format("{}.criteria[{}]", where, k);
         const YAML::Node c = cr[k];
-        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring", "against"}, cw);
+        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring", "against", "versus"}, cw);
         Criterion crit;
         crit.origin = r.at(c);
         const YAML::Node det = Reader::get(c, "detector"), met = Reader::get(c, "metric");
@@ -411,6 +411,13 @@ SuiteSpec parse_suite(const std::string& text, const std::string& file) {
           if (!std::regex_match(crit.against, std::regex("[a-z0-9_-]+")))
             r.fail_at(a, fmt::format("{}.against = '{}': a scenario name ([a-z0-9_-]+) of another job of the suite",
                                      cw, crit.against.substr(0, 100)));
+        }
+        if (const auto v = Reader::get(c, "versus")) {
+          crit.versus = r.choice(v, cw + ".versus", s.detectors);
+          if (crit.versus == crit.detector)
+            r.fail_at(v, fmt::format("{}.versus = '{}': another detector than {}.detector", cw, crit.versus, cw));
+          if (!crit.against.empty())
+            r.fail_at(v, fmt::format("{}: against and versus together: one difference per criterion", cw));
         }
         job.criteria.push_back(crit);
       }

@@ -125,6 +125,9 @@ struct Criterion {
   /// job's value at the same seed (ms_per_scan: the ratio minus 1), e.g. a moving platform's
   /// precision against the one at rest.
   std::string against;
+  /// Another detector of the suite: min/max then bound the difference from its value in the
+  /// same job, e.g. storm's recall over storm-ng's (the paper's claim for GridNet).
+  std::string versus;
   Origin origin;
 };
 

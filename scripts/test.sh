@@ -14,3 +14,4 @@ BUILD_DIR=${STORM_BUILD_DIR:-build}
 # Moving platforms: the platform room flown six ways, each against the room at rest (seed 1 here;
 # the suite's own three seeds: storm suite scenarios/suites/platform.yaml --jobs 2).
 "$BUILD_DIR/harness/storm" suite scenarios/suites/platform.yaml --seeds 1 --jobs 2 --out "$BUILD_DIR/platform-suite"
+"$BUILD_DIR/harness/storm" suite scenarios/suites/gridnet.yaml --jobs 2 --out "$BUILD_DIR/gridnet-suite"

@@ -295,7 +295,7 @@ TEST_CASE("bad input rows: training recipes, and a damaged checkpoint", "[bad-in
          "r.yaml:4: splits.train[0].scenario: no such file (" + (dir / "nope.yaml").string() + ")");
   test::write_text(dir / "r.yaml", "name: r\nsplit: {}\n");
   expect("dataset " + (dir / "r.yaml").string() + " --out " + (dir / "d").string(), 2,
-         "r.yaml:2: unknown key 'split' in the recipe (did you mean 'splits'?); allowed: name, description, seconds, splits");
+         "r.yaml:2: unknown key 'split' in the recipe (did you mean 'splits'?); allowed: name, description, seconds, target, splits");
   CHECK_FALSE(fs::exists(dir / "d"));
   // storm train --resume with a cut checkpoint (a disk that filled up): named, before any epoch.
   test::write_text(dir / "r.yaml", "name: r\nseconds: 0.5\nsplits:\n  train:\n    - {scenario: " + kBox + ", seeds: [1]}\n");

@@ -212,6 +212,7 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
   // Our track-life rules: a still track is not recovered (min_speed_2d), nor is a tentative one.
   detector::TrackerConfig strict;
   strict.confirm_hits = 2;
+  strict.min_speed_2d = 0.3;
   detector::Tracker still(strict);
   still.step(0.0, {det(1, 1, 1)});
   CHECK(still.step(0.1, {}, {Eigen::Vector2d(1.0, 1.0)}).empty());  // tentative (1 hit of 2)

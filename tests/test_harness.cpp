@@ -355,3 +355,38 @@ TEST_CASE("criteria against another job: the difference from it at the same seed
   CHECK(back.jobs[2].criteria[0].reference);
   CHECK(test::read_file(dir / "out" / "junit.xml").find("job nope (same seed) not in the results") != std::string::npos);
 }
+
+TEST_CASE("criteria versus another detector: the difference from it in the same job", "[harness][suite]") {
+  const auto dir = test::temp_dir("versus");
+  const std::string file = (dir / "two.yaml").string();
+  test::write_text(file,
+                   "name: two\ndetectors: [storm-ng, lvdot-nc]\nseeds: [1]\njobs:\n"
+                   "  - scenario: " + kSrc + "/scenarios/ci/box_crossing.yaml\n    criteria:\n"
+                   "      - {detector: storm-ng, metric: recall, dist: 0.5, versus: lvdot-nc, min: -1, max: 1}\n"
+                   "      - {detector: storm-ng, metric: precision, dist: 0.25, versus: lvdot-nc, min: 2}\n");
+  SuiteOptions o;
+  o.seconds = 4.0;
+  o.quiet = true;
+  o.out = dir / "out";
+  const SuiteOutcome s = run_suite(scenarios::load_suite(file), o);
+  REQUIRE(s.jobs.size() == 1);
+  const auto& j = s.jobs.front();
+  REQUIRE(j.result.detectors.size() == 2);
+  const auto& ng = j.result.detectors[0].name == "storm-ng" ? j.result.detectors[0] : j.result.detectors[1];
+  const auto& lv = j.result.detectors[0].name == "storm-ng" ? j.result.detectors[1] : j.result.detectors[0];
+  REQUIRE(j.criteria.size() == 2);
+  REQUIRE(j.criteria[0].actual);
+  CHECK(*j.criteria[0].actual == Approx(ng.at(0.5).recall - lv.at(0.5).recall));
+  CHECK(*j.criteria[0].reference == Approx(lv.at(0.5).recall));
+  CHECK(j.criteria[0].pass);
+  CHECK_FALSE(j.criteria[1].pass);  // a difference of precisions cannot reach 2
+  CHECK(j.criteria[1].describe() == "storm-ng precision@0.25 - lvdot-nc >= 2");
+  const SuiteOutcome back = read_suite(dir / "out" / "suite.json");
+  CHECK(back.jobs[0].criteria[0].criterion.versus == "lvdot-nc");
+  // versus names a detector of the suite, not the criterion's own.
+  test::write_text(dir / "bad.yaml", "name: bad\ndetectors: [storm-ng]\njobs:\n  - scenario: " + kSrc +
+                                         "/scenarios/ci/box_crossing.yaml\n    criteria:\n"
+                                         "      - {detector: storm-ng, metric: recall, dist: 0.5, versus: storm-ng, min: 0}\n");
+  CHECK_THROWS_WITH(scenarios::load_suite((dir / "bad.yaml").string()),
+                    Catch::Contains("versus = 'storm-ng': another detector than"));
+}

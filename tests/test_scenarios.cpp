@@ -62,8 +62,8 @@ TEST_CASE("every file under scenarios/ loads and builds", "[scenarios]") {
       CHECK(built.world.bodies().size() == built.spec.actors.size());
     }
   }
-  CHECK(files >= 33);   // paper, reference, stress, ci, platform
-  CHECK(suites == 4);   // ci, fidelity, paper, platform
+  CHECK(files >= 54);   // paper, reference, stress, ci, platform, training
+  CHECK(suites == 5);   // ci, fidelity, gridnet, paper, platform
 }
 
 TEST_CASE("procedural placement: deterministic per seed, overlap-free, for every count up to 31",

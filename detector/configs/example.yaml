@@ -91,6 +91,8 @@ lvdot-nc:              # its own section: it has no occupancy grid (defaults sho
 storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
   gridnet:
     model: models/gridnet.pt   # relative: from the working folder, then the source tree
-    threshold: 0.7             # dynamic probability of a cell
-    min_cells: 2               # cells of a component to make a 2D detection
+    threshold: 0.6             # dynamic probability of a cell
+    min_cells: 3               # cells of a component to make a 2D detection
     threads: 1                 # LibTorch threads of the GridNet thread
+  tracker:
+    explained_2d: true         # storm's default: a 2D cell near a 3D detection recovers nothing

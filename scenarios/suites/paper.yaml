@@ -1,6 +1,9 @@
 # The paper's experiments (Tables I and II) rebuilt: every built detector, three seeds, 60 s each
 # (storm sweep runs it). Criteria hold STORM NG to a margin below the paper's STORM NG figures at
-# DistThresh 0.5 m; the full STORM (GridNet) joins when it lands.
+# DistThresh 0.5 m, and the full STORM (GridNet) to the paper's claim where it makes it: recall over
+# STORM NG's in clutter with precision unchanged. Ours reaches no loss and +0.001 .. +0.008, not the
+# paper's +0.05 (models/README.md), so the criteria ask for no loss; scenarios/suites/gridnet.yaml
+# holds the measured gain in CI.
 name: paper
 detectors: [storm, storm-ng, dynablox, lvdot-nc]
 seeds: [1, 2, 3]
@@ -11,13 +14,19 @@ jobs:
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/humans_16.yaml
     criteria:
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.6}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/humans_21.yaml
     criteria:
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5}
   - scenario: ../paper/humans_31.yaml
     criteria:
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.5}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../paper/quad_00.yaml
@@ -25,7 +34,11 @@ jobs:
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.7}
   - scenario: ../paper/quad_11.yaml
     criteria:
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.45}
   - scenario: ../paper/quad_26.yaml
     criteria:
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.4}
