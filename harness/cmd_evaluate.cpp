@@ -10,6 +10,7 @@
 #include "detector/detector.hpp"
 #include "harness/cli.hpp"
 #include "harness/progress.hpp"
+#include "harness/run.hpp"
 #include "harness/source.hpp"
 #include "models/dataset.hpp"
 #include "models/gridnet.hpp"
@@ -25,6 +26,12 @@ struct EvalCounts {
   size_t blobs = 0, false_blobs = 0;         // blobs: components of >= min_cells cells
   size_t far_blobs = 0;                      // false and more than 1 m from every actor, moving or not
   size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
+  EvalCounts& operator+=(const EvalCounts& o) {
+    scans += o.scans, tp += o.tp, fp += o.fp, fn += o.fn, blobs += o.blobs, false_blobs += o.false_blobs;
+    far_blobs += o.far_blobs, visible += o.visible, ng_missed += o.ng_missed, recovered += o.recovered;
+    ng_hit += o.ng_hit;
+    return *this;
+  }
 };
 
 double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
@@ -127,15 +134,7 @@ int cmd_evaluate(int argc, char** argv) {
   if (min_cells < 1 || min_cells > 1000) throw UsageError(fmt::format("--min-cells {}: allowed 1 .. 1000", min_cells));
   models::set_torch_threads(r["threads"].as<int>());
   models::GridNet net = models::GridNet::load(detector::model_path(r["model"].as<std::string>()));
-  std::vector<std::string> splits;
-  {
-    std::string s = r["splits"].as<std::string>();
-    for (size_t a = 0; a <= s.size();) {
-      const size_t b = std::min(s.find(',', a), s.size());
-      if (b > a) splits.push_back(s.substr(a, b - a));
-      a = b + 1;
-    }
-  }
+  const std::vector<std::string> splits = split_list(r["splits"].as<std::string>());
   fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
   const bool per_sequence = r.count("per-sequence") > 0;
@@ -156,11 +155,7 @@ int cmd_evaluate(int argc, char** argv) {
     for (const auto& dir : seqs) {
       EvalCounts one;
       evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), one);
-      for (auto [to, from] : {std::pair{&n.scans, one.scans}, {&n.tp, one.tp}, {&n.fp, one.fp}, {&n.fn, one.fn},
-                              {&n.blobs, one.blobs}, {&n.false_blobs, one.false_blobs}, {&n.far_blobs, one.far_blobs},
-                              {&n.visible, one.visible}, {&n.ng_missed, one.ng_missed},
-                              {&n.recovered, one.recovered}, {&n.ng_hit, one.ng_hit}})
-        *to += from;
+      n += one;
       each.emplace_back(dir.filename().string(), one);
       bar.advance();
     }

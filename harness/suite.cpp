@@ -73,12 +73,19 @@ bool in_shard(size_t job_index, std::pair<size_t, size_t> shard) {
   return job_index % shard.second == shard.first;
 }
 
-std::string CriterionResult::describe() const {
+std::string CriterionResult::quantity() const {
   const auto& c = criterion;
   std::string s = c.detector + " " + c.metric;
   if (c.dist) s += fmt::format("@{}", *c.dist);
-  if (!c.against.empty()) s += " - " + c.against + (c.metric == "ms_per_scan" ? " (ratio - 1)" : "");
-  if (!c.versus.empty()) s += " - " + c.versus + (c.metric == "ms_per_scan" ? " (ratio - 1)" : "");
+  const std::string& other = c.versus.empty() ? c.against : c.versus;  // the loader allows one of them
+  if (!other.empty()) s += " - " + other;
+  return s;
+}
+
+std::string CriterionResult::describe() const {
+  const auto& c = criterion;
+  std::string s = quantity();
+  if ((!c.against.empty() || !c.versus.empty()) && c.metric == "ms_per_scan") s += " (ratio - 1)";
   if (c.min) s += fmt::format(" >= {}", *c.min);
   if (c.min && c.max) s += " and";
   if (c.max) s += fmt::format(" <= {}", *c.max);

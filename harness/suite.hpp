@@ -38,6 +38,8 @@ struct CriterionResult {
   std::optional<double> reference;  // "against": the other job's value (actual is then the difference)
   bool pass = false;
   [[nodiscard]] std::string describe() const;  // "storm-ng recall@0.5 >= 0.9"
+  /// What is bounded: "storm recall@0.25 - storm-ng" (describe() adds the bounds).
+  [[nodiscard]] std::string quantity() const;
 };
 
 struct JobOutcome {

@@ -199,23 +199,20 @@ SuiteOutcome read_suite(const fs::path& file) {
 }
 
 void print_summary(std::FILE* out, const SuiteOutcome& s) {
-  fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", "job", "criterion", "expected", "actual", "result");
+  fmt::print(out, "{:<28} {:<42} {:>10} {:>10}  {}\n", "job", "criterion", "expected", "actual", "result");
   for (const auto& jo : s.jobs) {
     if (!jo.error.empty()) {
-      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  ERROR: {}\n", jo.job.id, "(job)", "", "", jo.error);
+      fmt::print(out, "{:<28} {:<42} {:>10} {:>10}  ERROR: {}\n", jo.job.id, "(job)", "", "", jo.error);
       continue;
     }
     if (jo.criteria.empty())
-      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  ran\n", jo.job.id, "(no criteria)", "", "");
+      fmt::print(out, "{:<28} {:<42} {:>10} {:>10}  ran\n", jo.job.id, "(no criteria)", "", "");
     for (const auto& c : jo.criteria) {
       const auto& k = c.criterion;
-      const std::string name = k.detector + " " + k.metric + (k.dist ? fmt::format("@{}", *k.dist) : "") +
-                               (k.against.empty() ? "" : " - " + k.against) +
-                               (k.versus.empty() ? "" : " - " + k.versus) +
-                               (k.scoring == "paper" ? "" : " (" + k.scoring + ")");
+      const std::string name = c.quantity() + (k.scoring == "paper" ? "" : " (" + k.scoring + ")");
       const std::string expected = (k.min ? fmt::format(">= {}", *k.min) : "") + (k.min && k.max ? " " : "") +
                                    (k.max ? fmt::format("<= {}", *k.max) : "");
-      fmt::print(out, "{:<28} {:<32} {:>10} {:>10}  {}\n", jo.job.id, name, expected,
+      fmt::print(out, "{:<28} {:<42} {:>10} {:>10}  {}\n", jo.job.id, name, expected,
                  c.actual ? fmt::format("{:.3f}", *c.actual) : "-",
                  c.pass ? "pass" : "FAIL (" + k.origin.str() + ")");
     }
