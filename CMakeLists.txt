@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled on purpose: PCL's CMake config (used by detector/) pulls in VTK, which fails without it.
+# C is enabled on purpose: PCL's CMake config (used by common/pcd.cpp) pulls in VTK, which fails without it.
 project(storm_sil VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -56,11 +56,14 @@ add_library(storm::warnings ALIAS storm_warnings)
 
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(models)
 add_subdirectory(detector)
 add_subdirectory(scenarios)
 add_subdirectory(harness)
+add_subdirectory(reports)
+add_subdirectory(cli)
 
 if(STORM_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "common/pose_track.hpp"
+
 namespace storm::detector {
 
 using Vec3 = Eigen::Vector3d;
@@ -20,12 +22,7 @@ struct FramePoint {
 };
 
 /// The sensor's pose over the frame, for de-skewing: T_world_sensor sampled uniformly.
-struct PoseTrack {
-  double t0 = 0, dt = 0;  // absolute time of the first sample, spacing
-  std::vector<Pose> poses;
-  /// Pose at absolute time t (linear in translation, slerp in rotation; clamped to the track).
-  [[nodiscard]] Pose at(double t) const;
-};
+using PoseTrack = common::PoseTrack;
 
 struct Frame {
   double t_start = 0;  // s, first firing

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detector/detector.hpp"
+#include "harness/result.hpp"
 
 namespace storm::harness {
 
@@ -54,12 +55,6 @@ std::unique_ptr<detector::Detector> make_recorded_detector(const std::string& na
                                                            std::shared_ptr<RecordedDetections> recorded,
                                                            double tolerance);
 
-/// One frame's tracks as a detector reported them.
-struct FrameDetections {
-  uint64_t frame = 0;
-  double stamp = 0;
-  std::vector<detector::Track> tracks;
-};
 /// The CSV that read_detections_csv reads (frame,stamp,id,x,y,z,vx,vy,vz,min_*,max_*), exact
 /// (shortest round-trip decimals), so that scoring it again reproduces the run.
 std::string detections_csv(const std::vector<FrameDetections>& frames);

@@ -67,8 +67,5 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
 /// cause; longest first, ties by first frame.
 std::vector<DetectorResult::Episode> worst_episodes(const std::vector<FrameRow>& rows, size_t n);
 
-/// The cause names, in the order they are tested (for tables and figures).
-const std::vector<std::string>& miss_causes();
-const std::vector<std::string>& false_positive_causes();
 
 }  // namespace storm::harness

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "common/errors.hpp"
+#include "common/pcd.hpp"
 #include "harness/source.hpp"
 
 namespace storm::harness {
@@ -127,107 +128,17 @@ detector::Pose pose_from_quat(double x, double y, double z, double qw, double qx
   return T;
 }
 
+// A PCD scan's points (common/pcd.hpp reads them through PCL).
 void read_pcd(const fs::path& file, std::vector<detector::FramePoint>& out) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot read the file", file.string()));
-  std::vector<std::string> fields, types;
-  std::vector<int> sizes, counts;
-  size_t points = 0, line_no = 0;
-  std::string data;
-  std::string line;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    std::string key;
-    ss >> key;
-    std::vector<std::string> vals;
-    for (std::string v; ss >> v;) vals.push_back(v);
-    if (key == "FIELDS") fields = vals;
-    if (key == "TYPE") types = vals;
-    if (key == "SIZE")
-      for (const auto& v : vals) sizes.push_back(static_cast<int>(std::clamp(std::strtol(v.c_str(), nullptr, 10), -1L, 1000000L)));
-    if (key == "COUNT")
-      for (const auto& v : vals) counts.push_back(static_cast<int>(std::clamp(std::strtol(v.c_str(), nullptr, 10), -1L, 1000000L)));
-    if (key == "POINTS" && !vals.empty()) points = std::strtoull(vals[0].c_str(), nullptr, 10);
-    if (key == "DATA") {
-      data = vals.empty() ? "" : vals[0];
-      break;
-    }
+  std::vector<common::PcdPoint> points;
+  try {
+    points = common::read_pcd(file);
+  } catch (const common::ReadError& e) {
+    throw InputError(e.what());
   }
-  if (data.empty() || fields.empty() || sizes.size() != fields.size() || types.size() != fields.size())
-    throw InputError(
-        fmt::format("{}: not a PCD file (needs FIELDS, SIZE, TYPE and DATA lines)", file.string()));
-  if (counts.empty()) counts.assign(fields.size(), 1);
-  if (counts.size() != fields.size())
-    throw InputError(fmt::format("{}: COUNT has {} values for {} FIELDS", file.string(), counts.size(), fields.size()));
-  for (size_t i = 0; i < fields.size(); ++i)
-    if (sizes[i] < 1 || sizes[i] > 8 || counts[i] < 1 || counts[i] > 1024)
-      throw InputError(fmt::format("{}: field {}: SIZE {} COUNT {}: allowed SIZE 1 .. 8, COUNT 1 .. 1024",
-                                   file.string(), fields[i], sizes[i], counts[i]));
-  if (data != "binary" && data != "ascii")
-    throw InputError(fmt::format("{}:{}: DATA {}: allowed ascii, binary", file.string(), line_no, data));
-  std::map<std::string, std::pair<size_t, size_t>> at;  // field -> (byte offset, value index)
-  size_t stride = 0, values = 0;
-  for (size_t i = 0; i < fields.size(); ++i) {
-    at[fields[i]] = {stride, values};
-    if ((fields[i] == "x" || fields[i] == "y" || fields[i] == "z" || fields[i] == "intensity" ||
-         fields[i] == "t") &&
-        (types[i] != "F" || sizes[i] != 4))
-      throw InputError(
-          fmt::format("{}: field {} must be float32 (TYPE F, SIZE 4)", file.string(), fields[i]));
-    stride += static_cast<size_t>(sizes[i] * counts[i]);
-    values += static_cast<size_t>(counts[i]);
-  }
-  for (const char* f : {"x", "y", "z"})
-    if (!at.count(f))
-      throw InputError(fmt::format("{}: no field {} (FIELDS must have x y z)", file.string(), f));
-  // The announced points must fit in what the file holds (no allocation from a damaged header).
-  const auto here = in.tellg();
-  in.seekg(0, std::ios::end);
-  const auto rest = static_cast<size_t>(std::max<std::streamoff>(0, in.tellg() - here));
-  in.seekg(here);
-  const size_t min_bytes = data == "binary" ? stride : 2 * values;  // ascii: a digit and a separator each
-  if (points > rest / std::max<size_t>(1, min_bytes))
-    throw InputError(fmt::format("{}: truncated: {} points announced, the file has {} bytes of data", file.string(),
-                                 points, rest));
   out.clear();
-  out.reserve(points);
-  const auto get = [&](const std::string& name, const auto& read) -> float {
-    const auto it = at.find(name);
-    return it == at.end() ? 0.f : read(it->second);
-  };
-  if (data == "binary") {
-    std::string buf(points * stride, '\0');
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    if (static_cast<size_t>(in.gcount()) != buf.size())
-      throw InputError(fmt::format("{}: truncated: {} points of {} bytes announced, {} bytes of data",
-                                   file.string(), points, stride, in.gcount()));
-    for (size_t p = 0; p < points; ++p) {
-      const char* base = buf.data() + p * stride;
-      const auto rd = [&](const std::pair<size_t, size_t>& o) {
-        float v;
-        std::memcpy(&v, base + o.first, 4);
-        return v;
-      };
-      out.push_back({get("x", rd), get("y", rd), get("z", rd), get("intensity", rd), get("t", rd)});
-    }
-  } else {
-    for (size_t p = 0; p < points; ++p) {
-      if (!std::getline(in, line))
-        throw InputError(
-            fmt::format("{}: truncated: {} points announced, {} found", file.string(), points, p));
-      ++line_no;
-      std::istringstream ss(line);
-      std::vector<float> v(values);
-      for (auto& x : v)
-        if (!(ss >> x))
-          throw InputError(fmt::format("{}:{}: expected {} numbers", file.string(), line_no, values));
-      const auto rd = [&](const std::pair<size_t, size_t>& o) { return v[o.second]; };
-      out.push_back({get("x", rd), get("y", rd), get("z", rd), get("intensity", rd), get("t", rd)});
-    }
-  }
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back({p.x, p.y, p.z, p.intensity, p.t});
 }
 
 class RecordingSource final : public FrameSource {

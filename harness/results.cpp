@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "harness/frame_score.hpp"
-#include "sim/io.hpp"
+#include "harness/source.hpp"
+#include "scenarios/loader.hpp"
+#include "common/atomic_file.hpp"
 #include "storm_version.hpp"
 
 namespace storm::harness {
@@ -211,13 +213,13 @@ std::string frames_csv(const RunResult& r) {
 }
 
 void write_results(const std::filesystem::path& dir, const RunResult& r) {
-  sim::ensure_writable_dir(dir);
-  sim::write_file_atomic(dir / "frames.csv", frames_csv(r));
-  if (!r.detectors.empty()) sim::ensure_writable_dir(dir / "detections");
+  common::ensure_writable_dir(dir);
+  common::write_file_atomic(dir / "frames.csv", frames_csv(r));
+  if (!r.detectors.empty()) common::ensure_writable_dir(dir / "detections");
   for (const auto& d : r.detectors)
-    sim::write_file_atomic(dir / "detections" / (file_name(d.name) + ".csv"), detections_csv(d.detections));
-  sim::write_file_atomic(dir / "run.json", run_json(r).dump(2) + "\n");
-  sim::write_file_atomic(dir / "results.json", results_json(r).dump(2) + "\n");  // last: marks a finished job
+    common::write_file_atomic(dir / "detections" / (file_name(d.name) + ".csv"), detections_csv(d.detections));
+  common::write_file_atomic(dir / "run.json", run_json(r).dump(2) + "\n");
+  common::write_file_atomic(dir / "results.json", results_json(r).dump(2) + "\n");  // last: marks a finished job
 }
 
 namespace {
@@ -284,6 +286,11 @@ RunResult read_results(const std::filesystem::path& file) {
     r.source.actors = s.value("actors", std::string());
     r.source.platform = s.value("platform", std::string("static"));
     r.source.odometry = s.value("odometry", std::string("exact"));
+    if (r.source.obstacles < 0 && !r.source.file.empty() && std::filesystem::is_regular_file(r.source.file)) try {
+        // a results.json of before these fields: the clutter level from its scenario file
+        describe_clutter(scenarios::load_scenario(r.source.file), r.source.obstacles, r.source.actors);
+      } catch (const std::exception&) {
+      }
     r.frames = j.at("frames").get<uint64_t>();
     r.scored_frames = j.at("scored_frames").get<uint64_t>();
     r.has_truth = j.at("has_truth").get<bool>();

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/run.hpp"
+#include "harness/result.hpp"
 
 namespace storm::harness {
 

@@ -10,7 +10,7 @@
 
 #include "harness/detector_config.hpp"
 #include "harness/frame_score.hpp"
-#include "harness/sha256.hpp"
+#include "common/sha256.hpp"
 #include "storm_version.hpp"
 
 namespace storm::harness {
@@ -96,8 +96,10 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOpti
     if (n == "storm") try {  // its model must load before any job starts
         detector::make_detector(n, s.config);
         s.model_file = detector::model_path(s.config.gridnet.model);
-        s.model_sha256 = sha256_file(s.model_file);
+        s.model_sha256 = common::sha256_file(s.model_file);
       } catch (const std::invalid_argument& e) {
+        throw InputError(e.what());
+      } catch (const common::ReadError& e) {
         throw InputError(e.what());
       }
     out.push_back(std::move(s));

@@ -14,17 +14,11 @@
 
 #include "detector/detector.hpp"
 #include "harness/external.hpp"
+#include "harness/result.hpp"
 #include "harness/scoring.hpp"
 #include "harness/source.hpp"
 
 namespace storm::harness {
-
-/// DistThresh values of the curves: 0.05, 0.10, ..., 1.00 m (k / 20).
-constexpr int kCurvePoints = 20;
-double curve_threshold(int k);  // k = 0 .. kCurvePoints - 1
-/// The paper's table thresholds 0.75, 0.5, 0.25 m, as indices into the curve.
-constexpr std::array<int, 3> kTableIdx = {14, 9, 4};
-constexpr std::array<double, 3> kTableDist = {0.75, 0.5, 0.25};
 
 /// A detector to run: a built-in name with its configuration, an external program
 /// (exec:PATH[:ARGS]) or detections recorded offline (storm score).
@@ -53,76 +47,6 @@ std::vector<std::string> split_list(const std::string& list);
 /// (empty: none); "exec:PATH[:ARGS]" items are external programs. Throws InputError naming an unknown
 /// detector and the allowed names, or a missing program.
 std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& options = {});
-
-/// One row of the per-frame CSV: a truth (matched or missed) or a detection the paper's matching
-/// left unmatched, from the one-to-one matchings at the largest curve threshold (1 m). Matching at
-/// a smaller DistThresh d keeps exactly the matches with distance <= d (the matching is greedy in
-/// ascending distance), so every threshold's counts follow from these rows.
-struct FrameRow {
-  uint64_t frame = 0;
-  double stamp = 0;
-  int64_t truth_id = -1, det_id = -1;  // -1: none; det_id of a truth row: the paper's match
-  double distance = 0;                 // m in the ground plane, to the marker (paper's matching)
-  int64_t strict_det_id = -1;          // truth rows: the strict matching's detection (3D, box centre)
-  double strict_distance = 0;          // m
-  std::string kind;                    // of the truth
-  uint32_t visibility = 0;             // returns on the truth
-  double proximity = 0, speed = 0;     // of the truth
-  int64_t belongs = -1;                // detection rows: the actor it belongs to (-1: a false positive)
-  bool ignored = false;                // detection rows: it belongs to an actor outside truth (neither true nor false)
-  std::string cause;                   // why a miss at 0.5 m or a false positive happened (causes.hpp)
-  Eigen::Vector3d truth_pos = Eigen::Vector3d::Zero(), det_pos = Eigen::Vector3d::Zero();  // world; truth: marker
-};
-
-/// Recall of the truth in one bin of one attribute, at the three table thresholds.
-struct BinCounts {
-  size_t truth = 0;
-  std::array<size_t, 3> found{};
-};
-
-struct DetectorResult {
-  std::string name, config_source, config_text, model_file, model_sha256;
-  detector::DetectorConfig config;
-  std::array<Counts, kCurvePoints> curve;         // the paper's scoring, summed over the scored frames
-  std::array<Counts, kCurvePoints> strict_curve;  // the strict scoring
-  /// Misses at 0.5 m (paper's scoring) and false positives, by cause (frame_score.hpp): cause -> count.
-  std::map<std::string, size_t> fn_causes, fp_causes;
-  /// The second view of recall: the truth with at least one return in its scan ("visible"), found
-  /// at the three table distances (the paper's matching), beside the whole truth ("in view").
-  BinCounts visible;
-  /// The longest runs of frames with one cause (a truth missed, or a detection false), longest first.
-  struct Episode {
-    std::string what;   // "miss" | "false_positive"
-    std::string cause;
-    int64_t id = -1;    // the truth's id (misses) or the detection's (false positives)
-    uint64_t first = 0, last = 0;  // frames
-    size_t frames = 0;
-  };
-  std::vector<Episode> episodes;
-  /// attribute ("kind", "speed", "visibility", "proximity", "sensor_speed") -> bin label -> counts
-  /// (bins in order)
-  std::map<std::string, std::vector<std::pair<std::string, BinCounts>>> breakdown;
-  // mean ms per scan over all frames: wall time of process() and the detector's own stages
-  double ms_total = 0, ms_preprocess = 0, ms_mos = 0, ms_clustering = 0, ms_fusion = 0;
-  double ms_gridnet = 0;  // storm: GridNet's thread, beside the others (not in ms_total's sum of stages)
-  detector::InputWarnings warnings;
-  std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
-  std::vector<FrameDetections> detections;  // every frame's tracks, as reported
-  [[nodiscard]] Metrics at(double dist, Scoring scoring = Scoring::paper) const;  // dist on the curve
-  [[nodiscard]] const std::array<Counts, kCurvePoints>& counts(Scoring s) const {
-    return s == Scoring::paper ? curve : strict_curve;
-  }
-};
-
-struct RunResult {
-  std::string command;  // the command line that ran it (harness::command_line())
-  std::string version;  // storm-sil's version that ran it
-  SourceInfo source;
-  uint64_t frames = 0, scored_frames = 0;
-  bool has_truth = true;
-  double sim_ms = 0;  // mean per frame (simulation, or reading the recording)
-  std::vector<DetectorResult> detectors;
-};
 
 /// What one frame gave, for per-scan lines.
 struct FrameReport {

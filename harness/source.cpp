@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "harness/cli.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
@@ -81,11 +80,6 @@ uint64_t frames_for(double seconds, double rate) {
     throw UsageError(
         fmt::format("--seconds {}: allowed {} <= seconds <= 3600 (at least one frame)", seconds, 1.0 / rate));
   return static_cast<uint64_t>(std::floor(seconds * rate + 1e-9));
-}
-
-std::string data_path(const std::string& rel) {
-  if (std::filesystem::exists(rel)) return rel;
-  return (std::filesystem::path(STORM_SOURCE_DIR) / rel).string();
 }
 
 void describe_clutter(const scenarios::ScenarioSpec& spec, int& obstacles, std::string& actors) {

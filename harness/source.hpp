@@ -13,6 +13,9 @@
 #include <Eigen/Core>
 
 #include "detector/frame.hpp"
+#include "harness/errors.hpp"
+#include "common/data_path.hpp"
+#include "harness/result.hpp"
 #include "scenarios/spec.hpp"
 #include "sim/footprint.hpp"
 
@@ -58,27 +61,6 @@ class FrameSource {
   [[nodiscard]] virtual std::vector<ObstacleFootprint> obstacles() const { return {}; }
 };
 
-/// Input that cannot be used (a bad file, folder or value): the CLI exits 2 with the message.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-/// What a job ran on, for results.json.
-struct SourceInfo {
-  std::string name;              // scenario name, or the recording folder's name
-  std::string file;              // scenario file or recording folder
-  std::optional<uint64_t> seed;  // simulated only
-  double duration = 0;           // s of frames
-  double burn_in = 0;            // s from the first frame's start left out of the scores
-  int obstacles = -1;            // static obstacles of the scenario (its clutter level); -1: unknown
-  std::string actors;            // the actors' kinds, "person+quadcopter", in order of appearance
-  std::string platform = "static";  // the sensor's motion (static, hover, waypoints, flight; recorded: unknown)
-  std::string odometry = "exact";   // the poses the detectors get: exact, estimated (recorded: recorded)
-};
-
-/// A shipped file (scenarios/..., reports/plots.py): from the working folder when it is there, else
-/// from the source tree.
-std::string data_path(const std::string& rel);
 /// A scenario's clutter level and actor kinds, as SourceInfo and reports carry them.
 void describe_clutter(const scenarios::ScenarioSpec& spec, int& obstacles, std::string& actors);
 

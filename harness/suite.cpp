@@ -17,7 +17,7 @@
 #include "harness/progress.hpp"
 #include "harness/results.hpp"
 #include "scenarios/loader.hpp"
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
 
 namespace storm::harness {
 
@@ -159,8 +159,8 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   std::vector<SuiteJobSpec> mine;
   for (const auto& j : all)
     if (in_shard(j.index, o.shard)) mine.push_back(j);
-  if (!o.out.empty()) sim::ensure_writable_dir(o.out / "jobs");
-  if (o.resume && !o.out.empty()) sim::remove_stale_temporaries(o.out);  // left by a killed run
+  if (!o.out.empty()) common::ensure_writable_dir(o.out / "jobs");
+  if (o.resume && !o.out.empty()) common::remove_stale_temporaries(o.out);  // left by a killed run
   // Frames of every job, for the progress bar.
   uint64_t total_frames = 0;
   std::vector<double> durations(mine.size());
@@ -252,7 +252,7 @@ SuiteOutcome merge_suites(const std::vector<fs::path>& dirs, const fs::path& out
     }
   }
   merged.shard = "merged";
-  sim::ensure_writable_dir(out / "jobs");
+  common::ensure_writable_dir(out / "jobs");
   for (auto& [idx, j] : by_index) {
     const fs::path src = from[idx] / "jobs" / j.job.id, dst = out / "jobs" / j.job.id;
     if (fs::exists(src) && fs::weakly_canonical(src) != fs::weakly_canonical(dst)) {
@@ -264,13 +264,13 @@ SuiteOutcome merge_suites(const std::vector<fs::path>& dirs, const fs::path& out
         std::ifstream in(e.path(), std::ios::binary);
         std::stringstream ss;
         ss << in.rdbuf();
-        sim::write_file_atomic(to, ss.str());
+        common::write_file_atomic(to, ss.str());
       }
       if (fs::exists(src / "results.json")) {
         std::ifstream in(src / "results.json", std::ios::binary);
         std::stringstream ss;
         ss << in.rdbuf();
-        sim::write_file_atomic(dst / "results.json", ss.str());
+        common::write_file_atomic(dst / "results.json", ss.str());
       }
     }
     merged.jobs.push_back(std::move(j));

@@ -7,7 +7,7 @@
 
 #include "harness/results.hpp"
 #include "harness/suite.hpp"
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
 
 namespace storm::harness {
 
@@ -141,9 +141,9 @@ std::string junit_xml(const SuiteOutcome& s) {
 }
 
 void write_suite(const fs::path& dir, const SuiteOutcome& s) {
-  sim::ensure_writable_dir(dir);
-  sim::write_file_atomic(dir / "junit.xml", junit_xml(s));
-  sim::write_file_atomic(dir / "suite.json", suite_json(s).dump(2) + "\n");
+  common::ensure_writable_dir(dir);
+  common::write_file_atomic(dir / "junit.xml", junit_xml(s));
+  common::write_file_atomic(dir / "suite.json", suite_json(s).dump(2) + "\n");
 }
 
 SuiteOutcome read_suite(const fs::path& file) {

@@ -3,7 +3,6 @@
 
 #include <torch/torch.h>
 
-#include <unistd.h>
 
 #include <cctype>
 #include <cmath>
@@ -16,6 +15,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "common/atomic_file.hpp"
 #include "models/gridnet_net.hpp"
 #include "models/model_file.hpp"
 
@@ -249,17 +249,7 @@ std::string GridNet::archive(const std::string& card, bool with_optimizer) const
 
 void GridNet::save(const std::string& path, const std::string& card, bool with_optimizer) const {
   const std::string data = model_file(config_string(impl_->cfg), archive(card, with_optimizer));
-  const std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());  // sim::write_file_atomic's pattern
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  common::write_file_atomic(path, data);
   impl_->card = card;
 }
 

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "models/gridnet.hpp"
-#include "sim/sha256.hpp"
+#include "common/sha256.hpp"
 
 namespace storm::models {
 
@@ -22,7 +22,7 @@ constexpr const char* kFileMagic = "STORM-GRIDNET-FILE 1";
 
 std::string model_file(const std::string& config_text, std::string_view archive) {
   std::string out = fmt::format("{}\nconfig {}\narchive-bytes {}\nsha256 {}\n", kFileMagic, config_text,
-                                archive.size(), sim::sha256_hex(config_text + "\n" + std::string(archive)));
+                                archive.size(), common::sha256_hex(config_text + "\n" + std::string(archive)));
   out += archive;
   return out;
 }
@@ -70,7 +70,7 @@ CheckedFile checked_file(const std::string& path) {
   if (have != bytes)
     throw bad(fmt::format("the header announces {} bytes of weights, the file holds {}", bytes, have));
   std::string archive = all.substr(at);
-  const std::string digest = sim::sha256_hex(config + "\n" + archive);
+  const std::string digest = common::sha256_hex(config + "\n" + archive);
   if (digest != sha)
     throw ModelError(fmt::format("{}: a damaged model file: its SHA-256 is {}, the header says {}", path, digest,
                                  sha.substr(0, 64)));

@@ -7,7 +7,7 @@
 #   bash reports/make_benchmark.sh        # about 10 minutes on 2 cores, after scripts/demo.sh built it
 set -euo pipefail
 cd "$(dirname "$0")/.."
-STORM=${STORM:-build/harness/storm}
+STORM=${STORM:-build/cli/storm}
 WORK=${WORK:-build/benchmark}
 OUT=reports/benchmark
 [[ -x $STORM ]] || { echo "make_benchmark: $STORM not built (run bash scripts/demo.sh first)" >&2; exit 2; }

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
 
 namespace storm::scenarios {
 
@@ -90,7 +90,7 @@ void write_top_view(const BuiltScenario& s, const std::string& png_path, int ppm
   std::vector<uchar> png;
   if (!cv::imencode(".png", img, png))
     throw std::runtime_error(fmt::format("cannot encode '{}' as PNG", png_path));
-  sim::write_file_atomic(png_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  common::write_file_atomic(png_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace storm::scenarios

@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-exec "${STORM_BUILD_DIR:-build}/harness/storm" demo "$@"
+exec "${STORM_BUILD_DIR:-build}/cli/storm" demo "$@"

@@ -6,7 +6,7 @@
 #   bash scripts/platform_table.sh          # after scripts/demo.sh or scripts/test.sh built storm
 set -euo pipefail
 cd "$(dirname "$0")/.."
-STORM=${STORM:-build/harness/storm}
+STORM=${STORM:-build/cli/storm}
 WORK=${WORK:-build/platform-table}
 [[ -x $STORM ]] || { echo "platform_table: $STORM not built (run bash scripts/demo.sh first)" >&2; exit 2; }
 mkdir -p "$WORK"

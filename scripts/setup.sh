@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
   libembree-dev libeigen3-dev libfmt-dev libcxxopts-dev catch2 libyaml-cpp-dev libopencv-dev nlohmann-json3-dev
-  libtorch-dev libopenblas0-openmp libtcmalloc-minimal4
+  libtorch-dev libopenblas0-openmp libtcmalloc-minimal4 libpcl-dev nettle-dev
   python3 python3-matplotlib
 )
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/pose_track.hpp"
 #include "sim/types.hpp"
 
 namespace storm::sim {
@@ -21,12 +22,7 @@ struct Point {
 };
 
 /// T_world_sensor sampled uniformly over the frame, for de-skewing: the pose at a point's time.
-struct PoseSamples {
-  double t0 = 0, dt = 0;  // time of the first sample (absolute), spacing
-  std::vector<Pose> poses;
-  /// Interpolated pose at absolute time t (linear in translation, slerp in rotation; clamped).
-  [[nodiscard]] Pose at(double t) const;
-};
+using PoseSamples = common::PoseTrack;
 
 /// The platform's motion as odometry would report it at the stamp.
 struct Odometry {

@@ -22,19 +22,6 @@ std::pair<double, double> diff_window(double t, double lo, double hi) {
 }
 }  // namespace
 
-Pose PoseSamples::at(double t) const {
-  if (poses.empty()) return Pose::Identity();
-  if (poses.size() == 1 || dt <= 0) return poses.front();
-  const double u = std::clamp((t - t0) / dt, 0.0, static_cast<double>(poses.size() - 1));
-  const size_t j = std::min(static_cast<size_t>(u), poses.size() - 2);
-  const double w = u - static_cast<double>(j);
-  const Eigen::Quaterniond qa(poses[j].linear()), qb(poses[j + 1].linear());
-  Pose p = Pose::Identity();
-  p.linear() = qa.slerp(w, qb).toRotationMatrix();
-  p.translation() = (1 - w) * poses[j].translation() + w * poses[j + 1].translation();
-  return p;
-}
-
 Simulator::Simulator(World& world, SensorRig rig, const SimulatorConfig& config)
     : world_(world), rig_(std::move(rig)), config_(config), pattern_(config.sensor) {
   if (!rig_.platform) throw std::invalid_argument("simulator: the sensor rig has no platform trajectory");

@@ -5,7 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
+#include "common/pcd.hpp"
 
 namespace storm::sim {
 
@@ -20,24 +21,11 @@ constexpr uint32_t kSemanticStatic = 9;
 constexpr uint32_t kSemanticMoving = 251;
 }  // namespace
 
-std::string encode_pcd(const Scan& scan) {
-  const size_t n = scan.points.size();
-  std::string out = fmt::format(
-      "# .PCD v0.7 - Point Cloud Data file format\n"
-      "# storm-sil scan {} stamp {:.6f} s; points in the sensor frame; label: 0 static, else actor id\n"
-      "VERSION 0.7\nFIELDS x y z intensity t label\nSIZE 4 4 4 4 4 4\nTYPE F F F F F U\n"
-      "COUNT 1 1 1 1 1 1\nWIDTH {}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {}\nDATA binary\n",
-      scan.index, scan.stamp, n, n);
-  out.reserve(out.size() + n * 24);
-  for (const Point& p : scan.points) {
-    put(out, p.x);
-    put(out, p.y);
-    put(out, p.z);
-    put(out, p.intensity);
-    put(out, p.t);
-    put(out, p.label);
-  }
-  return out;
+std::string encode_pcd(const Scan& scan, bool compressed) {
+  std::vector<common::PcdPoint> points;
+  points.reserve(scan.points.size());
+  for (const Point& p : scan.points) points.push_back({p.x, p.y, p.z, p.intensity, p.t, p.label});
+  return common::encode_pcd(points, compressed ? common::PcdData::binary_compressed : common::PcdData::binary);
 }
 
 std::string encode_kitti_bin(const Scan& scan) {
@@ -70,15 +58,16 @@ std::string kitti_pose_line(const Pose& T) {
 ScanFormat parse_scan_format(const std::string& name) {
   if (name == "kitti") return ScanFormat::kitti;
   if (name == "pcd") return ScanFormat::pcd;
-  throw std::invalid_argument(fmt::format("--format '{}': allowed kitti, pcd", name));
+  if (name == "pcd-compressed") return ScanFormat::pcd_compressed;
+  throw std::invalid_argument(fmt::format("--format '{}': allowed kitti, pcd, pcd-compressed", name));
 }
 
 SequenceWriter::SequenceWriter(std::filesystem::path dir, ScanFormat format)
     : dir_(std::move(dir)), format_(format) {
-  ensure_writable_dir(dir_);
+  common::ensure_writable_dir(dir_);
   if (format_ == ScanFormat::kitti) {
-    ensure_writable_dir(dir_ / "velodyne");
-    ensure_writable_dir(dir_ / "labels");
+    common::ensure_writable_dir(dir_ / "velodyne");
+    common::ensure_writable_dir(dir_ / "labels");
   }
   // A previous run's poses.txt would make this folder look complete before we are done.
   std::filesystem::remove(dir_ / "poses.txt");
@@ -91,10 +80,10 @@ SequenceWriter::SequenceWriter(std::filesystem::path dir, ScanFormat format)
 void SequenceWriter::write(const Scan& scan) {
   const std::string stem = fmt::format("{:06d}", count_);
   if (format_ == ScanFormat::kitti) {
-    write_file_atomic(dir_ / "velodyne" / (stem + ".bin"), encode_kitti_bin(scan));
-    write_file_atomic(dir_ / "labels" / (stem + ".label"), encode_kitti_label(scan));
+    common::write_file_atomic(dir_ / "velodyne" / (stem + ".bin"), encode_kitti_bin(scan));
+    common::write_file_atomic(dir_ / "labels" / (stem + ".label"), encode_kitti_label(scan));
   } else {
-    write_file_atomic(dir_ / (stem + ".pcd"), encode_pcd(scan));
+    common::write_file_atomic(dir_ / (stem + ".pcd"), encode_pcd(scan, format_ == ScanFormat::pcd_compressed));
   }
   poses_ += kitti_pose_line(scan.T_world_sensor);
   times_ += fmt::format("{:.6f}\n", scan.stamp);
@@ -140,14 +129,14 @@ void SequenceWriter::finish() {
   } else {
     remove_stale_scans(dir_, ".pcd", count_);
   }
-  write_file_atomic(dir_ / "times.txt", times_);
-  write_file_atomic(dir_ / "calib.txt",
+  common::write_file_atomic(dir_ / "times.txt", times_);
+  common::write_file_atomic(dir_ / "calib.txt",
                     "P0: 1 0 0 0 0 1 0 0 0 0 1 0\nP1: 1 0 0 0 0 1 0 0 0 0 1 0\n"
                     "P2: 1 0 0 0 0 1 0 0 0 0 1 0\nP3: 1 0 0 0 0 1 0 0 0 0 1 0\n"
                     "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n");
-  write_file_atomic(dir_ / "odometry.csv", odometry_);
-  write_file_atomic(dir_ / "truth.csv", truth_);
-  write_file_atomic(dir_ / "poses.txt", poses_);  // last: its presence marks a complete sequence
+  common::write_file_atomic(dir_ / "odometry.csv", odometry_);
+  common::write_file_atomic(dir_ / "truth.csv", truth_);
+  common::write_file_atomic(dir_ / "poses.txt", poses_);  // last: its presence marks a complete sequence
 }
 
 }  // namespace storm::sim

@@ -1,5 +1,5 @@
 #pragma once
-// Scan writers: PCL binary PCD and a SemanticKITTI-style sequence. The formats are documented in
+// Scan writers: PCD (binary or binary_compressed, through PCL) and a SemanticKITTI-style sequence. The formats are documented in
 // sim/README.md ("Output formats").
 #include <filesystem>
 #include <string>
@@ -8,8 +8,9 @@
 
 namespace storm::sim {
 
-/// Binary PCD v0.7 with fields x y z intensity t label (float32 x5, uint32), sensor frame.
-std::string encode_pcd(const Scan& scan);
+/// PCD v0.7 with fields x y z intensity t label (float32 x5, uint32), sensor frame, written by
+/// PCL's writer (common/pcd.hpp): DATA binary, or binary_compressed with `compressed`.
+std::string encode_pcd(const Scan& scan, bool compressed = false);
 /// velodyne/NNNNNN.bin: float32 x y z intensity (intensity scaled to 0..1), sensor frame.
 std::string encode_kitti_bin(const Scan& scan);
 /// labels/NNNNNN.label: uint32 per point, semantic (9 static, 251 moving) | instance id << 16.
@@ -17,8 +18,9 @@ std::string encode_kitti_label(const Scan& scan);
 /// KITTI pose line: the 3x4 top rows of T, row-major, space separated.
 std::string kitti_pose_line(const Pose& T);
 
-enum class ScanFormat { kitti, pcd };
-ScanFormat parse_scan_format(const std::string& name);  // "kitti" | "pcd", else invalid_argument
+enum class ScanFormat { kitti, pcd, pcd_compressed };
+/// "kitti" | "pcd" | "pcd-compressed", else invalid_argument.
+ScanFormat parse_scan_format(const std::string& name);
 
 /// Writes a sequence of scans into a folder. Every file is written through a temporary name; the
 /// per-sequence files (poses.txt, times.txt, calib.txt, odometry.csv, truth.csv) are written by

@@ -26,7 +26,7 @@ add_executable(storm_tests
   test_storm_ng.cpp
   test_simulator.cpp
   test_writers.cpp)
-target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness Catch2::Catch2 storm::warnings opencv_videoio opencv_core ${TCMALLOC_LIB})
+target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness storm::reports storm::cli storm::pcd Catch2::Catch2 storm::warnings opencv_videoio opencv_core ${TCMALLOC_LIB})
 target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>" STORM_EXEC_CLIENT="$<TARGET_FILE:storm-exec-client>" STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(storm_tests storm storm-exec-client)
 catch_discover_tests(storm_tests)
@@ -44,3 +44,4 @@ add_test(NAME cli.bench.sim.help COMMAND storm bench sim --help)
 set_tests_properties(cli.bench.sim.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 add_test(NAME cli.unknown_verb COMMAND storm frobnicate)
 set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
+

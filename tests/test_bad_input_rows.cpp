@@ -255,8 +255,8 @@ TEST_CASE("bad input rows: PCD recordings and their poses CSV", "[bad-input]") {
     REQUIRE(p.find(from) != std::string::npos);
     test::write_text(pcd, std::string(p).replace(p.find(from), from.size(), to));
   };
-  replaced("DATA binary", "DATA binary_compressed");
-  expect("replay " + r, 2, "000001.pcd:12: DATA binary_compressed: allowed ascii, binary");
+  replaced("DATA binary", "DATA lzma");
+  expect("replay " + r, 2, "000001.pcd:11: DATA lzma: allowed ascii, binary, binary_compressed");
   replaced("FIELDS", "FIELDZ");
   expect("replay " + r, 2, "000001.pcd: not a PCD file (needs FIELDS, SIZE, TYPE and DATA lines)");
   replaced("TYPE F", "TYPE U");

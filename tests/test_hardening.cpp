@@ -7,7 +7,7 @@
 
 #include "harness/suite.hpp"
 #include "scenarios/loader.hpp"
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
 #include "sim_helpers.hpp"
 
 using namespace storm;
@@ -32,7 +32,7 @@ std::map<std::string, std::string> scores(const fs::path& dir) {
 /// Files a killed writer may leave: temporaries, never under a final name.
 size_t temporaries(const fs::path& dir) {
   size_t n = 0;
-  for (const auto& [name, bytes] : test::tree(dir)) n += sim::is_temporary_name(fs::path(name).filename().string());
+  for (const auto& [name, bytes] : test::tree(dir)) n += common::is_temporary_name(fs::path(name).filename().string());
   return n;
 }
 

@@ -2,11 +2,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "common/pcd.hpp"
 #include "harness/results.hpp"
 #include "harness/run.hpp"
 #include "harness/source.hpp"
@@ -215,7 +218,7 @@ TEST_CASE("replay: a recorded sequence scores as the live run did (KITTI and PCD
           "[harness][replay]") {
   const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml";
   const RunResult live = run_scenario(scenario, 4.0, "storm-ng,lvdot-nc");
-  for (const char* format : {"kitti", "pcd"}) {
+  for (const char* format : {"kitti", "pcd", "pcd-compressed"}) {
     const auto dir = test::temp_dir(std::string("replay-") + format);
     const auto [rc, out] = test::shell("simulate " + scenario + " --seconds 4 --quiet --format " + format +
                                        " --out " + dir.string());
@@ -228,6 +231,54 @@ TEST_CASE("replay: a recorded sequence scores as the live run did (KITTI and PCD
     INFO(format);
     check_same_counts(live, replayed);
   }
+}
+
+TEST_CASE("replay: PCD files of DATA binary_compressed (PCL's writer) with a poses.csv score like binary ones",
+          "[harness][replay][pcd]") {
+  const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml";
+  const auto bin = test::temp_dir("replay-pcd-binary"), packed = test::temp_dir("replay-pcd-packed");
+  const auto [rc, out] =
+      test::shell("simulate " + scenario + " --seconds 3 --quiet --format pcd --out " + bin.string());
+  REQUIRE(rc == 0);
+  // The same scans re-written by PCL's PCDWriter as binary_compressed, and the poses as poses.csv
+  // (stamp,x,y,z,qw,qx,qy,qz,vx_body,vy_body,vz_body: odometry.csv less its frame and w columns).
+  size_t scans = 0;
+  for (const auto& e : std::filesystem::directory_iterator(bin)) {
+    if (e.path().extension() != ".pcd") continue;
+    const auto points = common::read_pcd(e.path());
+    const std::string bytes = common::encode_pcd(points, common::PcdData::binary_compressed);
+    CHECK(bytes.find("DATA binary_compressed\n") != std::string::npos);
+    CHECK(bytes.size() < std::filesystem::file_size(e.path()));
+    test::write_text(packed / e.path().filename(), bytes);
+    ++scans;
+  }
+  REQUIRE(scans == 30);
+  std::istringstream odo(test::read_file(bin / "odometry.csv"));
+  std::string poses, line;
+  while (std::getline(odo, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    REQUIRE(cells.size() == 15);
+    for (size_t k = 1; k <= 11; ++k) poses += cells[k] + (k < 11 ? "," : "\n");
+  }
+  test::write_text(packed / "poses.csv", poses);
+  std::filesystem::copy_file(bin / "truth.csv", packed / "truth.csv");
+  SourceInfo a, b;
+  auto from_bin = recorded_source(bin, a);
+  auto from_packed = recorded_source(packed, b);
+  REQUIRE(from_packed->frames() == 30);
+  for (uint64_t k : {0, 17, 29}) {  // the very points, the very poses
+    const auto fa = from_bin->get(k), fb = from_packed->get(k);
+    REQUIRE(fa.frame.points.size() == fb.frame.points.size());
+    CHECK(std::memcmp(fa.frame.points.data(), fb.frame.points.data(),
+                      fa.frame.points.size() * sizeof(detector::FramePoint)) == 0);
+    CHECK(fa.frame.T_world_sensor.matrix() == fb.frame.T_world_sensor.matrix());
+  }
+  from_bin = recorded_source(bin, a);
+  from_packed = recorded_source(packed, b);
+  check_same_counts(run_job(*from_bin, a, detector_specs("storm-ng,dynablox")),
+                    run_job(*from_packed, b, detector_specs("storm-ng,dynablox")));
 }
 
 TEST_CASE("replay and run: bad input is a clear error, exit 2", "[harness][replay][errors]") {

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "harness/fidelity.hpp"
+#include "reports/fidelity.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/simulator.hpp"
@@ -117,9 +117,9 @@ TEST_CASE("markers: a person's at the crown of the head, a quadcopter's at its b
 }
 
 TEST_CASE("fidelity: the paper's tables as data, rows matched by kind and clutter, the bounds", "[fidelity]") {
-  const auto cells = harness::read_paper_tables(harness::paper_tables_file());
+  const auto cells = reports::read_paper_tables(reports::paper_tables_file());
   CHECK(cells.size() == 72);  // Table I: 5 methods x 3 levels x 3 thresholds; Table II: 3 x 3 x 3
-  const auto it = std::find_if(cells.begin(), cells.end(), [](const harness::PaperCell& c) {
+  const auto it = std::find_if(cells.begin(), cells.end(), [](const reports::PaperCell& c) {
     return c.table == "I" && c.obstacles == 16 && c.method == "dynablox" && std::abs(c.dist - 0.5) < 1e-9;
   });
   REQUIRE(it != cells.end());
@@ -128,10 +128,10 @@ TEST_CASE("fidelity: the paper's tables as data, rows matched by kind and clutte
   CHECK(it->line == 158);
   // Three levels of ours: people among 16 obstacles at the paper's 0.60, a quadcopter among 0 at
   // 0.54 (paper 0.42), people among 21 (no paper row).
-  harness::ReportData d;
+  reports::ReportData d;
   d.methods = {"dynablox"};
   const auto level = [](const std::string& actors, int obstacles, size_t tp, size_t fn) {
-    harness::LevelResult l;
+    reports::LevelResult l;
     l.actors = actors;
     l.obstacles = obstacles;
     l.scenario = actors + std::to_string(obstacles);
@@ -139,23 +139,23 @@ TEST_CASE("fidelity: the paper's tables as data, rows matched by kind and clutte
     return l;
   };
   d.levels = {level("human", 16, 60, 40), level("quadcopter", 0, 54, 46), level("human", 21, 5, 5)};
-  const auto f = harness::compute_fidelity(d, cells);
+  const auto f = reports::compute_fidelity(d, cells);
   REQUIRE(f.rows.size() == 3);
   CHECK(f.rows[0].paper.at("dynablox")[1]->recall == 0.60);
   CHECK(f.rows[2].paper.empty());  // 21 obstacles: not in the paper
   CHECK(f.merit.at("dynablox").second == 2);
   CHECK(f.merit.at("dynablox").first == Approx((0.0 + 0.12) / 2));
-  const auto c = harness::check_bounds(f, {});
+  const auto c = reports::check_bounds(f, {});
   CHECK(c.rows == 2);
   CHECK_FALSE(c.rows_ok);  // 0.12 off on the quadcopter row
   CHECK_FALSE(c.mean_ok);  // 0.06 > 0.05
   CHECK(c.precision_ok);
-  harness::FidelityBounds loose;
+  reports::FidelityBounds loose;
   loose.row = 0.15;
   loose.mean = 0.07;
-  CHECK(harness::check_bounds(f, loose).pass());
-  CHECK(harness::paper_method("dynablox-original") == "dynablox");
-  CHECK(harness::paper_method("exec:./mine").empty());
+  CHECK(reports::check_bounds(f, loose).pass());
+  CHECK(reports::paper_method("dynablox-original") == "dynablox");
+  CHECK(reports::paper_method("exec:./mine").empty());
 }
 
 TEST_CASE("bad input: the scoring flag and key, a seed the original was not run on", "[fidelity][errors]") {

@@ -10,15 +10,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "harness/report.hpp"
+#include "reports/report.hpp"
 #include "harness/results.hpp"
 #include "harness/run.hpp"
-#include "harness/sha256.hpp"
+#include "common/sha256.hpp"
 #include "harness/source.hpp"
 #include "sim_helpers.hpp"
 
 using namespace storm;
 using namespace storm::harness;
+using namespace storm::reports;
 namespace fs = std::filesystem;
 
 namespace {
@@ -47,15 +48,15 @@ std::string strip_marks(std::string s) {
 }  // namespace
 
 TEST_CASE("SHA-256 gives the FIPS 180-4 test vectors", "[report]") {
-  CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  CHECK(sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  CHECK(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+  CHECK(common::sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(common::sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(common::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
         "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  CHECK(sha256_hex(std::string(1000000, 'a')) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  CHECK(common::sha256_hex(std::string(1000000, 'a')) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
   const auto dir = test::temp_dir("sha");
   test::write_text(dir / "f", "abc");
-  CHECK(sha256_file(dir / "f") == sha256_hex("abc"));
-  CHECK_THROWS_AS(sha256_file(dir / "none"), InputError);
+  CHECK(common::sha256_file(dir / "f") == common::sha256_hex("abc"));
+  CHECK_THROWS_AS(common::sha256_file(dir / "none"), common::ReadError);
 }
 
 TEST_CASE("tables mark the best and second best per column, position error lower is better", "[report]") {

@@ -6,9 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "harness/cli.hpp"
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
 #include "sim/builtin_scenes.hpp"
-#include "sim/io.hpp"
+#include "common/atomic_file.hpp"
 #include "sim/writers.hpp"
 #include "sim_helpers.hpp"
 
@@ -25,7 +26,7 @@ int run(std::vector<std::string> args) {
   args.insert(args.begin(), "storm");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
-  return harness::run_cli(static_cast<int>(argv.size()), argv.data());
+  return cli::run_cli(static_cast<int>(argv.size()), argv.data());
 }
 }  // namespace
 
@@ -77,11 +78,11 @@ TEST_CASE("SemanticKITTI: bin is float32 x y z intensity, labels semantic | inst
 
 TEST_CASE("atomic writes: a failed write leaves the old file, and no temporary behind", "[writers][errors]") {
   const fs::path dir = test::temp_dir("atomic");
-  sim::write_file_atomic(dir / "a.txt", "first");
+  common::write_file_atomic(dir / "a.txt", "first");
   CHECK(test::read_file(dir / "a.txt") == "first");
-  sim::write_file_atomic(dir / "a.txt", "second");
+  common::write_file_atomic(dir / "a.txt", "second");
   CHECK(test::read_file(dir / "a.txt") == "second");
-  CHECK_THROWS_WITH(sim::write_file_atomic(dir / "missing" / "b.txt", "x"), Catch::Contains("missing/b.txt"));
+  CHECK_THROWS_WITH(common::write_file_atomic(dir / "missing" / "b.txt", "x"), Catch::Contains("missing/b.txt"));
   size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
   CHECK(files == 1);
@@ -134,7 +135,7 @@ TEST_CASE("bad CLI input: clear error, non-zero exit, nothing that looks complet
   CHECK(run({"bench", "nothing"}) == 2);
   // An output path that cannot be a folder.
   const fs::path dir = test::temp_dir("unwritable");
-  sim::write_file_atomic(dir / "file", "x");
+  common::write_file_atomic(dir / "file", "x");
   CHECK(run({"simulate", "--demo", "--seconds", "0.2", "--out", (dir / "file" / "sub").string()}) == 2);
   fs::remove_all(dir);
 }

@@ -1,0 +1,32 @@
+# The storm command line: one file per verb, the shared option handling in options.cpp, the verbs'
+# table and the exit codes in cli.cpp. storm_cli is a library so that the tests can call verbs.
+add_library(storm_cli STATIC
+  bench.cpp
+  cli.cpp
+  dataset.cpp
+  demo.cpp
+  evaluate.cpp
+  fidelity.cpp
+  job.cpp
+  merge.cpp
+  options.cpp
+  replay.cpp
+  report.cpp
+  run.cpp
+  scenario.cpp
+  score.cpp
+  simulate.cpp
+  soak.cpp
+  suite.cpp
+  suite_flags.cpp
+  sweep.cpp
+  train.cpp
+  view.cpp)
+add_library(storm::cli ALIAS storm_cli)
+target_include_directories(storm_cli PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(storm_cli PUBLIC storm::harness storm::reports cxxopts::cxxopts PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(storm_cli PRIVATE Threads::Threads)
+
+add_executable(storm main.cpp)
+target_link_libraries(storm PRIVATE storm::cli storm::warnings ${TCMALLOC_LIB})

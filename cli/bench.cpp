@@ -1,0 +1,333 @@
+// storm bench: per-scan timings of the product's stages, printed with what was measured.
+#include <sched.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <optional>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "detector/detector.hpp"
+#include "detector/storm_ng.hpp"
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
+#include "harness/frame_from_scan.hpp"
+#include "models/dataset.hpp"
+#include "models/gridnet.hpp"
+#include "common/atomic_file.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "sim/builtin_scenes.hpp"
+
+namespace storm::cli {
+
+using namespace harness;
+
+namespace {
+
+// --cpu N: benchmarks on one named core (this VM's cores differ in speed); -1 leaves it open.
+void pin_to_core(int cpu) {
+  if (cpu < 0) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  if (sched_setaffinity(0, sizeof(set), &set) != 0)
+    throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
+}
+
+// The world a benchmark runs in: a scenario file's, or the built-in bench room with `obstacles`
+// and `movers`, covering `frames` scans.
+struct BenchWorld {
+  std::optional<sim::BuiltinScene> bench;
+  std::optional<scenarios::BuiltScenario> built;
+  sim::SimulatorConfig cfg;
+  std::string what;
+  BenchWorld(const std::optional<std::string>& scenario, int obstacles, int movers, uint64_t seed,
+             int frames) {
+    cfg.seed = seed;
+    if (scenario) {
+      built.emplace(scenarios::build_scenario(scenarios::load_scenario(*scenario), seed));
+      if (built->frames() < static_cast<uint64_t>(frames))
+        throw UsageError(fmt::format("--scans: the scenario has only {} scans, {} needed with the warm-up",
+                                     built->frames(), frames));
+      cfg = built->sim_config;
+      what = fmt::format("scenario {} ({} obstacles, {} actors)", built->spec.name, built->obstacles.size(),
+                         built->world.bodies().size());
+    } else {
+      bench.emplace(sim::make_bench_scene(obstacles, movers, seed, (frames + 1) / 10.0));
+      what = fmt::format("{} obstacles, {} moving boxes", obstacles, movers);
+    }
+  }
+  sim::World& world() { return built ? built->world : bench->world; }
+  const sim::SensorRig& rig() const { return built ? built->rig : bench->rig; }
+};
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+}
+
+int bench_sim(int argc, char** argv) {
+  VerbOptions opts("storm bench sim",
+                        "Time the Mid-360 simulator: ms per 20k-point scan and the real-time factor in a\n"
+                        "10 x 10 m room with obstacles and moving bodies, on one core.\n\n"
+                        "example:\n  storm bench sim --scans 300 --obstacles 31 --movers 3\n");
+  auto add = opts.add();
+  add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("200"));
+  add("obstacles", "static obstacles", cxxopts::value<int>()->default_value("31"));
+  add("movers", "moving bodies", cxxopts::value<int>()->default_value("3"));
+  add("scenario", "time this scenario file's world instead of the bench room", cxxopts::value<std::string>());
+  add("seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler); a VM's cores can differ in speed",
+      cxxopts::value<int>()->default_value("-1"));
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const int scans = r["scans"].as<int>();
+  if (scans < 1 || scans > 100000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 100000", scans));
+  pin_to_core(r["cpu"].as<int>());
+  constexpr int kWarmup = 10;
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, r["obstacles"].as<int>(), r["movers"].as<int>(), r["seed"].as<uint64_t>(),
+                scans + kWarmup);
+  const sim::SimulatorConfig& cfg = bw.cfg;
+  const std::string& what = bw.what;
+  sim::Simulator simulator(bw.world(), bw.rig(), cfg);
+  std::vector<double> total, prepare, motion, cast, points;
+  size_t n_points = 0;
+  for (int k = 0; k < scans + kWarmup; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::Scan s = simulator.scan(static_cast<uint64_t>(k));
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (k < kWarmup) continue;
+    total.push_back(ms);
+    prepare.push_back(simulator.last_timing().prepare_ms);
+    motion.push_back(simulator.last_timing().motion_ms);
+    cast.push_back(simulator.last_timing().cast_ms);
+    points.push_back(simulator.last_timing().points_ms);
+    n_points += s.points.size();
+  }
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  };
+  fmt::print("storm bench sim: {} scans of {} firings, {}, noise on, one thread on core {}\n", scans,
+             cfg.sensor.points_per_frame(), what, sched_getcpu());
+  fmt::print("  points per scan      {:.0f}\n", double(n_points) / scans);
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
+             percentile(total, 0.5), percentile(total, 0.95));
+  fmt::print(
+      "    prepare (poses, rays, noise)  {:.3f}\n      of which moving parts placed {:.3f}\n"
+      "    cast (Embree)                 {:.3f}\n    returns + ground truth        {:.3f}\n",
+      mean(prepare), mean(motion), mean(cast), mean(points));
+  fmt::print("  real-time factor     {:.0f}x (100 ms of sensor time per scan)\n", 100.0 / mean(total));
+  const auto st = sim::pattern_stats(sim::Mid360Pattern(cfg.sensor), cfg.sensor);
+  fmt::print("  pattern: band shares");
+  for (double b : st.band_share) fmt::print(" {:.3f}", b);
+  fmt::print(
+      " (Mid-360: 0.21 0.17 0.18 0.16 0.15 0.13)\n  pattern: 2x2 deg coverage one frame {:.1f} %, two "
+      "frames {:.1f} %, one second {:.1f} % (Mid-360: 92.7 %, 96.2 %)\n",
+      100 * st.coverage_frame, 100 * st.coverage_two_frames, 100 * st.coverage_second);
+  return 0;
+}
+
+int bench_mos(int argc, char** argv) {
+  VerbOptions opts(
+      "storm bench detector",
+      "Time a detector's stages (default STORM NG: moving-object segmentation on the temporal\n"
+      "occupancy grid, 0.2 m voxels, 11 m radius; clustering; tracking) on simulated scans, one\n"
+      "thread (scans simulated first).\n\n"
+      "example:\n  storm bench detector --scenario scenarios/paper/humans_16.yaml --scans 200\n"
+      "  storm bench detector --detector dynablox --cpu 1\n");
+  auto add = opts.add();
+  add("detector", "a built-in detector (storm-ng, dynablox, lvdot-nc, storm)",
+      cxxopts::value<std::string>()->default_value("storm-ng"));
+  add("scenario", "scenario file (default: the bench room, 31 obstacles, 3 moving boxes)",
+      cxxopts::value<std::string>());
+  add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("100"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const int scans = r["scans"].as<int>();
+  if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
+  pin_to_core(r["cpu"].as<int>());
+  constexpr int kWarmup = 10;
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, 31, 3, 1, scans + kWarmup);
+  const std::string& what = bw.what;
+  sim::Simulator simulator(bw.world(), bw.rig(), bw.cfg);
+  std::vector<detector::Frame> frames;
+  for (int k = 0; k < scans + kWarmup; ++k)
+    frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
+  // The detector on the scans; Table III's rows per scan.
+  const std::string name = r["detector"].as<std::string>();
+  std::unique_ptr<detector::Detector> det;
+  try {
+    det = detector::make_detector(name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--detector {}", e.what()));
+  }
+  detector::Detector& detector = *det;
+  std::vector<double> total, pre, mos, clustering, fusion;
+  size_t tracks = 0;
+  for (int k = 0; k < scans + kWarmup; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    tracks += detector.process(frames[static_cast<size_t>(k)]).size();
+    const double dt =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (k < kWarmup) {
+      tracks = 0;
+      continue;
+    }
+    total.push_back(dt);
+    pre.push_back(detector.last_times().preprocess);
+    mos.push_back(detector.last_times().mos);
+    clustering.push_back(detector.last_times().clustering);
+    fusion.push_back(detector.last_times().fusion);
+  }
+  auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+  };
+  fmt::print("storm bench detector: {} on {} scans of {}, one thread on core {}\n", name, scans, what,
+             sched_getcpu());
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
+             percentile(total, 0.5), percentile(total, 0.95));
+  if (name == "dynablox")
+    fmt::print(
+        "    preprocessing, point map        {:.3f}\n    ever-free pass + TSDF           {:.3f}\n"
+        "    clustering                      {:.3f}\n    tracking                        {:.3f}\n",
+        mean(pre), mean(mos), mean(clustering), mean(fusion));
+  else
+    fmt::print(
+        "    pre-processing                  {:.3f}\n    MOS (de-skew, occupancy grid)   {:.3f}\n"
+        "    clustering + filters            {:.3f}\n    tracking (Algorithm 1, EKF)     {:.3f}\n",
+        mean(pre), mean(mos), mean(clustering), mean(fusion));
+  fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
+  return 0;
+}
+
+// A grid as an image, row 0 at the bottom (world y up): probability in grey, the truth's cells red.
+void write_grid_png(const std::string& dir, uint64_t k, const models::BevConfig& c,
+                    const std::vector<float>& prob, const std::vector<uint8_t>& truth) {
+  common::ensure_writable_dir(dir);
+  const int n = c.cells, s = 4;
+  cv::Mat img(n * s, n * s, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      const size_t i = static_cast<size_t>(row * n + col);
+      const double g = std::clamp(prob[i], 0.f, 1.f) * 255.0;
+      const cv::Scalar colour = truth[i] ? cv::Scalar(g / 2, g / 2, 255) : cv::Scalar(g, g, g);
+      cv::rectangle(img, cv::Rect(col * s, (n - 1 - row) * s, s, s), colour, cv::FILLED);
+    }
+  cv::imwrite(fmt::format("{}/{:06d}.png", dir, k), img);
+}
+
+int bench_gridnet(int argc, char** argv) {
+  VerbOptions opts(
+      "storm bench gridnet",
+      "Time GridNet: inference per scan with the encoding cache (one encoder pass and T LSTM steps\n"
+      "per new scan), and training samples per second (batch 8, Adam), on simulated scans.\n\n"
+      "example:\n  storm bench gridnet --model models/gridnet.pt --threads 1\n");
+  auto add = opts.add();
+  add("model", "model file (default: a fresh network of the default shape)", cxxopts::value<std::string>());
+  add("scenario", "scenario file (default: the bench room)", cxxopts::value<std::string>());
+  add("scans", "scans to time (after 5 warm-up scans)", cxxopts::value<int>()->default_value("50"));
+  add("steps", "training steps to time (after 2 warm-up steps)", cxxopts::value<int>()->default_value("10"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  add("png", "also write each scan's grid as DIR/NNNNNN.png (probability in grey, truth boxes in red)",
+      cxxopts::value<std::string>());
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const int scans = r["scans"].as<int>(), steps = r["steps"].as<int>(), threads = r["threads"].as<int>();
+  if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
+  if (steps < 0 || steps > 1000) throw UsageError(fmt::format("--steps {}: allowed 0 .. 1000", steps));
+  if (threads < 1 || threads > 64) throw UsageError(fmt::format("--threads {}: allowed 1 .. 64", threads));
+  pin_to_core(r["cpu"].as<int>());
+  models::set_torch_threads(threads);
+  std::optional<std::string> scenario;
+  if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
+  BenchWorld bw(scenario, 31, 3, 1, scans + 5);
+  sim::Simulator simulator(bw.world(), bw.rig(), bw.cfg);
+  std::vector<models::ScanInput> in;
+  std::vector<std::vector<sim::ActorTruth>> truth;
+  for (int k = 0; k < scans + 5; ++k) {
+    const sim::Scan scan = simulator.scan(static_cast<uint64_t>(k));
+    in.push_back(detector::gridnet_input(frame_from_scan(scan)));
+    truth.push_back(scan.truth);
+  }
+  models::GridNet net = r.count("model") ? models::GridNet::load(r["model"].as<std::string>())
+                                         : models::GridNet(models::GridNetConfig{}, 1);
+  std::vector<double> ms;
+  Eigen::Vector2d center;
+  for (int k = 0; k < scans + 5; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto prob = net.infer(in[static_cast<size_t>(k)], center);
+    const double dt =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (k >= 5) ms.push_back(dt);
+    if (r.count("png") && !prob.empty()) {
+      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
+      for (const auto& t : truth[static_cast<size_t>(k)]) boxes.emplace_back(t.box.min, t.box.max);
+      write_grid_png(r["png"].as<std::string>(), static_cast<uint64_t>(k), net.config().bev, prob,
+                     models::target_grid(net.config().bev, center, boxes));
+    }
+  }
+  const double mean_ms = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+  fmt::print("storm bench gridnet: {} parameters, {} threads, scans of {}\n", net.parameters(), threads,
+             bw.what);
+  fmt::print("  inference, cached   mean {:.2f} ms  median {:.2f}  p95 {:.2f} per scan\n", mean_ms,
+             percentile(ms, 0.5), percentile(ms, 0.95));
+  if (steps > 0) {
+    const auto& c = net.config();
+    std::vector<std::vector<models::Pillars>> pil;
+    std::vector<std::vector<Eigen::Vector3d>> vel;
+    for (size_t k = 2; k < 10; ++k) {
+      pil.emplace_back();
+      vel.emplace_back();
+      models::make_sample(c.bev, in, k, c.history, pil.back(), vel.back());
+    }
+    models::Batch b = models::make_batch(c.bev, pil, vel);
+    b.target.assign(8 * static_cast<size_t>(c.bev.cells * c.bev.cells), 0.f);
+    double train_ms = 0;
+    for (int s = 0; s < steps + 2; ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      net.train_step(b, 1e-4);
+      if (s >= 2)
+        train_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    }
+    fmt::print(
+        "  training step       {:.1f} ms per batch of 8 ({:.1f} samples/s; pillarisation not included)\n",
+        train_ms / steps, 8000.0 * steps / train_ms);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int cmd_bench(int argc, char** argv) {
+  const std::string what = argc >= 2 ? argv[1] : "";
+  if (what == "sim") return bench_sim(argc - 1, argv + 1);
+  if (what == "detector" || what == "mos") return bench_mos(argc - 1, argv + 1);
+  if (what == "gridnet") return bench_gridnet(argc - 1, argv + 1);
+  if (what == "--help" || what == "-h" || what.empty()) {
+    fmt::print(
+        "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n"
+        "  detector  STORM NG's stages (MOS, clustering, tracking), ms per scan (alias: mos)\n"
+        "  gridnet   GridNet inference per scan (cached) and training samples per second\n\n"
+        "example:\n  storm bench sim --scans 300\n");
+    return what.empty() ? 2 : 0;
+  }
+  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector, gridnet", what));
+}
+
+}  // namespace storm::cli

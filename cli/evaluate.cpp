@@ -1,0 +1,167 @@
+// storm evaluate: GridNet measured where it matters (issue 17): cell scores against the dataset's
+// targets, blobs and false blobs per scan, and the share of storm-ng's missed visible movers that
+// a GridNet blob would recover, on the validation and test splits of a dataset.
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "detector/detector.hpp"
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
+#include "harness/progress.hpp"
+#include "harness/run.hpp"
+#include "harness/source.hpp"
+#include "models/dataset.hpp"
+#include "models/gridnet.hpp"
+
+namespace storm::cli {
+
+using namespace harness;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct EvalCounts {
+  size_t scans = 0, tp = 0, fp = 0, fn = 0;  // cells at the threshold, against the dataset's targets
+  size_t blobs = 0, false_blobs = 0;         // blobs: components of >= min_cells cells
+  size_t far_blobs = 0;                      // false and more than 1 m from every actor, moving or not
+  size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
+  EvalCounts& operator+=(const EvalCounts& o) {
+    scans += o.scans, tp += o.tp, fp += o.fp, fn += o.fn, blobs += o.blobs, false_blobs += o.false_blobs;
+    far_blobs += o.far_blobs, visible += o.visible, ng_missed += o.ng_missed, recovered += o.recovered;
+    ng_hit += o.ng_hit;
+    return *this;
+  }
+};
+
+double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
+
+// One sequence: storm-ng and GridNet side by side on its frames (the first `skip` frames are the
+// maps' warm-up and are not counted).
+void evaluate_sequence(const fs::path& dir, models::GridNet& net, double threshold, int min_cells,
+                       double gate, uint64_t skip, EvalCounts& n) {
+  SourceInfo info;
+  auto src = recorded_source(dir, info);
+  if (!src->has_truth()) throw InputError(fmt::format("{}: no truth.csv: not a dataset sequence", dir.string()));
+  models::Sequence seq = models::load_sequence(dir, net.config().bev, false);
+  auto ng = detector::make_detector("storm-ng");
+  net.reset_cache();
+  const auto& bev = net.config().bev;
+  const auto mask = models::radius_mask(bev);
+  for (uint64_t k = 0; k < src->frames(); ++k) {
+    const SourceFrame f = src->get(k);
+    const auto tracks = ng->process(f.frame);
+    Eigen::Vector2d center;
+    const auto prob = net.infer(detector::gridnet_input(f.frame), center);
+    if (k < skip || prob.empty()) continue;
+    ++n.scans;
+    const auto& target = seq.targets[static_cast<size_t>(k)];
+    for (size_t c = 0; c < prob.size(); ++c) {
+      if (!mask[c]) continue;
+      const bool p = prob[c] >= static_cast<float>(threshold), y = target[c] != 0;
+      n.tp += p && y;
+      n.fp += p && !y;
+      n.fn += !p && y;
+    }
+    const auto blobs = models::dynamic_cells_to_detections(bev, center, prob, static_cast<float>(threshold), min_cells);
+    std::vector<const TruthObject*> moving;
+    for (const auto& t : f.truth)
+      if (t.velocity.norm() > 0.2 && xy_dist(t.center, center) <= bev.radius) moving.push_back(&t);
+    n.blobs += blobs.size();
+    for (const auto& b : blobs) {
+      bool near = false, any = false;
+      for (const auto* t : moving) near = near || xy_dist(t->center, b) <= gate;
+      for (const auto& t : f.truth) any = any || xy_dist(t.center, b) <= 1.0;
+      n.false_blobs += !near;
+      n.far_blobs += !near && !any;
+    }
+    for (const auto* t : moving) {
+      if (t->returns == 0) continue;  // hidden: nobody's miss
+      ++n.visible;
+      bool hit = false;
+      for (const auto& tr : tracks) hit = hit || xy_dist(t->center, tr.position.head<2>()) <= gate;
+      if (hit) {
+        ++n.ng_hit;
+        continue;
+      }
+      ++n.ng_missed;
+      bool rec = false;
+      for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
+      n.recovered += rec;
+    }
+  }
+}
+
+double ratio(size_t a, size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+}  // namespace
+
+int cmd_evaluate(int argc, char** argv) {
+  VerbOptions opts(
+      "storm evaluate",
+      "GridNet where it matters, on a dataset of storm dataset: per split, cell precision / recall /\n"
+      "IoU against the targets, blobs and false blobs per scan (a blob: a component of --min-cells\n"
+      "cells at --threshold; false: no moving actor's centre within --gate), and of the visible\n"
+      "movers storm-ng misses (no track within --gate), the share a GridNet blob within --gate\n"
+      "would recover. far/s: false blobs more than 1 m from every actor, moving or not. Choose thresholds on val; report test.\n\n"
+      "example:\n  storm evaluate data/gridnet --model models/gridnet.pt --splits val,test\n");
+  auto add = opts.add();
+  add("model", "model file", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
+  add("splits", "comma-separated splits", cxxopts::value<std::string>()->default_value("val,test"));
+  add("threshold", "cell probability", cxxopts::value<double>()->default_value("0.5"));
+  add("min-cells", "cells of a blob", cxxopts::value<int>()->default_value("1"));
+  add("gate", "m, xy: a blob or track this near a mover's centre is on it", cxxopts::value<double>()->default_value("0.5"));
+  add("skip", "first frames of each sequence left out (the maps' warm-up)", cxxopts::value<uint64_t>()->default_value("20"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("per-sequence", "a row per sequence too");
+  add("quiet", "no progress bar");
+  add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
+  opts.positional("dataset", "DATASET");
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const fs::path dataset = one_positional(r, "dataset", "name one dataset folder (storm dataset writes one)");
+  const double threshold = r["threshold"].as<double>(), gate = r["gate"].as<double>();
+  const int min_cells = r["min-cells"].as<int>();
+  if (!(threshold > 0 && threshold < 1)) throw UsageError(fmt::format("--threshold {}: allowed (0, 1)", threshold));
+  if (!(gate > 0 && gate <= 5)) throw UsageError(fmt::format("--gate {}: allowed (0, 5] m", gate));
+  if (min_cells < 1 || min_cells > 1000) throw UsageError(fmt::format("--min-cells {}: allowed 1 .. 1000", min_cells));
+  models::set_torch_threads(r["threads"].as<int>());
+  models::GridNet net = models::GridNet::load(detector::model_path(r["model"].as<std::string>()));
+  const std::vector<std::string> splits = split_list(r["splits"].as<std::string>());
+  fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
+             r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
+  const bool per_sequence = r.count("per-sequence") > 0;
+  const auto row = [](const std::string& what, const EvalCounts& n) {
+    fmt::print("{:<24} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>6.2f} {:>8} {:>8} {:>5} {:>4.0f}%\n",
+               what.substr(0, 24), n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp),
+               ratio(n.tp, n.tp + n.fn), ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans),
+               ratio(n.far_blobs, n.scans), n.visible, n.ng_missed, n.recovered, 100 * ratio(n.recovered, n.ng_missed));
+  };
+  fmt::print("{:<24} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>6} {:>8} {:>8} {:>10}\n", "split", "scans", "IoU", "P",
+             "R", "blobs/s", "false/s", "far/s", "visible", "ng miss", "recovered");
+  for (const auto& split : splits) {
+    const auto seqs = models::list_sequences(dataset / split);
+    if (seqs.empty()) throw InputError(fmt::format("{}: no complete sequences", (dataset / split).string()));
+    EvalCounts n;
+    Progress bar(split, seqs.size(), !r.count("quiet"));
+    std::vector<std::pair<std::string, EvalCounts>> each;
+    for (const auto& dir : seqs) {
+      EvalCounts one;
+      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), one);
+      n += one;
+      each.emplace_back(dir.filename().string(), one);
+      bar.advance();
+    }
+    bar.finish();
+    if (per_sequence)
+      for (const auto& [name, one] : each) row("  " + name, one);
+    row(split, n);
+  }
+  return 0;
+}
+
+}  // namespace storm::cli

@@ -1,0 +1,201 @@
+// storm fidelity: how close our tables come to the paper's (the paper suite, every cell beside the
+// paper's value, the calibration's bounds), and with --reference how close our dynablox comes to
+// the original Dynablox's recorded detections on the worlds they were recorded in.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
+#include "harness/external.hpp"
+#include "reports/fidelity.hpp"
+#include "reports/report.hpp"
+#include "harness/results.hpp"
+#include "harness/suite.hpp"
+#include "cli/suite_flags.hpp"
+#include "scenarios/loader.hpp"
+#include "common/atomic_file.hpp"
+
+namespace storm::cli {
+
+using namespace harness;
+using namespace reports;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kOriginal = "dynablox-original";
+
+// Share of frames where two detectors reported the same positions (to 1 cm), over the frames
+// where either reported something.
+std::pair<size_t, size_t> same_frames(const fs::path& a, const fs::path& b) {
+  const auto x = read_detections_csv(a.string()), y = read_detections_csv(b.string());
+  std::map<long, std::vector<Eigen::Vector3d>> fa, fb;
+  for (const auto& [stamp, tracks] : x->frames)
+    for (const auto& t : tracks) fa[std::lround(stamp * 1000)].push_back(t.position);
+  for (const auto& [stamp, tracks] : y->frames)
+    for (const auto& t : tracks) fb[std::lround(stamp * 1000)].push_back(t.position);
+  std::vector<long> keys;
+  for (const auto& [k, v] : fa) keys.push_back(k);
+  for (const auto& [k, v] : fb) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  size_t same = 0;
+  for (const long k : keys) {
+    auto p = fa[k], q = fb[k];
+    const auto order = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
+      return std::tie(u.x(), u.y(), u.z()) < std::tie(v.x(), v.y(), v.z());
+    };
+    std::sort(p.begin(), p.end(), order);
+    std::sort(q.begin(), q.end(), order);
+    bool eq = p.size() == q.size();
+    for (size_t i = 0; eq && i < p.size(); ++i) eq = (p[i] - q[i]).norm() < 0.01;
+    same += eq;
+  }
+  return {same, keys.size()};
+}
+
+// --reference: ours against the original, per scenario (seeds summed), both scorings.
+int reference_report(const SuiteOutcome& s, const fs::path& out) {
+  struct Sum {
+    std::map<std::string, std::array<Counts, kCurvePoints>> paper, strict;
+    size_t same = 0, frames = 0;
+    std::string scenario;
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Sum> by;
+  for (const auto& jo : s.jobs) {
+    const std::string name = jo.result.source.name;
+    if (!by.count(name)) order.push_back(name);
+    Sum& sum = by[name];
+    sum.scenario = jo.job.scenario_file;
+    for (const auto& d : jo.result.detectors)
+      for (int k = 0; k < kCurvePoints; ++k) {
+        sum.paper[d.name][static_cast<size_t>(k)] += d.curve[static_cast<size_t>(k)];
+        sum.strict[d.name][static_cast<size_t>(k)] += d.strict_curve[static_cast<size_t>(k)];
+      }
+    const fs::path dir = out / "jobs" / jo.job.id / "detections";
+    const auto [same, frames] = same_frames(dir / "dynablox.csv", dir / (file_name(kOriginal) + ".csv"));
+    sum.same += same;
+    sum.frames += frames;
+  }
+  bool pass = true;
+  std::string md =
+      "| job | scoring | original P / R / err | ours P / R / err | difference | same frames |\n"
+      "|---|---|---|---|---|---|\n";
+  fmt::print("\nOur dynablox against the original Dynablox's detections (scenarios/reference/, the worlds of\n"
+             "e41f8a8), DistThresh 0.5 m, seeds summed. Bounds: precision and recall within +-0.05, position\n"
+             "error within +-0.02 m.\n\n");
+  fmt::print("{:<12} {:<7} {:>20} {:>20} {:>22} {:>12}\n", "job", "scoring", "original P/R/err", "ours P/R/err",
+             "diff P/R/err", "same frames");
+  for (const auto& name : order) {
+    const Sum& sum = by.at(name);
+    for (const char* sc : {"strict", "paper"}) {
+      const auto& c = std::string(sc) == "paper" ? sum.paper : sum.strict;
+      if (!c.count(kOriginal) || !c.count("dynablox")) continue;
+      const Metrics o = metrics(c.at(kOriginal)[static_cast<size_t>(kTableIdx[1])]);
+      const Metrics m = metrics(c.at("dynablox")[static_cast<size_t>(kTableIdx[1])]);
+      const double dp = m.precision - o.precision, dr = m.recall - o.recall, de = m.pos_err - o.pos_err;
+      const bool ok = std::abs(dp) <= 0.05 + 1e-9 && std::abs(dr) <= 0.05 + 1e-9 && std::abs(de) <= 0.02 + 1e-9;
+      pass = pass && ok;
+      const std::string share = fmt::format("{:.1f} %", sum.frames ? 100.0 * static_cast<double>(sum.same) / static_cast<double>(sum.frames) : 0.0);
+      fmt::print("{:<12} {:<7} {:>20} {:>20} {:>22} {:>12}{}\n", name, sc,
+                 fmt::format("{:.2f}/{:.2f}/{:.2f}", o.precision, o.recall, o.pos_err),
+                 fmt::format("{:.2f}/{:.2f}/{:.2f}", m.precision, m.recall, m.pos_err),
+                 fmt::format("{:+.2f}/{:+.2f}/{:+.3f}", dp, dr, de), share, ok ? "" : "  OUT OF BOUNDS");
+      md += fmt::format("| {} | {} | {:.2f} / {:.2f} / {:.2f} | {:.2f} / {:.2f} / {:.2f} | {:+.2f} / {:+.2f} / {:+.3f} | {} |\n",
+                        name, sc, o.precision, o.recall, o.pos_err, m.precision, m.recall, m.pos_err, dp, dr, de,
+                        share);
+    }
+  }
+  fmt::print("\nBounds: {}\n", pass ? "every job within them" : "NOT met (rows marked)");
+  common::write_file_atomic(out / "reference.md", "# Our dynablox against the original\n\n" + md + "\n");
+  fmt::print("written: {}\n", (out / "reference.md").string());
+  return pass ? 0 : 1;
+}
+
+}  // namespace
+
+int cmd_fidelity(int argc, char** argv) {
+  VerbOptions opts(
+      "storm fidelity",
+      "How close the simulator's tables come to the lab's: runs the paper suite (scenarios/suites/\n"
+      "paper.yaml) and prints our recall at 0.5 m beside the paper's Tables I and II (reports/\n"
+      "paper_tables.csv) per row and method, with the difference, each method's mean |difference|,\n"
+      "and whether dynablox meets the calibration's bounds (every row within 0.07 of the paper's\n"
+      "Dynablox, mean |difference| <= 0.05, precision >= 0.95). Writes fidelity.md and fidelity.json\n"
+      "(every cell of the paper's tables beside ours) into --out. Exit 1 when the bounds do not hold.\n\n"
+      "--reference instead runs our dynablox on the worlds the original Dynablox's detections were\n"
+      "recorded in (scenarios/reference/) and compares with them frame by frame.\n\n"
+      "examples:\n  storm fidelity --jobs 2 --out out/fidelity\n"
+      "  storm fidelity --reference --jobs 2 --out out/fidelity-reference\n");
+  auto add = opts.add();
+  add_suite_flags(add);
+  add("seeds", "comma-separated seeds (default 1,2,3)", cxxopts::value<std::string>()->default_value("1,2,3"));
+  add("detector", "detectors, comma separated (default dynablox,storm-ng)",
+      cxxopts::value<std::string>()->default_value("dynablox,storm-ng"));
+  add("reference", "our dynablox against the original's recorded detections (scenarios/reference/)");
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  SuiteOptions o = suite_options(r);
+  const bool reference = r.count("reference") > 0;
+  if (o.out.empty()) o.out = reference ? "out/fidelity-reference" : "out/fidelity";
+  scenarios::SuiteSpec suite;
+  if (reference) {
+    suite.name = "reference";
+    suite.file = common::data_path("scenarios/reference/README.md");
+    suite.detectors = {"dynablox"};
+    for (const char* n : {"humans_04", "humans_16", "humans_21", "humans_31", "quad_00", "quad_11", "quad_26"}) {
+      scenarios::SuiteJob j;
+      j.scenario = std::string(n) + ".yaml";
+      j.scenario_path = common::data_path(std::string("scenarios/reference/") + n + ".yaml");
+      suite.jobs.push_back(j);
+    }
+    const std::string dir = common::data_path("scenarios/reference/dynablox-original");
+    o.job_detectors = [dir](const SuiteJobSpec& job) {
+      const fs::path file = fs::path(dir) / (job.id + ".csv");
+      if (!fs::exists(file))
+        throw InputError(fmt::format("{}: no recorded detections of the original for job {} (they exist for seeds "
+                                     "1, 2 and 3)",
+                                     file.string(), job.id));
+      DetectorSpec s;
+      s.name = kOriginal;
+      s.recorded = read_detections_csv(file.string());
+      s.config_source = "recorded: " + file.string();
+      return std::vector<DetectorSpec>{s};
+    };
+  } else {
+    suite = scenarios::load_suite(common::data_path("scenarios/suites/paper.yaml"));
+    const auto specs = detector_specs(r["detector"].as<std::string>(), SpecOptions{o.detector_config, {}, o.exec_timeout});
+    o.exec_base = fs::current_path();
+    suite.detectors.clear();
+    for (const auto& sp : specs) suite.detectors.push_back(sp.name);
+    for (auto& j : suite.jobs) j.criteria.clear();
+  }
+  suite.seeds = seeds_flag(r["seeds"].as<std::string>());
+  if (reference)  // every job's recorded detections must be there before any job runs
+    for (const auto& j : expand_suite(suite)) o.job_detectors(j);
+  const SuiteOutcome s = run_suite(suite, o);
+  int code = 0;
+  const std::vector<RunResult> runs = finished_runs(s, code);
+  if (code) return code;
+  const ReportData data = collect_report(runs);
+  const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
+  FidelityBounds b;
+  if (reference) b.method = kOriginal;
+  fmt::print("\n");
+  print_fidelity(stdout, f, b);
+  common::write_file_atomic(o.out / "fidelity.md", "# Fidelity\n\n" + fidelity_markdown(f, b));
+  common::write_file_atomic(o.out / "fidelity.json", fidelity_json(f, b).dump(2) + "\n");
+  fmt::print("written: {}, {}\n", (o.out / "fidelity.md").string(), (o.out / "fidelity.json").string());
+  if (reference) return reference_report(s, o.out);
+  return check_bounds(f, b).pass() ? 0 : 1;
+}
+
+}  // namespace storm::cli

@@ -1,0 +1,152 @@
+// storm simulate / storm demo: run the simulator over a scene and write or summarise its scans.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "detector/detector.hpp"
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
+#include "harness/detector_config.hpp"
+#include "harness/frame_from_scan.hpp"
+#include "harness/scoring.hpp"
+#include "harness/source.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "sim/builtin_scenes.hpp"
+#include "sim/writers.hpp"
+
+namespace storm::cli {
+
+using namespace harness;
+
+namespace {
+
+struct SimulateOptions {
+  double seconds = 5.0;
+  std::optional<uint64_t> seed;  // replaces the scene's
+  bool noise = true;
+  bool per_scan = true;
+  std::optional<std::string> out;
+  sim::ScanFormat format = sim::ScanFormat::kitti;
+};
+
+int simulate_scene(const std::string& name, sim::World& world, const sim::SensorRig& rig,
+                   sim::SimulatorConfig cfg, const SimulateOptions& o) {
+  if (o.seed) cfg.seed = *o.seed;
+  if (!o.noise) {
+    cfg.sensor.range_sigma = 0;
+    cfg.sensor.angle_sigma_deg = 0;
+  }
+  sim::Simulator simulator(world, rig, cfg);
+  const uint64_t frames = frames_for(o.seconds, cfg.sensor.frame_rate);
+  simulator.check_covers(frames);
+  std::optional<sim::SequenceWriter> writer;
+  if (o.out) writer.emplace(*o.out, o.format);
+
+  const auto& bodies = world.bodies();
+  if (o.per_scan) {
+    fmt::print("{:>5} {:>9} {:>7} {:>7} {:>7}", "frame", "stamp[s]", "points", "static", "moving");
+    for (const auto& b : bodies) fmt::print(" {:>10}", b.name.substr(0, 10));
+    fmt::print(" {:>7}\n", "ms");
+  }
+  double total_ms = 0, total_points = 0;
+  for (uint64_t k = 0; k < frames; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const sim::Scan scan = simulator.scan(k);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total_ms += ms;
+    total_points += static_cast<double>(scan.points.size());
+    if (writer) writer->write(scan);
+    if (o.per_scan) {
+      size_t moving = 0;
+      for (const auto& t : scan.truth) moving += t.returns;
+      fmt::print("{:>5} {:>9.6f} {:>7} {:>7} {:>7}", k, scan.stamp, scan.points.size(),
+                 scan.points.size() - moving, moving);
+      for (uint32_t id = 1; id <= bodies.size(); ++id) {
+        const auto t =
+            std::find_if(scan.truth.begin(), scan.truth.end(), [id](const auto& a) { return a.id == id; });
+        fmt::print(" {:>10}", t == scan.truth.end() ? std::string("-") : std::to_string(t->returns));
+      }
+      fmt::print(" {:>7.2f}\n", ms);
+    }
+  }
+  if (writer) writer->finish();
+  const double sim_seconds = static_cast<double>(frames) / cfg.sensor.frame_rate;
+  fmt::print(
+      "{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
+      "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
+      name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
+      total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
+      o.out ? fmt::format("; written to {}", *o.out) : std::string());
+  return 0;
+}
+
+}  // namespace
+
+int cmd_simulate(int argc, char** argv) {
+  VerbOptions opts(
+      "storm simulate",
+      "Simulate Mid-360 scans of a scenario (or the built-in demo room) and write them with\n"
+      "exact ground truth.\n\n"
+      "examples:\n  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
+      "  storm simulate --demo --seconds 5 --out out/demo\n"
+      "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
+      "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
+      "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
+  auto add = opts.add();
+  add("demo", "simulate the built-in demo room");
+  add("seconds", "simulated time, s (default: the scenario's duration; 5 for the demo)",
+      cxxopts::value<double>());
+  add("out", "output folder (required)", cxxopts::value<std::string>());
+  add("format", "kitti, pcd (DATA binary) or pcd-compressed (DATA binary_compressed, as PCL's tools write)",
+      cxxopts::value<std::string>()->default_value("kitti"));
+  add("seed", "replace the seed of all randomness (layout, paths, noise)", cxxopts::value<uint64_t>());
+  add("no-noise", "turn range and angle noise off");
+  add("quiet", "no per-scan lines");
+  add("scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
+  opts.positional("scenario", "SCENARIO | --demo");
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const bool demo = r.count("demo") > 0;
+  std::vector<std::string> files;
+  if (r.count("scenario")) files = r["scenario"].as<std::vector<std::string>>();
+  if (demo == !files.empty()) throw UsageError("name one scenario file, or pass --demo");
+  if (files.size() > 1) throw UsageError("name one scenario file (storm scenario check takes several)");
+  if (!r.count("out")) throw UsageError("--out DIR is required");
+  SimulateOptions o;
+  if (r.count("seed")) o.seed = r["seed"].as<uint64_t>();
+  o.noise = !r.count("no-noise");
+  o.per_scan = !r.count("quiet");
+  o.out = r["out"].as<std::string>();
+  try {
+    o.format = sim::parse_scan_format(r["format"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (demo) {
+    o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 5.0;
+    frames_for(o.seconds, 10.0);  // reject a bad --seconds before building anything
+    auto scene = sim::make_demo_scene(o.seconds + 0.2);
+    sim::SimulatorConfig cfg;
+    cfg.seed = 1;
+    return simulate_scene(scene.name, scene.world, scene.rig, cfg, o);
+  }
+  auto built = scenarios::build_scenario(scenarios::load_scenario(files.front()), o.seed);
+  o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : built.spec.duration;
+  if (o.seconds > built.spec.duration + 1e-9)
+    throw UsageError(fmt::format("--seconds {}: allowed up to the scenario's duration ({} s)", o.seconds,
+                                 built.spec.duration));
+  frames_for(o.seconds, built.sim_config.sensor.frame_rate);
+  return simulate_scene(built.spec.name, built.world, built.rig, built.sim_config, o);
+}
+
+}  // namespace storm::cli

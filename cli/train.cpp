@@ -1,0 +1,130 @@
+// storm train: GridNet trained on a dataset of storm dataset (models/README.md).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <unistd.h>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <cxxopts.hpp>
+
+#include "cli/cli.hpp"
+#include "cli/options.hpp"
+#include "harness/progress.hpp"
+#include "harness/source.hpp"
+#include "models/bev.hpp"
+#include "models/dataset.hpp"
+#include "models/train.hpp"
+#include "scenarios/builder.hpp"
+#include "scenarios/loader.hpp"
+#include "scenarios/yaml_reader.hpp"
+#include "common/atomic_file.hpp"
+#include "sim/writers.hpp"
+
+namespace storm::cli {
+
+using namespace harness;
+namespace fs = std::filesystem;
+
+int cmd_train(int argc, char** argv) {
+  VerbOptions opts(
+      "storm train",
+      "Train GridNet on a dataset of storm dataset (its train/ and val/ splits): Adam on the\n"
+      "paper's loss (0.7 BCE + 0.3 Dice), validation every epoch, the best model written to\n"
+      "--out, a checkpoint after every epoch (--resume continues from it). The test split is\n"
+      "scored at the end.\n\n"
+      "example:\n  storm train data/gridnet --out models/gridnet.pt --epochs 8\n");
+  auto add = opts.add();
+  add("out", "model file to write", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
+  add("epochs", "passes over the training split", cxxopts::value<int>()->default_value("8"));
+  add("batch", "samples per step", cxxopts::value<int>()->default_value("8"));
+  add("lr", "Adam learning rate", cxxopts::value<double>()->default_value("0.001"));
+  add("seed", "weights and shuffling", cxxopts::value<uint64_t>()->default_value("1"));
+  add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("2"));
+  add("max-minutes", "stop after the epoch that passes this wall time", cxxopts::value<double>());
+  add("resume", "continue from <out>.ckpt");
+  add("quiet", "no progress bar");
+  add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
+  opts.positional("dataset", "DATASET");
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const std::string dataset = one_positional(r, "dataset", "name one dataset folder (storm dataset writes one)");
+  models::TrainOptions o;
+  o.epochs = r["epochs"].as<int>();
+  o.batch = r["batch"].as<int>();
+  o.learning_rate = r["lr"].as<double>();
+  o.seed = r["seed"].as<uint64_t>();
+  o.threads = r["threads"].as<int>();
+  o.resume = r.count("resume") > 0;
+  if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
+  if (o.epochs < 1 || o.epochs > 1000)
+    throw UsageError(fmt::format("--epochs {}: allowed 1 .. 1000", o.epochs));
+  if (o.batch < 1 || o.batch > 256) throw UsageError(fmt::format("--batch {}: allowed 1 .. 256", o.batch));
+  if (!(o.learning_rate > 0 && o.learning_rate < 1))
+    throw UsageError(fmt::format("--lr {}: allowed (0, 1)", o.learning_rate));
+  if (o.threads < 1 || o.threads > 256)
+    throw UsageError(fmt::format("--threads {}: allowed 1 .. 256", o.threads));
+  const std::string out = r["out"].as<std::string>();
+  if (!fs::is_directory(fs::path(dataset) / "train"))
+    throw InputError(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
+  {  // the model's folder must be writable before hours of training, not after the first epoch
+    const fs::path parent = fs::path(out).parent_path();
+    common::ensure_writable_dir(parent.empty() ? fs::path(".") : parent);
+  }
+  if (o.resume) {  // a killed run's half-written model or checkpoint (never under the final names)
+    const fs::path dir = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+    common::remove_stale_temporaries(dir, fs::path(out).filename().string());
+    common::remove_stale_temporaries(dir, fs::path(out).filename().string() + ".ckpt");
+  }
+  std::unique_ptr<Progress> bar;
+  int epoch = 0;
+  o.log = [&](const std::string& line) {
+    if (bar) bar->finish();
+    bar.reset();
+    fmt::print("{}\n", line);
+    std::fflush(stdout);
+  };
+  const bool quiet = r.count("quiet") > 0;
+  // Without a terminal (a background run writing a log) a line every 250 steps instead of the bar.
+  const bool tty = ::isatty(2) == 1;
+  auto t_epoch = std::chrono::steady_clock::now();
+  o.progress = [&](int step, int steps, double loss) {
+    if (quiet) return;
+    if (step == 1) {
+      ++epoch;
+      t_epoch = std::chrono::steady_clock::now();
+    }
+    if (!tty) {
+      if (step % 250 == 0 || step == steps) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_epoch).count();
+        fmt::print("epoch {} step {}/{}: train loss {:.4f}, {:.1f} samples/s\n", epoch, step, steps, loss,
+                   s > 0 ? step * o.batch / s : 0.0);
+        std::fflush(stdout);
+      }
+      return;
+    }
+    if (!bar) bar = std::make_unique<Progress>(fmt::format("epoch {}", epoch), static_cast<uint64_t>(steps), true);
+    bar->set_label(fmt::format("epoch {} loss {:.4f}", epoch, loss));
+    bar->advance();
+  };
+  const auto rep = models::train_gridnet(dataset, out, o);
+  fmt::print(
+      "trained {} parameters, {} epochs in {:.1f} min ({:.1f} samples/s); best epoch {}: val IoU {:.3f} "
+      "precision {:.3f} recall {:.3f}; written {}\n",
+      rep.parameters, rep.epochs_run, rep.wall_s / 60, rep.samples_per_s, rep.best_epoch, rep.best_val.iou,
+      rep.best_val.precision, rep.best_val.recall, out);
+  if (fs::is_directory(fs::path(dataset) / "test")) {
+    auto model = models::GridNet::load(out);
+    const auto t = models::evaluate_gridnet(model, (fs::path(dataset) / "test").string());
+    fmt::print("test split: IoU {:.3f} precision {:.3f} recall {:.3f} (cells at 0.5)\n", t.iou, t.precision,
+               t.recall);
+  }
+  return 0;
+}
+
+}  // namespace storm::cli
