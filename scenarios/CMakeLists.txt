@@ -1,6 +1,8 @@
 add_library(storm_scenarios STATIC
   builder.cpp
+  flight_paths.cpp
   free_space.cpp
+  ground_paths.cpp
   human.cpp
   loader.cpp
   obstacles.cpp
