@@ -81,16 +81,23 @@ Header parse_header(const std::string& bytes, const fs::path& file) {
     ss >> key;
     std::vector<std::string> vals;
     for (std::string v; ss >> v;) vals.push_back(v);
-    if (key == "FIELDS") h.fields = vals;
-    if (key == "TYPE") h.types = vals;
-    if (key == "SIZE")
+    // Keys by their first letters, as PCL's reader takes them ("FIELDSX" is FIELDS to it), so
+    // that both read the same header.
+    const auto is = [&](const char* k) { return key.rfind(k, 0) == 0; };
+    if (is("FIELDS") || is("COLUMNS")) h.fields = vals;
+    if (is("TYPE")) h.types = vals;
+    if (is("SIZE")) {
+      h.sizes.clear();
       for (const auto& v : vals) h.sizes.push_back(clamped_int(v));
-    if (key == "COUNT")
+    }
+    if (is("COUNT")) {
+      h.counts.clear();
       for (const auto& v : vals) h.counts.push_back(clamped_int(v));
-    if (key == "POINTS" && !vals.empty()) h.points = std::strtoull(vals[0].c_str(), nullptr, 10);
-    if (key == "WIDTH" && !vals.empty()) h.width = std::strtoull(vals[0].c_str(), nullptr, 10), h.has_width = true;
-    if (key == "HEIGHT" && !vals.empty()) h.height = std::strtoull(vals[0].c_str(), nullptr, 10), h.has_height = true;
-    if (key == "DATA") {
+    }
+    if (is("POINTS") && !vals.empty()) h.points = std::strtoull(vals[0].c_str(), nullptr, 10);
+    if (is("WIDTH") && !vals.empty()) h.width = std::strtoull(vals[0].c_str(), nullptr, 10), h.has_width = true;
+    if (is("HEIGHT") && !vals.empty()) h.height = std::strtoull(vals[0].c_str(), nullptr, 10), h.has_height = true;
+    if (is("DATA")) {
       h.data = vals.empty() ? "" : vals[0];
       h.data_line = line_no;
       h.data_offset = std::min(pos, bytes.size());
@@ -106,6 +113,7 @@ void check_header(Header& h, const fs::path& file) {
   const std::string f = file.string();
   if (h.data.empty() || h.fields.empty() || h.sizes.size() != h.fields.size() || h.types.size() != h.fields.size())
     throw ReadError(fmt::format("{}: not a PCD file (needs FIELDS, SIZE, TYPE and DATA lines)", f));
+  if (h.fields.size() > 256) throw ReadError(fmt::format("{}: {} FIELDS: allowed at most 256", f, h.fields.size()));
   if (h.counts.empty()) h.counts.assign(h.fields.size(), 1);
   if (h.counts.size() != h.fields.size())
     throw ReadError(fmt::format("{}: COUNT has {} values for {} FIELDS", f, h.counts.size(), h.fields.size()));
@@ -208,15 +216,21 @@ std::vector<PcdPoint> read_pcd(const fs::path& file) {
   std::istringstream stream(bytes);
   const std::string rejected = fmt::format("{}: PCL's PCD reader rejects the file (a damaged header or data)",
                                            file.string());
-  if (reader.readHeader(stream, cloud, origin, orientation, version, type, offset) != 0 || offset != h.data_offset ||
-      cloud.width * cloud.height != h.points || cloud.point_step != h.stride)
-    throw ReadError(rejected);
-  stream.clear();
-  stream.seekg(offset);
-  const int ok = type == 0 ? reader.readBodyASCII(stream, cloud, version)
-                           : reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()), cloud,
-                                                   version, type == 2, offset);
-  if (ok != 0 || cloud.data.size() != h.points * h.stride) throw ReadError(rejected);
+  try {
+    if (reader.readHeader(stream, cloud, origin, orientation, version, type, offset) != 0 ||
+        offset != h.data_offset || cloud.width * cloud.height != h.points || cloud.point_step != h.stride)
+      throw ReadError(rejected);
+    stream.clear();
+    stream.seekg(offset);
+    const int ok = type == 0 ? reader.readBodyASCII(stream, cloud, version)
+                             : reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()), cloud,
+                                                     version, type == 2, offset);
+    if (ok != 0 || cloud.data.size() != h.points * h.stride) throw ReadError(rejected);
+  } catch (const ReadError&) {
+    throw;
+  } catch (const std::exception& e) {  // PCL throws on some damaged headers (std::out_of_range)
+    throw ReadError(fmt::format("{} ({})", rejected, e.what()));
+  }
   // The fields' places in a point (float32 checked above; a label is read when it is uint32).
   std::map<std::string, int64_t> at = {{"x", -1}, {"y", -1}, {"z", -1}, {"intensity", -1}, {"t", -1}, {"label", -1}};
   for (const auto& f : cloud.fields) {
