@@ -45,3 +45,7 @@ set_tests_properties(cli.bench.sim.help PROPERTIES PASS_REGULAR_EXPRESSION "exam
 add_test(NAME cli.unknown_verb COMMAND storm frobnicate)
 set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
 
+# The house rules (tests/check_layout.py): which folder may include which, no source file over 400
+# lines, no function over 80 lines without its reason.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_layout.py ${PROJECT_SOURCE_DIR})
