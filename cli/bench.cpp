@@ -72,7 +72,8 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
-int bench_sim(int argc, char** argv) {
+// storm bench sim's options and help.
+static VerbOptions bench_sim_verb_options() {
   VerbOptions opts("storm bench sim",
                         "Time the Mid-360 simulator: ms per 20k-point scan and the real-time factor in a\n"
                         "10 x 10 m room with obstacles and moving bodies, on one core.\n\n"
@@ -85,6 +86,11 @@ int bench_sim(int argc, char** argv) {
   add("seed", "layout and noise seed", cxxopts::value<uint64_t>()->default_value("1"));
   add("cpu", "pin to this core (-1: leave it to the scheduler); a VM's cores can differ in speed",
       cxxopts::value<int>()->default_value("-1"));
+  return opts;
+}
+
+int bench_sim(int argc, char** argv) {
+  VerbOptions opts = bench_sim_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -137,7 +143,8 @@ int bench_sim(int argc, char** argv) {
   return 0;
 }
 
-int bench_mos(int argc, char** argv) {
+// storm bench mos's options and help.
+static VerbOptions bench_mos_verb_options() {
   VerbOptions opts(
       "storm bench detector",
       "Time a detector's stages (default STORM NG: moving-object segmentation on the temporal\n"
@@ -152,6 +159,11 @@ int bench_mos(int argc, char** argv) {
       cxxopts::value<std::string>());
   add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("100"));
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  return opts;
+}
+
+int bench_mos(int argc, char** argv) {
+  VerbOptions opts = bench_mos_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -230,7 +242,8 @@ void write_grid_png(const std::string& dir, uint64_t k, const models::BevConfig&
   cv::imwrite(fmt::format("{}/{:06d}.png", dir, k), img);
 }
 
-int bench_gridnet(int argc, char** argv) {
+// storm bench gridnet's options and help.
+static VerbOptions bench_gridnet_verb_options() {
   VerbOptions opts(
       "storm bench gridnet",
       "Time GridNet: inference per scan with the encoding cache (one encoder pass and T LSTM steps\n"
@@ -245,6 +258,11 @@ int bench_gridnet(int argc, char** argv) {
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
   add("png", "also write each scan's grid as DIR/NNNNNN.png (probability in grey, truth boxes in red)",
       cxxopts::value<std::string>());
+  return opts;
+}
+
+int bench_gridnet(int argc, char** argv) {
+  VerbOptions opts = bench_gridnet_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

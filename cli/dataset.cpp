@@ -99,9 +99,30 @@ Recipe load_recipe(const std::string& file) {
   return rec;
 }
 
+// A scan's BEV target: the cells of the moving actors' returns (visible) or their boxes
+// (footprint); actors faster than 0.2 m/s are the moving ones.
+std::vector<uint8_t> target_of(const sim::Scan& scan, const models::BevConfig& bev, const Eigen::Vector2d& center,
+                               const std::string& target) {
+  if (target == "visible") {
+    std::vector<uint32_t> moving;
+    for (const auto& t : scan.truth)
+      if (t.velocity.norm() > 0.2) moving.push_back(t.id);
+    std::vector<Eigen::Vector3d> returns;
+    for (const auto& p : scan.points)
+      if (p.label != 0 && std::find(moving.begin(), moving.end(), p.label) != moving.end())
+        returns.push_back(scan.T_world_sensor * Eigen::Vector3d(p.x, p.y, p.z));
+    return models::visible_target_grid(bev, center, scan.T_world_sensor.translation(), returns);
+  }
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
+  for (const auto& t : scan.truth)
+    if (t.velocity.norm() > 0.2) boxes.emplace_back(t.box.min, t.box.max);  // moving actors only
+  return models::target_grid(bev, center, boxes);
+}
+
 }  // namespace
 
-int cmd_dataset(int argc, char** argv) {
+// storm dataset's options and help.
+static VerbOptions dataset_verb_options() {
   VerbOptions opts(
       "storm dataset",
       "GridNet's training data: simulate each recipe entry (scenario x seed, per split) into\n"
@@ -117,6 +138,11 @@ int cmd_dataset(int argc, char** argv) {
   add("quiet", "no progress bar");
   add("recipe", "recipe file", cxxopts::value<std::vector<std::string>>());
   opts.positional("recipe", "RECIPE.yaml");
+  return opts;
+}
+
+int cmd_dataset(int argc, char** argv) {
+  VerbOptions opts = dataset_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -149,22 +175,7 @@ int cmd_dataset(int argc, char** argv) {
     for (uint64_t k = 0; k < frames; ++k) {
       const sim::Scan scan = simulator.scan(k);
       const Eigen::Vector2d center = models::grid_center(bev, scan.T_world_sensor.translation());
-      std::vector<uint8_t> grid;
-      if (rec.target == "visible") {
-        std::vector<uint32_t> moving;
-        for (const auto& t : scan.truth)
-          if (t.velocity.norm() > 0.2) moving.push_back(t.id);
-        std::vector<Eigen::Vector3d> returns;
-        for (const auto& p : scan.points)
-          if (p.label != 0 && std::find(moving.begin(), moving.end(), p.label) != moving.end())
-            returns.push_back(scan.T_world_sensor * Eigen::Vector3d(p.x, p.y, p.z));
-        grid = models::visible_target_grid(bev, center, scan.T_world_sensor.translation(), returns);
-      } else {
-        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
-        for (const auto& t : scan.truth)
-          if (t.velocity.norm() > 0.2) boxes.emplace_back(t.box.min, t.box.max);  // moving actors only
-        grid = models::target_grid(bev, center, boxes);
-      }
+      const std::vector<uint8_t> grid = target_of(scan, bev, center, rec.target);
       common::write_file_atomic(dir / "bev" / fmt::format("{:06d}.bin", k), models::encode_target(grid));
       writer.write(scan);
     }

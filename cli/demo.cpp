@@ -11,7 +11,8 @@ namespace storm::cli {
 
 using namespace harness;
 
-int cmd_demo(int argc, char** argv) {
+// storm demo's options and help.
+static VerbOptions demo_verb_options() {
   VerbOptions opts(
       "storm demo",
       "The built-in demo: simulate the demo room (a closed room, a table, a pillar, boxes and\n"
@@ -25,6 +26,11 @@ int cmd_demo(int argc, char** argv) {
   add("scenario", "a scenario file instead of the demo room", cxxopts::value<std::string>());
   add("seconds", "simulated time, s (default: 5, or the scenario's duration)", cxxopts::value<double>());
   add("seed", "seed of all randomness (default: 1, or the scenario's)", cxxopts::value<uint64_t>());
+  return opts;
+}
+
+int cmd_demo(int argc, char** argv) {
+  VerbOptions opts = demo_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -99,7 +99,8 @@ double ratio(size_t a, size_t b) { return b ? static_cast<double>(a) / static_ca
 
 }  // namespace
 
-int cmd_evaluate(int argc, char** argv) {
+// storm evaluate's options and help.
+static VerbOptions evaluate_verb_options() {
   VerbOptions opts(
       "storm evaluate",
       "GridNet where it matters, on a dataset of storm dataset: per split, cell precision / recall /\n"
@@ -120,6 +121,11 @@ int cmd_evaluate(int argc, char** argv) {
   add("quiet", "no progress bar");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dataset", "DATASET");
+  return opts;
+}
+
+int cmd_evaluate(int argc, char** argv) {
+  VerbOptions opts = evaluate_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

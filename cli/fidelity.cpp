@@ -121,7 +121,8 @@ int reference_report(const SuiteOutcome& s, const fs::path& out) {
 
 }  // namespace
 
-int cmd_fidelity(int argc, char** argv) {
+// storm fidelity's options and help.
+static VerbOptions fidelity_verb_options() {
   VerbOptions opts(
       "storm fidelity",
       "How close the simulator's tables come to the lab's: runs the paper suite (scenarios/suites/\n"
@@ -140,6 +141,11 @@ int cmd_fidelity(int argc, char** argv) {
   add("detector", "detectors, comma separated (default dynablox,storm-ng)",
       cxxopts::value<std::string>()->default_value("dynablox,storm-ng"));
   add("reference", "our dynablox against the original's recorded detections (scenarios/reference/)");
+  return opts;
+}
+
+int cmd_fidelity(int argc, char** argv) {
+  VerbOptions opts = fidelity_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

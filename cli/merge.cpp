@@ -13,7 +13,8 @@ namespace storm::cli {
 using namespace harness;
 namespace fs = std::filesystem;
 
-int cmd_merge(int argc, char** argv) {
+// storm merge's options and help.
+static VerbOptions merge_verb_options() {
   VerbOptions opts(
       "storm merge",
       "Join the output folders of a suite's shards into one result set (jobs/, suite.json,\n"
@@ -23,6 +24,11 @@ int cmd_merge(int argc, char** argv) {
   add("out", "merged folder", cxxopts::value<std::string>());
   add("dirs", "shard folders", cxxopts::value<std::vector<std::string>>());
   opts.positional("dirs", "DIR...");
+  return opts;
+}
+
+int cmd_merge(int argc, char** argv) {
+  VerbOptions opts = merge_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

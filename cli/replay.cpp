@@ -11,7 +11,8 @@ namespace storm::cli {
 
 using namespace harness;
 
-int cmd_replay(int argc, char** argv) {
+// storm replay's options and help.
+static VerbOptions replay_verb_options() {
   VerbOptions opts(
       "storm replay",
       "Run detectors on a recorded sequence, real or simulated: a SemanticKITTI-style folder\n"
@@ -25,6 +26,11 @@ int cmd_replay(int argc, char** argv) {
   add_job_flags(add, "storm-ng");
   add("dir", "recording folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dir", "DIR");
+  return opts;
+}
+
+int cmd_replay(int argc, char** argv) {
+  VerbOptions opts = replay_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

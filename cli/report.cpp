@@ -15,7 +15,8 @@ namespace storm::cli {
 using namespace harness;
 using namespace reports;
 
-int cmd_report(int argc, char** argv) {
+// storm report's options and help.
+static VerbOptions report_verb_options() {
   VerbOptions opts(
       "storm report",
       "Make a report from results: RESULTS are results.json files, or folders holding them (a\n"
@@ -32,6 +33,11 @@ int cmd_report(int argc, char** argv) {
       "title", "the report's title", cxxopts::value<std::string>()->default_value("STORM-SIL report"))(
       "preamble", "a Markdown file whose text goes under the title", cxxopts::value<std::string>())("results", "results", cxxopts::value<std::vector<std::string>>());
   opts.positional("results", "RESULTS...");
+  return opts;
+}
+
+int cmd_report(int argc, char** argv) {
+  VerbOptions opts = report_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -11,7 +11,8 @@ namespace storm::cli {
 
 using namespace harness;
 
-int cmd_run(int argc, char** argv) {
+// storm run's options and help.
+static VerbOptions run_verb_options() {
   VerbOptions opts(
       "storm run",
       "Simulate a scenario once, feed the identical scans to each chosen detector (a\n"
@@ -26,6 +27,11 @@ int cmd_run(int argc, char** argv) {
   add("seed", "replace the scenario's seed", cxxopts::value<uint64_t>());
   add("scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
   opts.positional("scenario", "SCENARIO");
+  return opts;
+}
+
+int cmd_run(int argc, char** argv) {
+  VerbOptions opts = run_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

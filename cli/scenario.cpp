@@ -24,7 +24,8 @@ std::string summary(const scenarios::BuiltScenario& b) {
       quads, boxes, b.spec.duration, b.frames(), b.spec.seed);
 }
 
-int check(int argc, char** argv) {
+// storm scenario check's options and help.
+static VerbOptions check_verb_options() {
   VerbOptions opts(
       "storm scenario check",
       "Validate scenario and suite files: syntax, keys, types, ranges, and the world they build\n"
@@ -33,6 +34,11 @@ int check(int argc, char** argv) {
   opts.add()("files", "files",
                                                  cxxopts::value<std::vector<std::string>>());
   opts.positional("files", "FILE...");
+  return opts;
+}
+
+int check(int argc, char** argv) {
+  VerbOptions opts = check_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -57,7 +63,8 @@ int check(int argc, char** argv) {
   return failed ? 2 : 0;  // a bad scenario file is bad input
 }
 
-int show(int argc, char** argv) {
+// storm scenario show's options and help.
+static VerbOptions show_verb_options() {
   VerbOptions opts(
       "storm scenario show",
       "Describe a scenario and draw its top view: room, obstacles, sensor and every actor's path\n"
@@ -67,6 +74,11 @@ int show(int argc, char** argv) {
       "seed", "replace the scenario's seed", cxxopts::value<uint64_t>())(
       "file", "scenario file", cxxopts::value<std::string>());
   opts.positional("file", "FILE");
+  return opts;
+}
+
+int show(int argc, char** argv) {
+  VerbOptions opts = show_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -11,7 +11,8 @@ namespace storm::cli {
 
 using namespace harness;
 
-int cmd_score(int argc, char** argv) {
+// storm score's options and help.
+static VerbOptions score_verb_options() {
   VerbOptions opts(
       "storm score",
       "Score detections that your system produced offline (for example from a ROS bag of simulated\n"
@@ -35,6 +36,11 @@ int cmd_score(int argc, char** argv) {
   add("seed", "replace the scenario's seed", cxxopts::value<uint64_t>());
   add("source", "scenario file or recording folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("source", "SCENARIO|RECORDING");
+  return opts;
+}
+
+int cmd_score(int argc, char** argv) {
+  VerbOptions opts = score_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -91,7 +91,8 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
 
 }  // namespace
 
-int cmd_simulate(int argc, char** argv) {
+// storm simulate's options and help.
+static VerbOptions simulate_verb_options() {
   VerbOptions opts(
       "storm simulate",
       "Simulate Mid-360 scans of a scenario (or the built-in demo room) and write them with\n"
@@ -113,6 +114,11 @@ int cmd_simulate(int argc, char** argv) {
   add("quiet", "no per-scan lines");
   add("scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
   opts.positional("scenario", "SCENARIO | --demo");
+  return opts;
+}
+
+int cmd_simulate(int argc, char** argv) {
+  VerbOptions opts = simulate_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -29,7 +29,8 @@ double rss_mb() {
 
 }  // namespace
 
-int cmd_soak(int argc, char** argv) {
+// storm soak's options and help.
+static VerbOptions soak_verb_options() {
   VerbOptions opts(
       "storm soak",
       "Simulate and detect continuously: one scenario stretched to --minutes of simulated time (its\n"
@@ -47,6 +48,11 @@ int cmd_soak(int argc, char** argv) {
       "max-growth", "allowed memory growth after the first minute, %", cxxopts::value<double>()->default_value("5"))(
       "max-slowdown", "allowed per-scan slowdown of the last minute against the first, %",
       cxxopts::value<double>()->default_value("10"));
+  return opts;
+}
+
+int cmd_soak(int argc, char** argv) {
+  VerbOptions opts = soak_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

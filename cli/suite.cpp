@@ -14,7 +14,8 @@ namespace storm::cli {
 using namespace harness;
 namespace fs = std::filesystem;
 
-int cmd_suite(int argc, char** argv) {
+// storm suite's options and help.
+static VerbOptions suite_verb_options() {
   VerbOptions opts(
       "storm suite",
       "Run a suite (../shared/SCENARIOS.md): every job x seed with the suite's detectors on identical\n"
@@ -29,6 +30,11 @@ int cmd_suite(int argc, char** argv) {
   add("seeds", "comma-separated seeds instead of the suite's", cxxopts::value<std::string>());
   add("suite", "suite file", cxxopts::value<std::vector<std::string>>());
   opts.positional("suite", "SUITE.yaml");
+  return opts;
+}
+
+int cmd_suite(int argc, char** argv) {
+  VerbOptions opts = suite_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

@@ -50,9 +50,55 @@ void draw_worst_episodes(const fs::path& out, size_t n) {
   }
 }
 
+// Tables I and II: one per actor group, one per clutter level, counts summed over the seeds.
+void print_level_tables(const ReportData& data) {
+  int table = 0;
+  for (size_t i = 0; i < data.levels.size();) {
+    const std::string actors = data.levels[i].actors;
+    ++table;
+    fmt::print("\nTable {}: {} among static obstacles (counts summed over seeds)\n",
+               table == 1 ? "I" : table == 2 ? "II" : std::to_string(table), actors);
+    for (; i < data.levels.size() && data.levels[i].actors == actors; ++i) {
+      const LevelResult& l = data.levels[i];
+      std::string seeds;
+      for (const auto sd : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(sd);
+      fmt::print("\n# Obs {}  ({}, seeds {})\n", l.obstacles, l.scenario, seeds);
+      std::vector<std::string> names;
+      std::vector<std::array<Metrics, 3>> m;
+      for (const auto& d : data.methods) {
+        const auto it = l.counts.find(d);
+        if (it == l.counts.end()) continue;
+        names.push_back(d);
+        std::array<Metrics, 3> row;
+        for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
+        m.push_back(row);
+      }
+      print_table(stdout, names, m);
+    }
+  }
+}
+
+// Table III's layout: mean ms per scan by stage.
+void print_runtime(const ReportData& data) {
+  fmt::print("\nTable III: runtime, ms per scan (mean over all jobs, this machine, one thread per job)\n");
+  fmt::print("{:<10} {:>11} {:>8} {:>11} {:>8} {:>8}\n", "Method", "Pre-process", "MOS", "Clustering",
+             "Fusion", "Total");
+  for (const auto& d : data.methods) {
+    const StageMeans& t = data.times.at(d);
+    fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, t.preprocess, t.mos, t.clustering,
+               t.fusion, t.total);
+    if (t.gridnet > 0)
+      fmt::print(
+          "{:<10} {:>11} {:>8.2f} {:>11} {:>8} {:>8.2f}  (GridNet, in its own thread beside the OGM "
+          "pipeline)\n",
+          "  GridNet", "-", t.gridnet, "-", "-", t.gridnet);
+  }
+}
+
 }  // namespace
 
-int cmd_sweep(int argc, char** argv) {
+// storm sweep's options and help.
+static VerbOptions sweep_verb_options() {
   VerbOptions opts(
       "storm sweep",
       "The paper's experiments: people among 4-31 obstacles and a quadcopter among 0-26 (the\n"
@@ -69,6 +115,11 @@ int cmd_sweep(int argc, char** argv) {
       cxxopts::value<std::vector<std::string>>());
   add("views", "draw the N worst episodes (storm view) into --out/views for the report", cxxopts::value<int>());
   opts.positional("suite", "[SUITE.yaml]");
+  return opts;
+}
+
+int cmd_sweep(int argc, char** argv) {
+  VerbOptions opts = sweep_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -94,45 +145,10 @@ int cmd_sweep(int argc, char** argv) {
   int code = 0;
   const std::vector<RunResult> runs = finished_runs(s, code);
   if (code) return code;
-  // One clutter level per scenario file, counts summed over the seeds (harness/report.hpp).
+  // One clutter level per scenario file, counts summed over the seeds (reports/report.hpp).
   const ReportData data = collect_report(runs);
-  int table = 0;
-  for (size_t i = 0; i < data.levels.size();) {
-    const std::string actors = data.levels[i].actors;
-    ++table;
-    fmt::print("\nTable {}: {} among static obstacles (counts summed over seeds)\n",
-               table == 1 ? "I" : table == 2 ? "II" : std::to_string(table), actors);
-    for (; i < data.levels.size() && data.levels[i].actors == actors; ++i) {
-      const LevelResult& l = data.levels[i];
-      std::string seeds;
-      for (const auto sd : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(sd);
-      fmt::print("\n# Obs {}  ({}, seeds {})\n", l.obstacles, l.scenario, seeds);
-      std::vector<std::string> names;
-      std::vector<std::array<Metrics, 3>> m;
-      for (const auto& d : data.methods) {
-        const auto it = l.counts.find(d);
-        if (it == l.counts.end()) continue;
-        names.push_back(d);
-        std::array<Metrics, 3> row;
-        for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
-        m.push_back(row);
-      }
-      print_table(stdout, names, m);
-    }
-  }
-  fmt::print("\nTable III: runtime, ms per scan (mean over all jobs, this machine, one thread per job)\n");
-  fmt::print("{:<10} {:>11} {:>8} {:>11} {:>8} {:>8}\n", "Method", "Pre-process", "MOS", "Clustering",
-             "Fusion", "Total");
-  for (const auto& d : data.methods) {
-    const StageMeans& t = data.times.at(d);
-    fmt::print("{:<10} {:>11.2f} {:>8.2f} {:>11.2f} {:>8.2f} {:>8.2f}\n", d, t.preprocess, t.mos, t.clustering,
-               t.fusion, t.total);
-    if (t.gridnet > 0)
-      fmt::print(
-          "{:<10} {:>11} {:>8.2f} {:>11} {:>8} {:>8.2f}  (GridNet, in its own thread beside the OGM "
-          "pipeline)\n",
-          "  GridNet", "-", t.gridnet, "-", "-", t.gridnet);
-  }
+  print_level_tables(data);
+  print_runtime(data);
   // Beside the paper's values, where the levels are the paper's.
   try {
     const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));

@@ -30,7 +30,8 @@ namespace storm::cli {
 using namespace harness;
 namespace fs = std::filesystem;
 
-int cmd_train(int argc, char** argv) {
+// storm train's options and help.
+static VerbOptions train_verb_options() {
   VerbOptions opts(
       "storm train",
       "Train GridNet on a dataset of storm dataset (its train/ and val/ splits): Adam on the\n"
@@ -50,6 +51,11 @@ int cmd_train(int argc, char** argv) {
   add("quiet", "no progress bar");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dataset", "DATASET");
+  return opts;
+}
+
+int cmd_train(int argc, char** argv) {
+  VerbOptions opts = train_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;

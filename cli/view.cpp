@@ -91,9 +91,22 @@ std::pair<uint64_t, uint64_t> parse_frames(const std::string& s, uint64_t total)
   return {a, b};
 }
 
+// The room as the views draw it: its floor and the obstacles' footprints.
+reports::BevRoom room_of(const scenarios::BuiltScenario& built) {
+  reports::BevRoom room;
+  room.size_x = built.spec.room.size[0];
+  room.size_y = built.spec.room.size[1];
+  for (const auto& o : built.obstacles) {
+    room.obstacles.emplace_back();
+    for (const auto& c : o.footprint.corners()) room.obstacles.back().push_back(c);
+  }
+  return room;
+}
+
 }  // namespace
 
-int cmd_view(int argc, char** argv) {
+// storm view's options and help.
+static VerbOptions view_verb_options() {
   VerbOptions opts(
       "storm view",
       "Bird's-eye views of a scenario like the paper's Figure 1, one panel per detector side by\n"
@@ -116,6 +129,11 @@ int cmd_view(int argc, char** argv) {
       "out", "output folder", cxxopts::value<std::string>())(
       "scenario", "scenario file", cxxopts::value<std::vector<std::string>>());
   opts.positional("scenario", "SCENARIO");
+  return opts;
+}
+
+int cmd_view(int argc, char** argv) {
+  VerbOptions opts = view_verb_options();
   const auto parsed = opts.parse(argc, argv);
   if (!parsed) return 0;
   const auto& r = *parsed;
@@ -131,14 +149,8 @@ int cmd_view(int argc, char** argv) {
   auto src = simulated_source(file, seed, seconds_or_scenario(r), info);
   const auto [first, last] =
       r.count("frames") ? parse_frames(r["frames"].as<std::string>(), src->frames()) : std::pair<uint64_t, uint64_t>{0, src->frames() - 1};
-  reports::BevRoom room;
-  room.size_x = built.spec.room.size[0];
-  room.size_y = built.spec.room.size[1];
+  const reports::BevRoom room = room_of(built);
   const double rz = built.spec.room.size[2];
-  for (const auto& o : built.obstacles) {
-    room.obstacles.emplace_back();
-    for (const auto& c : o.footprint.corners()) room.obstacles.back().push_back(c);
-  }
   double ppm = std::min(60.0, 560.0 / std::max(room.size_x, room.size_y));
   if (r.count("scale")) {
     ppm = r["scale"].as<double>();

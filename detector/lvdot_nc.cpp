@@ -147,17 +147,8 @@ void PlanarCaKf::update(const Eigen::Vector2d& z) {
 
 LvdotNc::LvdotNc(const LvdotConfig& config) : config_(config) { config_.validate(); }
 
-std::vector<Track> LvdotNc::process(const Frame& frame) {
-  times_ = {};
-  if (std::string why = frame_problem(frame, last_stamp_); !why.empty()) {
-    ++warnings_.rejected_frames;
-    warnings_.last = std::move(why);
-    return {};
-  }
-  const double dt_frame = std::isfinite(last_stamp_) ? frame.stamp - last_stamp_ : 0.1;
-  last_stamp_ = frame.stamp;
-  const auto t0 = Clock::now();
-  // Pre-process: de-skew, drop bad points, floor and ceiling, one mean point per voxel.
+// Pre-process: de-skew, drop bad points, floor and ceiling, one mean point per voxel.
+std::vector<Eigen::Vector3d> LvdotNc::preprocess(const Frame& frame) {
   deskew(frame, world_);
   std::vector<std::pair<int64_t, size_t>> keyed;
   keyed.reserve(world_.size());
@@ -181,16 +172,15 @@ std::vector<Track> LvdotNc::process(const Frame& frame) {
     pts.push_back(sum / static_cast<double>(b - a));
     a = b;
   }
-  const auto t1 = Clock::now();
-  // Clusters, then the size gate (a person, a drone; not a table with a person against it).
-  struct Cl {
-    std::vector<Eigen::Vector3d> points;
-    Eigen::Vector3d centroid, min, max;
-  };
-  std::vector<Cl> cls;
+  return pts;
+}
+
+// Clusters, then the size gate (a person, a drone; not a table with a person against it).
+std::vector<LvdotNc::Cluster> LvdotNc::clusters(const std::vector<Eigen::Vector3d>& pts) const {
+  std::vector<Cluster> cls;
   for (const auto& idx : dbscan(pts, config_.eps, config_.min_neighbours)) {
     if (static_cast<int>(idx.size()) < config_.min_points) continue;
-    Cl c;
+    Cluster c;
     c.centroid.setZero();
     c.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     c.max = -c.min;
@@ -207,12 +197,12 @@ std::vector<Track> LvdotNc::process(const Frame& frame) {
       continue;
     cls.push_back(std::move(c));
   }
-  const auto t2 = Clock::now();
-  // Tracking: predict, greedy association in ascending distance within the gate, update.
-  for (auto& o : objs_) {
-    o.kf.predict(frame.stamp - o.last_time);
-    o.last_time = frame.stamp;
-  }
+  return cls;
+}
+
+// Greedy association in ascending distance within the gate (and the size-change limit): the
+// object of each cluster, -1 for none.
+std::vector<int> LvdotNc::associate(const std::vector<Cluster>& cls) const {
   std::vector<std::tuple<double, size_t, size_t>> pairs;
   for (size_t k = 0; k < objs_.size(); ++k)
     for (size_t c = 0; c < cls.size(); ++c) {
@@ -229,7 +219,61 @@ std::vector<Track> LvdotNc::process(const Frame& frame) {
     obj_used[k] = true;
     cl_obj[c] = static_cast<int>(k);
   }
+  return cl_obj;
+}
+
+// The motion test against the cluster `history` frames ago: the share of points whose nearest
+// neighbour then is farther than point_speed * elapsed time; `consecutive` agreeing tests flip
+// the object's state.
+void LvdotNc::motion_test(Obj& o, const Cluster& c, double stamp) const {
   const double moved2_per_s2 = config_.point_speed * config_.point_speed;
+  if (static_cast<int>(o.history.size()) == config_.history + 1) {
+    const Snapshot& then = o.history.front();
+    const double el = stamp - then.stamp;
+    const double lim2 = moved2_per_s2 * el * el;
+    size_t moved = 0;
+    for (const auto& p : c.points) {
+      bool near = false;
+      for (const auto& q : then.points)
+        if ((p - q).squaredNorm() <= lim2) {
+          near = true;
+          break;
+        }
+      moved += !near;
+    }
+    const bool looks_dynamic =
+        static_cast<double>(moved) >= config_.moving_share * static_cast<double>(c.points.size());
+    if (looks_dynamic != o.dynamic) {
+      if (++o.streak >= config_.consecutive) {
+        o.dynamic = looks_dynamic;
+        o.streak = 0;
+      }
+    } else {
+      o.streak = 0;
+    }
+  }
+}
+
+std::vector<Track> LvdotNc::process(const Frame& frame) {
+  times_ = {};
+  if (std::string why = frame_problem(frame, last_stamp_); !why.empty()) {
+    ++warnings_.rejected_frames;
+    warnings_.last = std::move(why);
+    return {};
+  }
+  const double dt_frame = std::isfinite(last_stamp_) ? frame.stamp - last_stamp_ : 0.1;
+  last_stamp_ = frame.stamp;
+  const auto t0 = Clock::now();
+  const std::vector<Eigen::Vector3d> pts = preprocess(frame);
+  const auto t1 = Clock::now();
+  const std::vector<Cluster> cls = clusters(pts);
+  const auto t2 = Clock::now();
+  // Tracking: predict, greedy association in ascending distance within the gate, update.
+  for (auto& o : objs_) {
+    o.kf.predict(frame.stamp - o.last_time);
+    o.last_time = frame.stamp;
+  }
+  std::vector<int> cl_obj = associate(cls);
   std::vector<Track> out;
   for (size_t c = 0; c < cls.size(); ++c) {
     if (cl_obj[c] < 0) {
@@ -252,33 +296,7 @@ std::vector<Track> LvdotNc::process(const Frame& frame) {
     o.size = cls[c].max - cls[c].min;
     o.history.push_back({frame.stamp, cls[c].points});
     while (static_cast<int>(o.history.size()) > config_.history + 1) o.history.pop_front();
-    // Motion test against the cluster `history` frames ago: the share of points whose nearest
-    // neighbour then is farther than point_speed * elapsed time.
-    if (static_cast<int>(o.history.size()) == config_.history + 1) {
-      const Snapshot& then = o.history.front();
-      const double el = frame.stamp - then.stamp;
-      const double lim2 = moved2_per_s2 * el * el;
-      size_t moved = 0;
-      for (const auto& p : cls[c].points) {
-        bool near = false;
-        for (const auto& q : then.points)
-          if ((p - q).squaredNorm() <= lim2) {
-            near = true;
-            break;
-          }
-        moved += !near;
-      }
-      const bool looks_dynamic =
-          static_cast<double>(moved) >= config_.moving_share * static_cast<double>(cls[c].points.size());
-      if (looks_dynamic != o.dynamic) {
-        if (++o.streak >= config_.consecutive) {
-          o.dynamic = looks_dynamic;
-          o.streak = 0;
-        }
-      } else {
-        o.streak = 0;
-      }
-    }
+    motion_test(o, cls[c], frame.stamp);
     if (!o.dynamic) continue;
     Track t;
     t.id = o.id;

@@ -87,6 +87,14 @@ class LvdotNc {
     int streak = 0;                // consecutive motion tests disagreeing with `dynamic`
     bool dynamic = false;
   };
+  struct Cluster {
+    std::vector<Eigen::Vector3d> points;
+    Eigen::Vector3d centroid, min, max;
+  };
+  std::vector<Eigen::Vector3d> preprocess(const Frame& frame);
+  [[nodiscard]] std::vector<Cluster> clusters(const std::vector<Eigen::Vector3d>& pts) const;
+  [[nodiscard]] std::vector<int> associate(const std::vector<Cluster>& cls) const;
+  void motion_test(Obj& o, const Cluster& c, double stamp) const;
   LvdotConfig config_;
   std::vector<Obj> objs_;
   uint32_t next_id_ = 1;

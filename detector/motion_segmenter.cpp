@@ -59,6 +59,100 @@ void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Ve
   });
 }
 
+// This scan's occupied voxels, and the neighbours they keep from becoming free.
+void MotionSegmenter::mark_occupied(const MosResult& out, uint32_t mark) {
+  OccupancyGrid& g = *grid_;
+  const size_t n = out.used.size();
+  const Eigen::Vector3i dims = g.dims();
+  for (size_t i = 0; i < n; ++i) {
+    if (!out.used[i]) continue;
+    const Eigen::Vector3i c = g.cell(out.world[i]);
+    const size_t ci = g.flat(c);
+    if (occ_mark_[ci] == mark) continue;  // neighbours already blocked by an earlier point
+    occ_mark_[ci] = mark;
+    touch(ci, mark);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
+          if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
+          const size_t qi = g.flat(q);
+          block_mark_[qi] = mark;
+          touch(qi, mark);
+        }
+  }
+}
+
+// Free space: from the sensor to free_margin before each point (a wider margin near the field of
+// view's edges, edge_guard); one ray per end voxel (the rays into one 0.2 m voxel cross nearly the
+// same voxels: casting each cost 2-3x the time).
+void MotionSegmenter::cast_free(const Frame& frame, const MosResult& out, uint32_t mark) {
+  OccupancyGrid& g = *grid_;
+  const size_t n = out.used.size();
+  const std::vector<Eigen::Vector3d>& origin = origin_;
+  const auto sine_deg = [](double deg) { return std::sin(std::clamp(deg, -90.0, 90.0) * (M_PI / 180.0)); };
+  const double sin_edge_lo = sine_deg(config_.fov_min_deg + config_.edge_guard_deg);
+  const double sin_edge_hi = sine_deg(config_.fov_max_deg - config_.edge_guard_deg);
+  for (size_t i = 0; i < n; ++i) {
+    if (!out.used[i]) continue;
+    const size_t end = g.flat(g.cell(out.world[i]));
+    if (ray_mark_[end] == mark) continue;
+    ray_mark_[end] = mark;
+    const Eigen::Vector3d d = out.world[i] - origin[i];
+    const double len = d.norm();
+    double margin = config_.free_margin;
+    if (config_.edge_guard_deg > 0) {  // elevation < lo or > hi, as z / r against their sines
+      const FramePoint& p = frame.points[i];
+      const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+      if (p.z < r * sin_edge_lo || p.z > r * sin_edge_hi) margin = std::max(margin, config_.edge_margin);
+    }
+    if (len <= margin) continue;
+    traverse_free(origin[i], origin[i] + d * ((len - margin) / len), mark);
+  }
+}
+
+// The update of a = {o, t_o, t_u, f} for every voxel this scan observed, then Dynablox's spread:
+// a voxel that stopped being free space takes its neighbours along.
+void MotionSegmenter::update_voxels(float now, uint32_t mark) {
+  OccupancyGrid& g = *grid_;
+  for (const size_t idx : touched_)
+    if (occ_mark_[idx] == mark || free_mark_[idx] == mark) observed_[idx] = 1;
+  // Whether every neighbour of voxel idx has been observed (voxels outside the grid count as observed).
+  const auto neighbours_observed = [&](size_t idx) {
+    return each_neighbour(g, idx, [&](size_t q) { return observed_[q] != 0; });
+  };
+  for (const size_t idx : touched_) {
+    Voxel& v = g.at(idx);
+    if (occ_mark_[idx] == mark) {
+      if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
+      v.occupied = 1;
+      v.free_since = -1.f;
+      if (now - v.occupied_since >= config_.tau_o && v.free) {
+        v.free = 0;
+        if (config_.static_spreads) unfree_.push_back(idx);
+      }
+    } else if (block_mark_[idx] == mark) {
+      // A neighbour is occupied: not free space (yet). Nor is it seen empty, so an occupied
+      // streak goes on (a surface that returns a point in every other scan stays occupied).
+      v.free_since = -1.f;
+      if (!config_.blocked_keeps_occupied) v.occupied = 0;
+    } else if (free_mark_[idx] == mark) {
+      if (v.occupied || v.free_since < 0) v.free_since = now;
+      v.occupied = 0;
+      v.occupied_since = -1.f;
+      if (!v.free && now - v.free_since >= config_.tau_u &&
+          (!config_.observed_neighbours || neighbours_observed(idx)))
+        v.free = 1;
+    }
+  }
+  for (const size_t idx : unfree_)
+    each_neighbour(g, idx, [&](size_t q) {
+      g.at(q).free = 0;
+      return true;
+    });
+  unfree_.clear();
+}
+
 const MosResult& MotionSegmenter::process(const Frame& frame) {
   const size_t n = frame.points.size();
   MosResult& out = result_;
@@ -103,85 +197,9 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     // Dynamic: occupied now, in a voxel that was free space until this scan.
     out.dynamic[i] = g.at(*idx).free;
   }
-  // This scan's occupied voxels, and the neighbours they keep from becoming free.
-  const Eigen::Vector3i dims = g.dims();
-  for (size_t i = 0; i < n; ++i) {
-    if (!out.used[i]) continue;
-    const Eigen::Vector3i c = g.cell(out.world[i]);
-    const size_t ci = g.flat(c);
-    if (occ_mark_[ci] == mark) continue;  // neighbours already blocked by an earlier point
-    occ_mark_[ci] = mark;
-    touch(ci, mark);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
-          if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
-          const size_t qi = g.flat(q);
-          block_mark_[qi] = mark;
-          touch(qi, mark);
-        }
-  }
-  const auto sine_deg = [](double deg) { return std::sin(std::clamp(deg, -90.0, 90.0) * (M_PI / 180.0)); };
-  const double sin_edge_lo = sine_deg(config_.fov_min_deg + config_.edge_guard_deg);
-  const double sin_edge_hi = sine_deg(config_.fov_max_deg - config_.edge_guard_deg);
-  // Free space: from the sensor to free_margin before each point; one ray per end voxel (the
-  // rays into one 0.2 m voxel cross nearly the same voxels: casting each cost 2-3x the time).
-  for (size_t i = 0; i < n; ++i) {
-    if (!out.used[i]) continue;
-    const size_t end = g.flat(g.cell(out.world[i]));
-    if (ray_mark_[end] == mark) continue;
-    ray_mark_[end] = mark;
-    const Eigen::Vector3d d = out.world[i] - origin[i];
-    const double len = d.norm();
-    double margin = config_.free_margin;
-    if (config_.edge_guard_deg > 0) {  // elevation < lo or > hi, as z / r against their sines
-      const FramePoint& p = frame.points[i];
-      const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
-      if (p.z < r * sin_edge_lo || p.z > r * sin_edge_hi) margin = std::max(margin, config_.edge_margin);
-    }
-    if (len <= margin) continue;
-    traverse_free(origin[i], origin[i] + d * ((len - margin) / len), mark);
-  }
-  // The update of a = {o, t_o, t_u, f} for every voxel this scan observed.
-  const auto now = static_cast<float>(frame.stamp);
-  for (const size_t idx : touched_)
-    if (occ_mark_[idx] == mark || free_mark_[idx] == mark) observed_[idx] = 1;
-  // Whether every neighbour of voxel idx has been observed (voxels outside the grid count as observed).
-  const auto neighbours_observed = [&](size_t idx) {
-    return each_neighbour(g, idx, [&](size_t q) { return observed_[q] != 0; });
-  };
-  for (const size_t idx : touched_) {
-    Voxel& v = g.at(idx);
-    if (occ_mark_[idx] == mark) {
-      if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
-      v.occupied = 1;
-      v.free_since = -1.f;
-      if (now - v.occupied_since >= config_.tau_o && v.free) {
-        v.free = 0;
-        if (config_.static_spreads) unfree_.push_back(idx);
-      }
-    } else if (block_mark_[idx] == mark) {
-      // A neighbour is occupied: not free space (yet). Nor is it seen empty, so an occupied
-      // streak goes on (a surface that returns a point in every other scan stays occupied).
-      v.free_since = -1.f;
-      if (!config_.blocked_keeps_occupied) v.occupied = 0;
-    } else if (free_mark_[idx] == mark) {
-      if (v.occupied || v.free_since < 0) v.free_since = now;
-      v.occupied = 0;
-      v.occupied_since = -1.f;
-      if (!v.free && now - v.free_since >= config_.tau_u &&
-          (!config_.observed_neighbours || neighbours_observed(idx)))
-        v.free = 1;
-    }
-  }
-  // Dynablox: a voxel that stopped being free space takes its neighbours along.
-  for (const size_t idx : unfree_)
-    each_neighbour(g, idx, [&](size_t q) {
-      g.at(q).free = 0;
-      return true;
-    });
-  unfree_.clear();
+  mark_occupied(out, mark);
+  cast_free(frame, out, mark);
+  update_voxels(static_cast<float>(frame.stamp), mark);
   return out;
 }
 

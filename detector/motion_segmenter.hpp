@@ -68,6 +68,9 @@ class MotionSegmenter {
 
  private:
   void traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark);
+  void mark_occupied(const MosResult& out, uint32_t mark);
+  void cast_free(const Frame& frame, const MosResult& out, uint32_t mark);
+  void update_voxels(float now, uint32_t mark);
   MosConfig config_;
   std::optional<OccupancyGrid> grid_;
   uint32_t scan_ = 0;

@@ -2,6 +2,7 @@
 # results on disk, suites and shards, external detectors and recorded detections, recordings.
 add_library(storm_harness STATIC
   detector_config.cpp
+  exec_channel.cpp
   external.cpp
   frame_from_scan.cpp
   frame_score.cpp
@@ -9,6 +10,7 @@ add_library(storm_harness STATIC
   recorded.cpp
   recording.cpp
   results.cpp
+  results_table.cpp
   run.cpp
   scoring.cpp
   source.cpp

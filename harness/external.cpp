@@ -1,10 +1,6 @@
 #include "harness/external.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,13 +9,11 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "harness/exec_channel.hpp"
 #include "harness/source.hpp"
-
-extern char** environ;
 
 namespace storm::harness {
 
@@ -52,20 +46,7 @@ ExecSpec parse_exec(const std::string& name, const fs::path& base) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-/// Printable excerpt of what a client wrote, for error messages.
-std::string excerpt(std::string_view s, size_t max = 60) {
-  std::string out;
-  for (const char c : s.substr(0, max)) {
-    if (c >= 32 && c < 127)
-      out += c;
-    else
-      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
-  }
-  if (s.size() > max) out += "...";
-  return out;
-}
+using Clock = ExecChannel::Clock;
 
 // Little-endian encoding (the protocol's byte order; this harness runs on little-endian hosts).
 template <typename T>
@@ -95,10 +76,10 @@ std::string pose_text(const detector::Pose& T) {
 
 class ExecDetector final : public detector::Detector {
  public:
-  ExecDetector(std::string name, ExecSpec spec) : name_(std::move(name)), spec_(std::move(spec)) {
-    ::signal(SIGPIPE, SIG_IGN);  // a client that died makes write() fail with EPIPE instead
-    start();
-    const std::string hello = read_line(Clock::now() + seconds(spec_.start_timeout), "its hello line");
+  ExecDetector(std::string name, ExecSpec spec)
+      : name_(std::move(name)), spec_(spec), io_(name_, std::move(spec), [this] { return where(); }) {
+    io_.start();
+    const std::string hello = io_.read_line(Clock::now() + seconds(spec_.start_timeout), "its hello line");
     std::istringstream h(hello);
     std::string magic, mode;
     uint32_t version = 0;
@@ -111,14 +92,13 @@ class ExecDetector final : public detector::Detector {
                              kExecProtocolVersion));
     binary_ = mode == "binary";
     hello_done_ = true;
+    io_.mark_started();
   }
-
-  ~ExecDetector() override { stop(); }
 
   std::vector<Track> process(const Frame& frame) override {
     stamp_ = frame.stamp;
     const auto deadline = Clock::now() + seconds(spec_.frame_timeout);
-    write_all(binary_ ? encode_binary(frame) : encode_text(frame), deadline);
+    io_.write_all(binary_ ? encode_binary(frame) : encode_text(frame), deadline);
     auto tracks = binary_ ? read_binary(deadline) : read_text(deadline);
     ++index_;
     return tracks;
@@ -131,153 +111,10 @@ class ExecDetector final : public detector::Detector {
   static Clock::duration seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
-
-  void start() {
-    int to_child[2], from_child[2];
-    if (pipe2(to_child, O_CLOEXEC) != 0) throw ExternalError(fmt::format("{}: pipe: {}", name_, strerror(errno)));
-    if (pipe2(from_child, O_CLOEXEC) != 0) {
-      close(to_child[0]), close(to_child[1]);
-      throw ExternalError(fmt::format("{}: pipe: {}", name_, strerror(errno)));
-    }
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_adddup2(&fa, to_child[0], 0);
-    posix_spawn_file_actions_adddup2(&fa, from_child[1], 1);
-    std::vector<std::string> argv_s = {spec_.program};
-    argv_s.insert(argv_s.end(), spec_.args.begin(), spec_.args.end());
-    std::vector<char*> argv;
-    for (auto& a : argv_s) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawnp(&pid_, spec_.program.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    close(to_child[0]);
-    close(from_child[1]);
-    in_ = to_child[1];
-    out_ = from_child[0];
-    if (rc != 0) {
-      pid_ = -1;
-      stop();
-      throw ExternalError(fmt::format("{}: cannot start '{}': {}", name_, spec_.program, strerror(rc)));
-    }
-    fcntl(in_, F_SETFL, fcntl(in_, F_GETFL) | O_NONBLOCK);
-    fcntl(out_, F_SETFL, fcntl(out_, F_GETFL) | O_NONBLOCK);
+  [[nodiscard]] std::string where() const {
+    return hello_done_ ? fmt::format("{}: frame {} (stamp {:.6f} s)", name_, index_, stamp_) : name_ + ": at start";
   }
-
-  /// Closes the client's stdin, gives it a second to exit, then kills it.
-  void stop(bool kill_now = false) {
-    if (in_ >= 0) close(in_), in_ = -1;
-    if (out_ >= 0) close(out_), out_ = -1;
-    if (pid_ <= 0) return;
-    const auto until = Clock::now() + std::chrono::seconds(1);
-    while (!kill_now && Clock::now() < until) {
-      if (waitpid(pid_, nullptr, WNOHANG) == pid_) return void(pid_ = -1);
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    pid_ = -1;
-  }
-
-  /// How the client ended, after its pipe closed ("exited with status 3", "killed by signal 11 ...").
-  std::string exit_status() {
-    if (pid_ <= 0) return "is not running";
-    int st = 0;
-    pid_t got = 0;
-    for (int i = 0; i < 200 && (got = waitpid(pid_, &st, WNOHANG)) == 0; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    if (got != pid_) return "closed its output";
-    pid_ = -1;
-    if (WIFEXITED(st)) return fmt::format("exited with status {}", WEXITSTATUS(st));
-    if (WIFSIGNALED(st)) return fmt::format("was killed by signal {} ({})", WTERMSIG(st), strsignal(WTERMSIG(st)));
-    return "ended";
-  }
-
-  [[noreturn]] void fail(const std::string& what) {
-    stop(true);
-    if (!hello_done_) throw ExternalError(fmt::format("{}: at start: {}", name_, what));
-    throw ExternalError(fmt::format("{}: frame {} (stamp {:.6f} s): {}", name_, index_, stamp_, what));
-  }
-  [[noreturn]] void fail_ended(const std::string& expected) {
-    const std::string how = exit_status();
-    fail(fmt::format("the program {} while the harness waited for {}", how, expected));
-  }
-
-  void write_all(const std::string& data, Clock::time_point deadline) {
-    size_t done = 0;
-    while (done < data.size()) {
-      const ssize_t n = write(in_, data.data() + done, data.size() - done);
-      if (n > 0) {
-        done += static_cast<size_t>(n);
-        continue;
-      }
-      if (n < 0 && errno == EPIPE) fail_ended("it to read the frame");
-      if (n < 0 && errno != EAGAIN && errno != EINTR) fail(fmt::format("write: {}", strerror(errno)));
-      wait_fd(in_, POLLOUT, deadline, "it to read the frame");
-    }
-  }
-
-  void wait_fd(int fd, short events, Clock::time_point deadline, const std::string& expected) {
-    for (;;) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0)
-        fail(hello_done_ ? fmt::format("no answer within {} s (--exec-timeout) while the harness waited for {}",
-                                       spec_.frame_timeout, expected)
-                         : fmt::format("no hello line within {} s", spec_.start_timeout));
-      pollfd p{fd, events, 0};
-      const int r = poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
-      if (r > 0) return;
-      if (r < 0 && errno != EINTR) fail(fmt::format("poll: {}", strerror(errno)));
-    }
-  }
-
-  /// Appends what the client wrote to buf_; false at end of file.
-  bool fill(Clock::time_point deadline, const std::string& expected) {
-    wait_fd(out_, POLLIN, deadline, expected);
-    char chunk[65536];
-    const ssize_t n = read(out_, chunk, sizeof chunk);
-    if (n > 0) {
-      buf_.append(chunk, static_cast<size_t>(n));
-      return true;
-    }
-    if (n == 0) return false;
-    if (errno == EAGAIN || errno == EINTR) return true;
-    fail(fmt::format("read: {}", strerror(errno)));
-  }
-
-  std::string read_line(Clock::time_point deadline, const std::string& expected) {
-    for (;;) {
-      const size_t nl = buf_.find('\n', pos_);
-      if (nl != std::string::npos) {
-        std::string line = buf_.substr(pos_, nl - pos_);
-        pos_ = nl + 1;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        return line;
-      }
-      if (buf_.size() - pos_ > (1u << 20)) fail(fmt::format("a line over 1 MiB where it should write {}", expected));
-      compact();
-      if (!fill(deadline, expected)) {
-        if (!hello_done_) {
-          const std::string how = exit_status();
-          fail(fmt::format("the program {} before writing its hello line{}", how,
-                           buf_.size() > pos_ ? " (it wrote '" + excerpt(buf_.substr(pos_)) + "')" : ""));
-        }
-        fail_ended(expected);
-      }
-    }
-  }
-
-  const char* read_bytes(size_t n, Clock::time_point deadline, const std::string& expected) {
-    while (buf_.size() - pos_ < n) {
-      compact();
-      if (!fill(deadline, expected)) fail_ended(expected);
-    }
-    const char* p = buf_.data() + pos_;
-    pos_ += n;
-    return p;
-  }
-  void compact() {
-    if (pos_ > 0) buf_.erase(0, pos_), pos_ = 0;
-  }
+  [[noreturn]] void fail(const std::string& what) { io_.fail(what); }
 
   std::string encode_binary(const Frame& f) const {
     std::string b;
@@ -327,7 +164,7 @@ class ExecDetector final : public detector::Detector {
 
   std::vector<Track> read_binary(Clock::time_point deadline) {
     const std::string what = fmt::format("the answer SDET {} for frame {}", kExecProtocolVersion, index_);
-    const char* h = read_bytes(32, deadline, what);
+    const char* h = io_.read_bytes(32, deadline, what);
     if (std::memcmp(h, "SDET", 4) != 0)
       fail(fmt::format("expected {} (starting with the bytes 'SDET'), got '{}'", what,
                        excerpt(std::string_view(h, 32), 32)));
@@ -341,7 +178,7 @@ class ExecDetector final : public detector::Detector {
     if (count > 100000) fail(fmt::format("its answer claims {} detections (at most 100000)", count));
     std::vector<Track> out(count);
     for (uint32_t i = 0; i < count; ++i) {
-      const char* d = read_bytes(104, deadline, fmt::format("detection {} of {}", i, count));
+      const char* d = io_.read_bytes(104, deadline, fmt::format("detection {} of {}", i, count));
       Track& t = out[i];
       t.id = get<uint32_t>(d);
       const auto flags = get<uint32_t>(d + 4);
@@ -358,7 +195,7 @@ class ExecDetector final : public detector::Detector {
 
   std::vector<Track> read_text(Clock::time_point deadline) {
     const std::string what = fmt::format("the line 'detections {} {:.6f} COUNT'", index_, stamp_);
-    const std::string head = read_line(deadline, what);
+    const std::string head = io_.read_line(deadline, what);
     std::istringstream hs(head);
     std::string word;
     uint64_t index = 0;
@@ -370,7 +207,7 @@ class ExecDetector final : public detector::Detector {
     check_frame(index, stamp, 1e-6);
     std::vector<Track> out(static_cast<size_t>(count));
     for (size_t i = 0; i < out.size(); ++i) {
-      const std::string line = read_line(deadline, fmt::format("detection line {} of {}", i + 1, count));
+      const std::string line = io_.read_line(deadline, fmt::format("detection line {} of {}", i + 1, count));
       std::istringstream ls(line);
       Track& t = out[i];
       long long id = -1;
@@ -401,11 +238,8 @@ class ExecDetector final : public detector::Detector {
 
   std::string name_;
   ExecSpec spec_;
-  pid_t pid_ = -1;
-  int in_ = -1, out_ = -1;
+  ExecChannel io_;
   bool binary_ = true, hello_done_ = false;
-  std::string buf_;
-  size_t pos_ = 0;
   uint64_t index_ = 0;
   double stamp_ = 0;
   detector::StageTimes times_;

@@ -125,43 +125,46 @@ std::string false_positive_cause(const FrameTruth& f, const detector::Track& d) 
   return "other";
 }
 
-}  // namespace
+// Which actor each detection belongs to: a truth's (a hit), else one outside truth (ignored,
+// neither true nor false, unless the strict matching paired it), else none (false).
+struct Ownership {
+  std::vector<int> belongs;  // index into f.present, -1: none
+  std::vector<bool> ignored;
+  size_t hits = 0, ignored_count = 0;
+};
 
-void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks, DetectorResult& r, BinMap& bins) {
-  const double max_dist = curve_threshold(kCurvePoints - 1);
-  std::vector<Eigen::Vector3d> centers, markers, det_pos;
-  for (const size_t i : f.truth) centers.push_back(f.present[i].center), markers.push_back(f.present[i].reference);
-  for (const auto& t : tracks) det_pos.push_back(t.position);
-  const auto strict = match_pairs(centers, det_pos, max_dist);
-  const auto paper = match_pairs(markers, det_pos, max_dist, true);
-  // Which actor each detection belongs to: a truth's (a hit), else one outside truth (ignored,
-  // neither true nor false, unless the strict matching paired it), else none (false).
+Ownership ownership(const FrameTruth& f, const std::vector<detector::Track>& tracks, const std::vector<Match>& strict) {
   std::vector<ActorExtent> in_truth, outside;
   std::vector<size_t> in_idx, out_idx;
-  {
-    std::vector<bool> is_truth(f.present.size(), false);
-    for (const size_t i : f.truth) is_truth[i] = true;
-    for (size_t i = 0; i < f.present.size(); ++i) {
-      const auto& a = f.present[i];
-      (is_truth[i] ? in_truth : outside).push_back({a.reference, a.box_min, a.box_max});
-      (is_truth[i] ? in_idx : out_idx).push_back(i);
-    }
+  std::vector<bool> is_truth(f.present.size(), false);
+  for (const size_t i : f.truth) is_truth[i] = true;
+  for (size_t i = 0; i < f.present.size(); ++i) {
+    const auto& a = f.present[i];
+    (is_truth[i] ? in_truth : outside).push_back({a.reference, a.box_min, a.box_max});
+    (is_truth[i] ? in_idx : out_idx).push_back(i);
   }
   std::vector<bool> strict_paired(tracks.size(), false);
   for (const auto& m : strict) strict_paired[m.detection] = true;
-  std::vector<int> belongs(tracks.size(), -1);
-  std::vector<bool> ignored(tracks.size(), false);
-  size_t hits = 0, n_ignored = 0;
+  Ownership o;
+  o.belongs.assign(tracks.size(), -1);
+  o.ignored.assign(tracks.size(), false);
   for (size_t j = 0; j < tracks.size(); ++j) {
     if (const int b = belongs_to(tracks[j].position, in_truth); b >= 0) {
-      belongs[j] = static_cast<int>(in_idx[static_cast<size_t>(b)]);
-      ++hits;
+      o.belongs[j] = static_cast<int>(in_idx[static_cast<size_t>(b)]);
+      ++o.hits;
     } else if (const int c = belongs_to(tracks[j].position, outside); c >= 0 && !strict_paired[j]) {
-      belongs[j] = static_cast<int>(out_idx[static_cast<size_t>(c)]);
-      ignored[j] = true;
-      ++n_ignored;
+      o.belongs[j] = static_cast<int>(out_idx[static_cast<size_t>(c)]);
+      o.ignored[j] = true;
+      ++o.ignored_count;
     }
   }
+  return o;
+}
+
+// Both scorings' counts at every curve threshold.
+void add_curves(DetectorResult& r, const FrameTruth& f, size_t detections, const std::vector<Match>& strict,
+                const std::vector<Match>& paper, const Ownership& own) {
+  const size_t hits = own.hits, n_ignored = own.ignored_count;
   for (int c = 0; c < kCurvePoints; ++c) {
     const double th = curve_threshold(c);
     Counts& s = r.strict_curve[static_cast<size_t>(c)];
@@ -172,7 +175,7 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     s.tp += tp;
     s.hits += tp;
     s.fn += f.truth.size() - tp;
-    s.fp += tracks.size() - tp - n_ignored;
+    s.fp += detections - tp - n_ignored;
     s.ignored += n_ignored;
     tp = 0;
     for (const auto& m : paper)
@@ -180,12 +183,16 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     p.tp += tp;
     p.fn += f.truth.size() - tp;
     p.hits += hits;
-    p.fp += tracks.size() - hits - n_ignored;
+    p.fp += detections - hits - n_ignored;
     p.ignored += n_ignored;
   }
+}
+
+// A row per truth (matched or missed, with the miss's cause), its visibility and breakdown bins.
+void add_truth_rows(DetectorResult& r, BinMap& bins, const FrameTruth& f, const std::vector<detector::Track>& tracks,
+                    const std::vector<Match>& strict, const std::vector<Match>& paper) {
   std::vector<const Match*> paper_of(f.truth.size(), nullptr), strict_of(f.truth.size(), nullptr);
-  std::vector<bool> det_matched(tracks.size(), false);
-  for (const auto& m : paper) paper_of[m.truth] = &m, det_matched[m.detection] = true;
+  for (const auto& m : paper) paper_of[m.truth] = &m;
   for (const auto& m : strict) strict_of[m.truth] = &m;
   for (size_t i = 0; i < f.truth.size(); ++i) {
     const TruthObject& t = f.present[f.truth[i]];
@@ -230,6 +237,13 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
       for (size_t j = 0; j < 3; ++j) b.found[j] += found >= 0 && found <= kTableDist[j];
     }
   }
+}
+
+// A row per detection the paper's matching left unmatched, with a false positive's cause.
+void add_detection_rows(DetectorResult& r, const FrameTruth& f, const std::vector<detector::Track>& tracks,
+                        const std::vector<Match>& paper, const Ownership& own) {
+  std::vector<bool> det_matched(tracks.size(), false);
+  for (const auto& m : paper) det_matched[m.detection] = true;
   for (size_t j = 0; j < tracks.size(); ++j) {
     if (det_matched[j]) continue;
     FrameRow row;
@@ -237,14 +251,29 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
     row.stamp = f.stamp;
     row.det_id = tracks[j].id;
     row.det_pos = tracks[j].position;
-    row.belongs = belongs[j] >= 0 ? static_cast<int64_t>(f.present[static_cast<size_t>(belongs[j])].id) : -1;
-    row.ignored = ignored[j];
-    if (belongs[j] < 0) {
+    row.belongs = own.belongs[j] >= 0 ? static_cast<int64_t>(f.present[static_cast<size_t>(own.belongs[j])].id) : -1;
+    row.ignored = own.ignored[j];
+    if (own.belongs[j] < 0) {
       row.cause = false_positive_cause(f, tracks[j]);
       ++r.fp_causes[row.cause];
     }
     r.rows.push_back(row);
   }
+}
+
+}  // namespace
+
+void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks, DetectorResult& r, BinMap& bins) {
+  const double max_dist = curve_threshold(kCurvePoints - 1);
+  std::vector<Eigen::Vector3d> centers, markers, det_pos;
+  for (const size_t i : f.truth) centers.push_back(f.present[i].center), markers.push_back(f.present[i].reference);
+  for (const auto& t : tracks) det_pos.push_back(t.position);
+  const auto strict = match_pairs(centers, det_pos, max_dist);
+  const auto paper = match_pairs(markers, det_pos, max_dist, true);
+  const Ownership own = ownership(f, tracks, strict);
+  add_curves(r, f, tracks.size(), strict, paper, own);
+  add_truth_rows(r, bins, f, tracks, strict, paper);
+  add_detection_rows(r, f, tracks, paper, own);
 }
 
 }  // namespace storm::harness

@@ -237,6 +237,86 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
   return out;
 }
 
+namespace {
+
+// A SemanticKITTI-style folder's scans: velodyne/*.bin, poses.txt, times.txt, and the body
+// velocity from odometry.csv where it is there.
+std::vector<RecordedScan> kitti_scans(const fs::path& dir) {
+  std::vector<RecordedScan> scans;
+  const auto bins = list_files(dir / "velodyne", ".bin");
+  const auto poses = read_lines(dir / "poses.txt");
+  const auto times = read_lines(dir / "times.txt");
+  if (bins.size() != poses.size() || bins.size() != times.size())
+    throw InputError(
+        fmt::format("{}: {} scans in velodyne/, {} lines in poses.txt, {} in times.txt: they must agree",
+                    dir.string(), bins.size(), poses.size(), times.size()));
+  for (size_t i = 0; i < bins.size(); ++i) {
+    RecordedScan s;
+    s.file = bins[i];
+    s.stamp = parse_number(times[i], dir / "times.txt", i + 1, "stamp");
+    std::istringstream ss(poses[i]);
+    std::vector<std::string> v;
+    for (std::string x; ss >> x;) v.push_back(x);
+    if (v.size() != 12)
+      throw InputError(fmt::format("{}:{}: {} numbers, a KITTI pose has 12 (3 x 4, row-major)",
+                                   (dir / "poses.txt").string(), i + 1, v.size()));
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    for (int k = 0; k < 12; ++k)
+      M(k / 4, k % 4) =
+          parse_number(v[static_cast<size_t>(k)], dir / "poses.txt", i + 1, fmt::format("value {}", k + 1));
+    s.pose.matrix() = M;
+    const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+    if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || R.determinant() < 0)
+      throw InputError(
+          fmt::format("{}:{}: the rotation is not orthonormal", (dir / "poses.txt").string(), i + 1));
+    scans.push_back(s);
+  }
+  if (fs::exists(dir / "odometry.csv")) {
+    const Csv csv = read_csv(dir / "odometry.csv");
+    if (csv.rows.size() != scans.size())
+      throw InputError(
+          fmt::format("{}: {} rows for {} scans", csv.file.string(), csv.rows.size(), scans.size()));
+    const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
+    if (vx >= 0 && vy >= 0 && vz >= 0)
+      for (size_t r = 0; r < scans.size(); ++r)
+        scans[r].v_body = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
+  }
+  return scans;
+}
+
+// A PCD folder's scans: *.pcd in name order, poses from odometry.csv or poses.csv.
+std::vector<RecordedScan> pcd_scans(const fs::path& dir) {
+  std::vector<RecordedScan> scans;
+  const auto pcds = list_files(dir, ".pcd");
+  if (pcds.empty())
+    throw InputError(
+        fmt::format("{}: no velodyne/ folder and no .pcd files: not a recording", dir.string()));
+  const fs::path csv_file = fs::exists(dir / "odometry.csv") ? dir / "odometry.csv" : dir / "poses.csv";
+  if (!fs::exists(csv_file))
+    throw InputError(
+        fmt::format("{}: {} PCD files but no odometry.csv or poses.csv (columns stamp,x,y,z,qw,qx,qy,qz)",
+                    dir.string(), pcds.size()));
+  const Csv csv = read_csv(csv_file);
+  if (csv.rows.size() != pcds.size())
+    throw InputError(fmt::format("{}: {} poses for {} PCD files: they must agree", csv_file.string(),
+                                 csv.rows.size(), pcds.size()));
+  const int st = csv.require("stamp"), x = csv.require("x"), y = csv.require("y"), z = csv.require("z");
+  const int qw = csv.require("qw"), qx = csv.require("qx"), qy = csv.require("qy"), qz = csv.require("qz");
+  const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
+  for (size_t r = 0; r < pcds.size(); ++r) {
+    RecordedScan s;
+    s.file = pcds[r];
+    s.stamp = csv.number(r, st);
+    s.pose = pose_from_quat(csv.number(r, x), csv.number(r, y), csv.number(r, z), csv.number(r, qw),
+                            csv.number(r, qx), csv.number(r, qy), csv.number(r, qz), csv_file, r + 2);
+    if (vx >= 0 && vy >= 0 && vz >= 0) s.v_body = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
+    scans.push_back(s);
+  }
+  return scans;
+}
+
+}  // namespace
+
 std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& info) {
   if (!fs::is_directory(dir))
     throw InputError(
@@ -245,74 +325,8 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
                     dir.string()));
   info = {dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string(),
           dir.string(), std::nullopt, 0.0, 0.0, -1, "", "unknown", "recorded"};
-  std::vector<RecordedScan> scans;
   const bool kitti = fs::is_directory(dir / "velodyne");
-  if (kitti) {
-    const auto bins = list_files(dir / "velodyne", ".bin");
-    const auto poses = read_lines(dir / "poses.txt");
-    const auto times = read_lines(dir / "times.txt");
-    if (bins.size() != poses.size() || bins.size() != times.size())
-      throw InputError(
-          fmt::format("{}: {} scans in velodyne/, {} lines in poses.txt, {} in times.txt: they must agree",
-                      dir.string(), bins.size(), poses.size(), times.size()));
-    for (size_t i = 0; i < bins.size(); ++i) {
-      RecordedScan s;
-      s.file = bins[i];
-      s.stamp = parse_number(times[i], dir / "times.txt", i + 1, "stamp");
-      std::istringstream ss(poses[i]);
-      std::vector<std::string> v;
-      for (std::string x; ss >> x;) v.push_back(x);
-      if (v.size() != 12)
-        throw InputError(fmt::format("{}:{}: {} numbers, a KITTI pose has 12 (3 x 4, row-major)",
-                                     (dir / "poses.txt").string(), i + 1, v.size()));
-      Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-      for (int k = 0; k < 12; ++k)
-        M(k / 4, k % 4) =
-            parse_number(v[static_cast<size_t>(k)], dir / "poses.txt", i + 1, fmt::format("value {}", k + 1));
-      s.pose.matrix() = M;
-      const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-      if ((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || R.determinant() < 0)
-        throw InputError(
-            fmt::format("{}:{}: the rotation is not orthonormal", (dir / "poses.txt").string(), i + 1));
-      scans.push_back(s);
-    }
-    if (fs::exists(dir / "odometry.csv")) {
-      const Csv csv = read_csv(dir / "odometry.csv");
-      if (csv.rows.size() != scans.size())
-        throw InputError(
-            fmt::format("{}: {} rows for {} scans", csv.file.string(), csv.rows.size(), scans.size()));
-      const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
-      if (vx >= 0 && vy >= 0 && vz >= 0)
-        for (size_t r = 0; r < scans.size(); ++r)
-          scans[r].v_body = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
-    }
-  } else {
-    const auto pcds = list_files(dir, ".pcd");
-    if (pcds.empty())
-      throw InputError(
-          fmt::format("{}: no velodyne/ folder and no .pcd files: not a recording", dir.string()));
-    const fs::path csv_file = fs::exists(dir / "odometry.csv") ? dir / "odometry.csv" : dir / "poses.csv";
-    if (!fs::exists(csv_file))
-      throw InputError(
-          fmt::format("{}: {} PCD files but no odometry.csv or poses.csv (columns stamp,x,y,z,qw,qx,qy,qz)",
-                      dir.string(), pcds.size()));
-    const Csv csv = read_csv(csv_file);
-    if (csv.rows.size() != pcds.size())
-      throw InputError(fmt::format("{}: {} poses for {} PCD files: they must agree", csv_file.string(),
-                                   csv.rows.size(), pcds.size()));
-    const int st = csv.require("stamp"), x = csv.require("x"), y = csv.require("y"), z = csv.require("z");
-    const int qw = csv.require("qw"), qx = csv.require("qx"), qy = csv.require("qy"), qz = csv.require("qz");
-    const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
-    for (size_t r = 0; r < pcds.size(); ++r) {
-      RecordedScan s;
-      s.file = pcds[r];
-      s.stamp = csv.number(r, st);
-      s.pose = pose_from_quat(csv.number(r, x), csv.number(r, y), csv.number(r, z), csv.number(r, qw),
-                              csv.number(r, qx), csv.number(r, qy), csv.number(r, qz), csv_file, r + 2);
-      if (vx >= 0 && vy >= 0 && vz >= 0) s.v_body = {csv.number(r, vx), csv.number(r, vy), csv.number(r, vz)};
-      scans.push_back(s);
-    }
-  }
+  std::vector<RecordedScan> scans = kitti ? kitti_scans(dir) : pcd_scans(dir);
   if (scans.empty()) throw InputError(fmt::format("{}: the recording has no scans", dir.string()));
   for (size_t i = 0; i < scans.size(); ++i) {
     if (!std::isfinite(scans[i].stamp))

@@ -166,6 +166,87 @@ const std::vector<std::string>& bin_order(const std::string& attribute) {
 
 using Clock = std::chrono::steady_clock;
 
+// What frame k is scored with: the actors present, those in view (truth), the sensor's speed.
+FrameTruth frame_truth(uint64_t k, SourceFrame& sf, double t_first, const std::vector<ObstacleFootprint>* obstacles,
+                       const MarkerHistory* history, const RunOptions& o) {
+  FrameTruth ft;
+  ft.frame = k;
+  ft.stamp = sf.frame.stamp;
+  ft.since_start = sf.frame.stamp - t_first;
+  ft.present = std::move(sf.truth);
+  for (size_t i = 0; i < ft.present.size(); ++i)
+    if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), ft.present[i].box_min, ft.present[i].box_max, o))
+      ft.truth.push_back(i);
+  ft.obstacles = obstacles;
+  {
+    // The sensor's own speed over the frame, from its pose track (an estimated track moves as
+    // the true one does within a frame; recordings without a track: 0).
+    const auto& poses = sf.frame.sensor_poses.poses;
+    const double span = sf.frame.stamp - sf.frame.t_start;
+    ft.sensor_speed = poses.size() >= 2 && span > 0
+                          ? (poses.back().translation() - poses.front().translation()).norm() / span
+                          : 0.0;
+  }
+  ft.history = history;
+  return ft;
+}
+
+// One detector on one frame: its tracks, times and rows (scored when `scored`).
+void run_detector(detector::Detector& det, DetectorResult& r, BinMap& bins, const SourceFrame& sf,
+                  const FrameTruth& ft, bool scored, bool has_truth, FrameReport& rep) {
+  const auto t0 = Clock::now();
+  const auto tracks = det.process(sf.frame);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  r.ms_total += ms;
+  rep.tracks.push_back(tracks.size());
+  rep.ms.push_back(ms);
+  r.detections.push_back({ft.frame, sf.frame.stamp, tracks});
+  const auto& st = det.last_times();
+  r.ms_preprocess += st.preprocess;
+  r.ms_mos += st.mos;
+  r.ms_clustering += st.clustering;
+  r.ms_fusion += st.fusion;
+  r.ms_gridnet += st.gridnet;
+  if (!has_truth)
+    for (const auto& t : tracks) {
+      FrameRow row;
+      row.frame = ft.frame;
+      row.stamp = sf.frame.stamp;
+      row.det_id = t.id;
+      row.det_pos = t.position;
+      r.rows.push_back(row);
+    }
+  if (scored) score_frame(ft, tracks, r, bins);
+}
+
+// Per-scan means over `frames`, the worst episodes and the breakdown bins in their order.
+void finish_detector(DetectorResult& r, const detector::Detector& det, const BinMap& bins, double frames) {
+  const double n = frames;
+  r.ms_total /= n;
+  r.ms_preprocess /= n;
+  r.ms_mos /= n;
+  r.ms_clustering /= n;
+  r.ms_fusion /= n;
+  r.ms_gridnet /= n;
+  r.warnings = det.warnings();
+  r.episodes = worst_episodes(r.rows, 5);
+  for (const char* attr : {"kind", "speed", "visibility", "proximity", "sensor_speed"}) {
+    auto& out = r.breakdown[attr];
+    const auto found = bins.find(attr);
+    static const std::map<std::string, BinCounts> empty;
+    const auto& got = found == bins.end() ? empty : found->second;
+    const auto& order = bin_order(attr);
+    if (order.empty()) {
+      for (const auto& [bin, c] : got) out.emplace_back(bin, c);  // kinds, alphabetical
+    } else {
+      for (const auto& bin : order) {
+        const auto it = got.find(bin);
+        out.emplace_back(bin, it == got.end() ? BinCounts{} : it->second);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector<DetectorSpec>& specs,
@@ -199,25 +280,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     sim_ms += sf.sim_ms;
     if (k == 0) t_first = sf.frame.t_start;
     const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;
-    FrameTruth ft;
-    ft.frame = k;
-    ft.stamp = sf.frame.stamp;
-    ft.since_start = sf.frame.stamp - t_first;
-    ft.present = std::move(sf.truth);
-    for (size_t i = 0; i < ft.present.size(); ++i)
-      if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), ft.present[i].box_min, ft.present[i].box_max, o))
-        ft.truth.push_back(i);
-    ft.obstacles = &obstacles;
-    {
-      // The sensor's own speed over the frame, from its pose track (an estimated track moves as
-      // the true one does within a frame; recordings without a track: 0).
-      const auto& poses = sf.frame.sensor_poses.poses;
-      const double span = sf.frame.stamp - sf.frame.t_start;
-      ft.sensor_speed = poses.size() >= 2 && span > 0
-                            ? (poses.back().translation() - poses.front().translation()).norm() / span
-                            : 0.0;
-    }
-    ft.history = &history;
+    const FrameTruth ft = frame_truth(k, sf, t_first, &obstacles, &history, o);
     res.scored_frames += scored;
     FrameReport rep;
     rep.frame = k;
@@ -226,62 +289,15 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     rep.points = sf.frame.points.size();
     rep.scored = scored;
     for (const size_t i : ft.truth) rep.truth_returns += ft.present[i].returns;
-    for (size_t d = 0; d < dets.size(); ++d) {
-      DetectorResult& r = res.detectors[d];
-      const auto t0 = Clock::now();
-      const auto tracks = dets[d]->process(sf.frame);
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      r.ms_total += ms;
-      rep.tracks.push_back(tracks.size());
-      rep.ms.push_back(ms);
-      r.detections.push_back({k, sf.frame.stamp, tracks});
-      const auto& st = dets[d]->last_times();
-      r.ms_preprocess += st.preprocess;
-      r.ms_mos += st.mos;
-      r.ms_clustering += st.clustering;
-      r.ms_fusion += st.fusion;
-      r.ms_gridnet += st.gridnet;
-      if (!res.has_truth)
-        for (const auto& t : tracks) {
-          FrameRow row;
-          row.frame = k;
-          row.stamp = sf.frame.stamp;
-          row.det_id = t.id;
-          row.det_pos = t.position;
-          r.rows.push_back(row);
-        }
-      if (scored) score_frame(ft, tracks, r, bins[d]);
-    }
+    for (size_t d = 0; d < dets.size(); ++d)
+      run_detector(*dets[d], res.detectors[d], bins[d], sf, ft, scored, res.has_truth, rep);
     history.add(ft.stamp, ft.present);
     if (o.on_frame) o.on_frame(rep);
     if (o.progress) o.progress(k + 1, res.frames);
   }
   const double n = std::max<double>(1.0, static_cast<double>(res.frames));
   res.sim_ms = sim_ms / n;
-  for (size_t d = 0; d < dets.size(); ++d) {
-    DetectorResult& r = res.detectors[d];
-    r.ms_total /= n;
-    r.ms_preprocess /= n;
-    r.ms_mos /= n;
-    r.ms_clustering /= n;
-    r.ms_fusion /= n;
-    r.ms_gridnet /= n;
-    r.warnings = dets[d]->warnings();
-    r.episodes = worst_episodes(r.rows, 5);
-    for (const char* attr : {"kind", "speed", "visibility", "proximity", "sensor_speed"}) {
-      auto& out = r.breakdown[attr];
-      const auto& got = bins[d][attr];
-      const auto& order = bin_order(attr);
-      if (order.empty()) {
-        for (const auto& [bin, c] : got) out.emplace_back(bin, c);  // kinds, alphabetical
-      } else {
-        for (const auto& bin : order) {
-          const auto it = got.find(bin);
-          out.emplace_back(bin, it == got.end() ? BinCounts{} : it->second);
-        }
-      }
-    }
-  }
+  for (size_t d = 0; d < dets.size(); ++d) finish_detector(res.detectors[d], *dets[d], bins[d], n);
   return res;
 }
 

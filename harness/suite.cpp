@@ -144,6 +144,56 @@ std::vector<CriterionResult> check_criteria(const std::vector<scenarios::Criteri
   return out;
 }
 
+// One job of the suite: read back (--resume, results.json there) or run and written; a scenario
+// that does not build is bad input, any other failure the job's error.
+static JobOutcome run_one(const SuiteJobSpec& job, double duration, const std::vector<DetectorSpec>& specs,
+                   const SuiteOptions& o, Progress& bar) {
+  JobOutcome jo;
+  jo.job = job;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir = o.out.empty() ? fs::path() : o.out / "jobs" / job.id;
+  try {
+    RunResult r;
+    if (o.resume && !dir.empty() && fs::exists(dir / "results.json")) {
+      r = read_results(dir / "results.json");
+      bar.advance(static_cast<uint64_t>(std::floor(duration * 10 + 1e-9)));
+    } else {
+      SourceInfo info;
+      auto src = simulated_source(job.scenario_file, job.seed, duration, info);
+      RunOptions opt;
+      opt.progress = [&](uint64_t, uint64_t) { bar.advance(); };
+      std::vector<DetectorSpec> job_specs = specs;
+      if (o.job_detectors)
+        for (auto& extra : o.job_detectors(job)) job_specs.push_back(std::move(extra));
+      r = run_job(*src, info, job_specs, opt);
+      if (!dir.empty()) write_results(dir, r);
+    }
+    for (auto& d : r.detectors) d.rows = {}, d.detections = {};
+    jo.result = std::move(r);
+  } catch (const scenarios::ScenarioError& e) {  // parses, but does not build: bad input
+    jo.error = e.what();
+    jo.bad_input = true;
+  } catch (const std::exception& e) {
+    jo.error = e.what();
+  }
+  jo.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return jo;
+}
+
+// Criteria, once every job ran: one "against" another job needs that job's result (same seed).
+static void check_all(std::vector<JobOutcome>& outcomes) {
+  for (auto& jo : outcomes) {
+    if (!jo.error.empty()) continue;
+    const auto find = [&](const std::string& name) -> const RunResult* {
+      for (const auto& other : outcomes)
+        if (other.error.empty() && other.result.source.name == name && other.job.seed == jo.job.seed)
+          return &other.result;
+      return nullptr;
+    };
+    jo.criteria = check_criteria(jo.job.criteria, jo.result, find);
+  }
+}
+
 SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o) {
   SuiteOutcome res;
   res.name = suite.name;
@@ -174,35 +224,7 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   std::atomic<size_t> next{0};
   const auto work = [&] {
     for (size_t i; (i = next.fetch_add(1)) < mine.size();) {
-      JobOutcome& jo = outcomes[i];
-      jo.job = mine[i];
-      const auto t0 = std::chrono::steady_clock::now();
-      const fs::path dir = o.out.empty() ? fs::path() : o.out / "jobs" / mine[i].id;
-      try {
-        RunResult r;
-        if (o.resume && !dir.empty() && fs::exists(dir / "results.json")) {
-          r = read_results(dir / "results.json");
-          bar.advance(static_cast<uint64_t>(std::floor(durations[i] * 10 + 1e-9)));
-        } else {
-          SourceInfo info;
-          auto src = simulated_source(mine[i].scenario_file, mine[i].seed, durations[i], info);
-          RunOptions opt;
-          opt.progress = [&](uint64_t, uint64_t) { bar.advance(); };
-          std::vector<DetectorSpec> job_specs = specs;
-          if (o.job_detectors)
-            for (auto& extra : o.job_detectors(mine[i])) job_specs.push_back(std::move(extra));
-          r = run_job(*src, info, job_specs, opt);
-          if (!dir.empty()) write_results(dir, r);
-        }
-        for (auto& d : r.detectors) d.rows = {}, d.detections = {};
-        jo.result = std::move(r);
-      } catch (const scenarios::ScenarioError& e) {  // parses, but does not build: bad input
-        jo.error = e.what();
-        jo.bad_input = true;
-      } catch (const std::exception& e) {
-        jo.error = e.what();
-      }
-      jo.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      outcomes[i] = run_one(mine[i], durations[i], specs, o, bar);
     }
   };
   const size_t threads = std::max<size_t>(1, std::min(o.jobs, mine.size()));
@@ -211,17 +233,7 @@ SuiteOutcome run_suite(const scenarios::SuiteSpec& suite, const SuiteOptions& o)
   work();
   for (auto& t : pool) t.join();
   bar.finish();
-  // Criteria, once every job ran: one "against" another job needs that job's result (same seed).
-  for (auto& jo : outcomes) {
-    if (!jo.error.empty()) continue;
-    const auto find = [&](const std::string& name) -> const RunResult* {
-      for (const auto& other : outcomes)
-        if (other.error.empty() && other.result.source.name == name && other.job.seed == jo.job.seed)
-          return &other.result;
-      return nullptr;
-    };
-    jo.criteria = check_criteria(jo.job.criteria, jo.result, find);
-  }
+  check_all(outcomes);
   res.jobs = std::move(outcomes);
   if (!o.out.empty()) write_suite(o.out, res);
   return res;

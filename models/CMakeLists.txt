@@ -4,6 +4,7 @@ add_library(storm_models STATIC
   bev.cpp
   dataset.cpp
   gridnet.cpp
+  gridnet_config.cpp
   gridnet_net.cpp
   model_file.cpp
   train.cpp)

@@ -3,6 +3,8 @@
 // writes one. Used by GridNet::load only.
 #include <string>
 
+#include "models/gridnet.hpp"
+
 namespace storm::models {
 
 struct CheckedFile {
@@ -11,5 +13,11 @@ struct CheckedFile {
 /// The file's configuration text and archive once header, size and SHA-256 check out; throws
 /// ModelError naming the file otherwise.
 CheckedFile checked_file(const std::string& path);
+
+/// The configuration line of a model file for `c` ("storm-gridnet/2 resolution=... ").
+std::string config_string(const GridNetConfig& c);
+/// The configuration a config line names; throws ModelError naming `file` for an unknown key or a
+/// value out of GridNetConfig::validate's bounds.
+GridNetConfig parse_config(const std::string& s, const std::string& file);
 
 }  // namespace storm::models

@@ -4,7 +4,9 @@
 # The figures themselves are drawn by plots.py (matplotlib) beside it.
 add_library(storm_reports STATIC
   bev_view.cpp
+  collect.cpp
   fidelity.cpp
+  plot_data.cpp
   report.cpp
   report_doc.cpp
   report_sections.cpp)

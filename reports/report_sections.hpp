@@ -1,6 +1,6 @@
 #pragma once
 // Two of the report's sections, apart from report.cpp: how close the tables come to the paper's
-// (harness/fidelity.hpp), and why the misses and false positives happened (frame_score.hpp),
+// (reports/fidelity.hpp), and why the misses and false positives happened (harness/frame_score.hpp),
 // with the worst episodes and the storm view command that draws each.
 #include <functional>
 #include <optional>

@@ -7,6 +7,7 @@ add_library(storm_scenarios STATIC
   loader.cpp
   obstacles.cpp
   quadcopter.cpp
+  suite_loader.cpp
   topview.cpp)
 add_library(storm::scenarios ALIAS storm_scenarios)
 target_include_directories(storm_scenarios PUBLIC ${PROJECT_SOURCE_DIR})

@@ -46,13 +46,11 @@ std::pair<Vec2, Vec2> route_at(const Walker& w, const Agent& a, double s) {
   return {w.route[i - 1] + u * d, seg > 0 ? Vec2(d / seg) : Vec2(1, 0)};
 }
 
-}  // namespace
+constexpr double kDt = 0.05, kRange = 1.2, kPass = 0.3, kSmooth = 0.5, kApart = 0.45;
 
-std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const FreeSpace& space,
-                                       double t_end) {
-  constexpr double kDt = 0.05, kRange = 1.2, kPass = 0.3, kSmooth = 0.5, kApart = 0.45;
+// Each walker at the start of its route, facing along it.
+std::vector<Agent> start_agents(const std::vector<Walker>& walkers) {
   std::vector<Agent> agents(walkers.size());
-  std::vector<WalkPath> paths(walkers.size());
   for (size_t i = 0; i < walkers.size(); ++i) {
     const Walker& w = walkers[i];
     Agent& a = agents[i];
@@ -63,8 +61,67 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
     a.p = w.route.front();
     const Vec2 d = route_at(w, a, 0.0).second;
     a.heading = std::atan2(d.y(), d.x());
-    paths[i].dt = kDt;
   }
+  return agents;
+}
+
+// Walker i among the others within kRange (those before it at their decided next positions):
+// whether it meets somebody, how much it slows for one with right of way ahead, whether it must
+// back off from one too close.
+struct Encounter {
+  double slow = 1.0;
+  bool meet = false, back_off = false;
+};
+Encounter encounter(size_t i, const Agent& a, const Vec2& dir, const std::vector<Agent>& agents,
+                    const std::vector<char>& present, const std::vector<Vec2>& next) {
+  Encounter e;
+  for (size_t j = 0; j < agents.size(); ++j) {
+    if (j == i || !present[j]) continue;
+    const Vec2 other = j < i ? next[j] : agents[j].p;
+    const Vec2 d = other - a.p;
+    const double dist = d.norm();
+    if (dist >= kRange) continue;
+    e.meet = true;
+    if (j > i || dist < 1e-6) continue;
+    if (dist < 0.7) e.back_off = true;  // too close to one with right of way: make room
+    if ((d / dist).dot(dir) < 0.3) continue;
+    e.slow = std::min(e.slow, std::clamp((dist - 0.7) / 0.5, 0.0, 1.0));
+  }
+  return e;
+}
+
+// Everybody steps to its decided position, its smoothed velocity and heading following.
+void advance(std::vector<Agent>& agents, const std::vector<Vec2>& next) {
+  for (size_t i = 0; i < agents.size(); ++i) {
+    Agent& a = agents[i];
+    const Vec2 step = next[i] - a.p;
+    a.distance += step.norm();
+    a.v_smooth = (1 - kSmooth) * a.v_smooth + kSmooth * step / kDt;
+    if (a.v_smooth.norm() > 0.1 &&
+        !a.backing) {  // face the smoothed direction of travel, turning continuously
+      const double target = std::atan2(a.v_smooth.y(), a.v_smooth.x());
+      a.heading += std::remainder(target - a.heading, 2 * M_PI) * 0.5;
+    }
+    a.p = next[i];
+  }
+}
+
+// Whether walker i may step from `p` to `q`: not within kApart of one with right of way (at its
+// decided step) unless the step moves away from it.
+bool clear_of_others(size_t i, const Vec2& p, const Vec2& q, const std::vector<char>& present,
+                     const std::vector<Vec2>& next) {
+  for (size_t j = 0; j < i; ++j)
+    if (present[j] && (q - next[j]).norm() < kApart && (q - next[j]).norm() < (p - next[j]).norm()) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const FreeSpace& space,
+                                       double t_end) {
+  std::vector<Agent> agents = start_agents(walkers);
+  std::vector<WalkPath> paths(walkers.size());
+  for (auto& path : paths) path.dt = kDt;
   std::vector<char> present(walkers.size(), 0);
   const auto steps = static_cast<size_t>(std::ceil(t_end / kDt)) + 1;
   for (size_t k = 0; k < steps; ++k) {
@@ -92,32 +149,12 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
       // when meeting somebody, so that two pass on the right; a walker slows and stops for a
       // lower-numbered one ahead, backs off along its route when that one keeps coming, and
       // never steps within kApart of it.
-      double slow = 1.0;
-      bool meet = false, back_off = false;
-      for (size_t j = 0; j < walkers.size(); ++j) {
-        if (j == i || !present[j]) continue;
-        const Vec2 other = j < i ? next[j] : agents[j].p;
-        const Vec2 d = other - a.p;
-        const double dist = d.norm();
-        if (dist >= kRange) continue;
-        meet = true;
-        if (j > i || dist < 1e-6) continue;
-        if (dist < 0.7) back_off = true;  // too close to one with right of way: make room
-        if ((d / dist).dot(dir) < 0.3) continue;
-        slow = std::min(slow, std::clamp((dist - 0.7) / 0.5, 0.0, 1.0));
-      }
+      const auto [slow, meet, back_off] = encounter(i, a, dir, agents, present, next);
       auto place = [&](double s_at, double off) {
         const auto [on_route, tangent] = route_at(w, a, s_at);
         const Vec2 right(tangent.y(), -tangent.x());
         while (off > 0 && !space.free(on_route + off * right)) off = std::max(0.0, off - 0.05);
         return std::pair<Vec2, double>{on_route + off * right, off};
-      };
-      auto clear_of_others = [&](const Vec2& q) {  // against the decided steps of those with right of way
-        for (size_t j = 0; j < i; ++j)
-          if (j != i && present[j] && (q - (j < i ? next[j] : agents[j].p)).norm() < kApart &&
-              (q - (j < i ? next[j] : agents[j].p)).norm() < (a.p - (j < i ? next[j] : agents[j].p)).norm())
-            return false;
-        return true;
       };
       const double want = meet ? kPass : 0.0;
       const double offset = a.offset + std::clamp(want - a.offset, -0.02, 0.02);  // ease sideways
@@ -141,7 +178,7 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
         s_next = go_back ? s_back : s_fwd;
         std::tie(q, off) = go_back ? back : fwd;
       }
-      if (clear_of_others(q)) {
+      if (clear_of_others(i, a.p, q, present, next)) {
         a.s = s_next;
       } else {  // would bump into somebody: stay
         q = a.p;
@@ -150,18 +187,7 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
       a.offset = off;
       next[i] = q;
     }
-    for (size_t i = 0; i < walkers.size(); ++i) {
-      Agent& a = agents[i];
-      const Vec2 step = next[i] - a.p;
-      a.distance += step.norm();
-      a.v_smooth = (1 - kSmooth) * a.v_smooth + kSmooth * step / kDt;
-      if (a.v_smooth.norm() > 0.1 &&
-          !a.backing) {  // face the smoothed direction of travel, turning continuously
-        const double target = std::atan2(a.v_smooth.y(), a.v_smooth.x());
-        a.heading += std::remainder(target - a.heading, 2 * M_PI) * 0.5;
-      }
-      a.p = next[i];
-    }
+    advance(agents, next);
   }
   return paths;
 }

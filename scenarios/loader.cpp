@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <regex>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -26,10 +26,7 @@ const std::vector<std::string>& known_detectors() {
   return names;
 }
 
-namespace {
-
-using detail::join;
-using detail::Reader;
+namespace detail {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
@@ -49,6 +46,15 @@ std::string read_text(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::join;
+using detail::parse_yaml;
+using detail::read_text;
+using detail::Reader;
 
 constexpr double kMaxRoom = 100.0;
 
@@ -174,6 +180,73 @@ FixedObstacle parse_fixed(const Reader& r, const YAML::Node& n, const std::strin
   return o;
 }
 
+// sensor.motion: static, hover, waypoints or flight, with each type's keys.
+void parse_sensor_motion(const Reader& r, const YAML::Node& m, SensorSpec& s) {
+  r.require_map(m, "sensor.motion");
+  const YAML::Node type = Reader::get(m, "type");
+  if (!type) r.fail_at(m, "sensor.motion.type is required: static, hover, waypoints or flight");
+  s.motion = r.choice(type, "sensor.motion.type", {"static", "hover", "waypoints", "flight"});
+  if (s.motion == "static") r.only_keys(m, {"type"}, "sensor.motion (static)");
+  if (s.motion == "hover") {
+    r.only_keys(m, {"type", "amplitude"}, "sensor.motion (hover)");
+    s.hover_amplitude =
+        r.number(m, "amplitude", "sensor.motion.amplitude", s.hover_amplitude, 0.0, 1.0, "m");
+  }
+  if (s.motion == "waypoints") {
+    r.only_keys(m, {"type", "points", "speed"}, "sensor.motion (waypoints)");
+    const YAML::Node pts = Reader::get(m, "points");
+    if (!pts) r.fail_at(m, "sensor.motion.points is required for waypoints");
+    r.require_sequence(pts, "sensor.motion.points");
+    if (pts.size() < 1) r.fail_at(pts, "sensor.motion.points: need at least one point");
+    for (size_t i = 0; i < pts.size(); ++i)
+      s.waypoints.push_back(
+          r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
+    s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
+  }
+  if (s.motion == "flight") {
+    r.only_keys(m, {"type", "points", "speed", "max_accel", "loop", "heading", "yaw_rate", "hover", "tilt"},
+                "sensor.motion (flight)");
+    if (const YAML::Node pts = Reader::get(m, "points")) {
+      r.require_sequence(pts, "sensor.motion.points");
+      for (size_t i = 0; i < pts.size(); ++i)
+        s.waypoints.push_back(
+            r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
+    }
+    s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
+    s.max_accel = r.number(m, "max_accel", "sensor.motion.max_accel", s.max_accel, 0.0, 10.0, "m/s^2", true);
+    if (const auto b = Reader::get(m, "loop")) s.loop = r.boolean(b, "sensor.motion.loop");
+    if (const auto h = Reader::get(m, "heading"))
+      s.heading = r.choice(h, "sensor.motion.heading", {"fixed", "path", "spin"});
+    s.yaw_rate_deg = r.number(m, "yaw_rate", "sensor.motion.yaw_rate", s.yaw_rate_deg, 0.0, 360.0, "deg/s");
+    s.hover_amplitude = r.number(m, "hover", "sensor.motion.hover", 0.0, 0.0, 0.5, "m");
+    if (const auto b = Reader::get(m, "tilt")) s.tilt = r.boolean(b, "sensor.motion.tilt");
+    if (s.heading == "path" && !(s.yaw_rate_deg > 0))
+      r.fail_at(m, "sensor.motion.yaw_rate must be above 0 for heading: path (the turn rate at each waypoint)");
+  }
+}
+
+// sensor.odometry_noise: the velocity noise, and the estimated pose's errors (model: estimated).
+void parse_odometry_noise(const Reader& r, const YAML::Node& m, SensorSpec& s) {
+  r.only_keys(m, {"velocity_sigma", "model", "position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"},
+              "sensor.odometry_noise");
+  s.velocity_sigma = r.number(m, "velocity_sigma", "sensor.odometry_noise.velocity_sigma", s.velocity_sigma,
+                              0.0, 10.0, "m/s");
+  if (const auto k = Reader::get(m, "model"))
+    s.odometry = r.choice(k, "sensor.odometry_noise.model", {"exact", "estimated"});
+  const bool est = s.odometry == "estimated";
+  for (const char* key : {"position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"})
+    if (Reader::get(m, key) && !est)
+      r.fail_at(Reader::get(m, key), fmt::format("sensor.odometry_noise.{} needs model: estimated (the pose "
+                                                 "is exact otherwise)", key));
+  s.position_sigma =
+      r.number(m, "position_sigma", "sensor.odometry_noise.position_sigma", s.position_sigma, 0.0, 1.0, "m");
+  s.yaw_sigma_deg = r.number(m, "yaw_sigma", "sensor.odometry_noise.yaw_sigma", s.yaw_sigma_deg, 0.0, 10.0, "deg");
+  s.drift = r.number(m, "drift", "sensor.odometry_noise.drift", s.drift, 0.0, 0.5, "(fraction of distance)");
+  s.yaw_drift_deg =
+      r.number(m, "yaw_drift", "sensor.odometry_noise.yaw_drift", s.yaw_drift_deg, 0.0, 10.0, "deg/m");
+  s.latency = r.number(m, "latency", "sensor.odometry_noise.latency", s.latency, 0.0, 0.5, "s");
+}
+
 SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
   SensorSpec s;
   s.origin = r.at(n);
@@ -187,49 +260,7 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
     if (const auto a = Reader::get(m, "rpy"))
       s.mount_rpy_deg = r.vec<3>(a, "sensor.mount.rpy", -360, 360, "degrees");
   }
-  if (const auto m = Reader::get(n, "motion")) {
-    r.require_map(m, "sensor.motion");
-    const YAML::Node type = Reader::get(m, "type");
-    if (!type) r.fail_at(m, "sensor.motion.type is required: static, hover, waypoints or flight");
-    s.motion = r.choice(type, "sensor.motion.type", {"static", "hover", "waypoints", "flight"});
-    if (s.motion == "static") r.only_keys(m, {"type"}, "sensor.motion (static)");
-    if (s.motion == "hover") {
-      r.only_keys(m, {"type", "amplitude"}, "sensor.motion (hover)");
-      s.hover_amplitude =
-          r.number(m, "amplitude", "sensor.motion.amplitude", s.hover_amplitude, 0.0, 1.0, "m");
-    }
-    if (s.motion == "waypoints") {
-      r.only_keys(m, {"type", "points", "speed"}, "sensor.motion (waypoints)");
-      const YAML::Node pts = Reader::get(m, "points");
-      if (!pts) r.fail_at(m, "sensor.motion.points is required for waypoints");
-      r.require_sequence(pts, "sensor.motion.points");
-      if (pts.size() < 1) r.fail_at(pts, "sensor.motion.points: need at least one point");
-      for (size_t i = 0; i < pts.size(); ++i)
-        s.waypoints.push_back(
-            r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
-      s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
-    }
-    if (s.motion == "flight") {
-      r.only_keys(m, {"type", "points", "speed", "max_accel", "loop", "heading", "yaw_rate", "hover", "tilt"},
-                  "sensor.motion (flight)");
-      if (const YAML::Node pts = Reader::get(m, "points")) {
-        r.require_sequence(pts, "sensor.motion.points");
-        for (size_t i = 0; i < pts.size(); ++i)
-          s.waypoints.push_back(
-              r.vec<3>(pts[i], fmt::format("sensor.motion.points[{}]", i), -kMaxRoom, kMaxRoom, "m"));
-      }
-      s.waypoint_speed = r.number(m, "speed", "sensor.motion.speed", s.waypoint_speed, 0.0, 5.0, "m/s", true);
-      s.max_accel = r.number(m, "max_accel", "sensor.motion.max_accel", s.max_accel, 0.0, 10.0, "m/s^2", true);
-      if (const auto b = Reader::get(m, "loop")) s.loop = r.boolean(b, "sensor.motion.loop");
-      if (const auto h = Reader::get(m, "heading"))
-        s.heading = r.choice(h, "sensor.motion.heading", {"fixed", "path", "spin"});
-      s.yaw_rate_deg = r.number(m, "yaw_rate", "sensor.motion.yaw_rate", s.yaw_rate_deg, 0.0, 360.0, "deg/s");
-      s.hover_amplitude = r.number(m, "hover", "sensor.motion.hover", 0.0, 0.0, 0.5, "m");
-      if (const auto b = Reader::get(m, "tilt")) s.tilt = r.boolean(b, "sensor.motion.tilt");
-      if (s.heading == "path" && !(s.yaw_rate_deg > 0))
-        r.fail_at(m, "sensor.motion.yaw_rate must be above 0 for heading: path (the turn rate at each waypoint)");
-    }
-  }
+  if (const auto m = Reader::get(n, "motion")) parse_sensor_motion(r, m, s);
   if (const auto m = Reader::get(n, "noise")) {
     r.only_keys(m, {"range_sigma", "angle_sigma", "dropout"}, "sensor.noise");
     s.range_sigma = r.number(m, "range_sigma", "sensor.noise.range_sigma", s.range_sigma, 0.0, 1.0, "m");
@@ -237,26 +268,7 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
         r.number(m, "angle_sigma", "sensor.noise.angle_sigma", s.angle_sigma_deg, 0.0, 5.0, "degrees");
     s.dropout = r.number(m, "dropout", "sensor.noise.dropout", s.dropout, 0.0, 0.99, "(probability)");
   }
-  if (const auto m = Reader::get(n, "odometry_noise")) {
-    r.only_keys(m, {"velocity_sigma", "model", "position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"},
-                "sensor.odometry_noise");
-    s.velocity_sigma = r.number(m, "velocity_sigma", "sensor.odometry_noise.velocity_sigma", s.velocity_sigma,
-                                0.0, 10.0, "m/s");
-    if (const auto k = Reader::get(m, "model"))
-      s.odometry = r.choice(k, "sensor.odometry_noise.model", {"exact", "estimated"});
-    const bool est = s.odometry == "estimated";
-    for (const char* key : {"position_sigma", "yaw_sigma", "drift", "yaw_drift", "latency"})
-      if (Reader::get(m, key) && !est)
-        r.fail_at(Reader::get(m, key), fmt::format("sensor.odometry_noise.{} needs model: estimated (the pose "
-                                                   "is exact otherwise)", key));
-    s.position_sigma =
-        r.number(m, "position_sigma", "sensor.odometry_noise.position_sigma", s.position_sigma, 0.0, 1.0, "m");
-    s.yaw_sigma_deg = r.number(m, "yaw_sigma", "sensor.odometry_noise.yaw_sigma", s.yaw_sigma_deg, 0.0, 10.0, "deg");
-    s.drift = r.number(m, "drift", "sensor.odometry_noise.drift", s.drift, 0.0, 0.5, "(fraction of distance)");
-    s.yaw_drift_deg =
-        r.number(m, "yaw_drift", "sensor.odometry_noise.yaw_drift", s.yaw_drift_deg, 0.0, 10.0, "deg/m");
-    s.latency = r.number(m, "latency", "sensor.odometry_noise.latency", s.latency, 0.0, 0.5, "s");
-  }
+  if (const auto m = Reader::get(n, "odometry_noise")) parse_odometry_noise(r, m, s);
   return s;
 }
 
@@ -337,101 +349,5 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
 }
 
 ScenarioSpec load_scenario(const std::string& path) { return parse_scenario(read_text(path), path); }
-
-SuiteSpec parse_suite(const std::string& text, const std::string& file) {
-  const YAML::Node root = parse_yaml(text, file);
-  const Reader r(file);
-  SuiteSpec s;
-  s.file = file;
-  r.only_keys(root, {"name", "description", "detectors", "seeds", "jobs"}, "the suite");
-  const YAML::Node name = Reader::get(root, "name");
-  if (!name) fail({file, 1}, "name is required");
-  s.name = r.string(name, "name");
-  if (const auto d = Reader::get(root, "detectors")) {
-    r.require_sequence(d, "detectors");
-    s.detectors.clear();
-    for (size_t i = 0; i < d.size(); ++i) {
-      const std::string key = fmt::format("detectors[{}]", i);
-      const std::string v = r.string(d[i], key);  // exec:PATH[:ARGS]: an external program (harness)
-      if (v.rfind("exec:", 0) == 0 && v.size() > 5) {
-        s.detectors.push_back(v);
-        continue;
-      }
-      auto allowed = known_detectors();
-      allowed.push_back("exec:PATH[:ARGS]");
-      s.detectors.push_back(r.choice(d[i], key, allowed));
-    }
-  }
-  if (const auto sd = Reader::get(root, "seeds")) {
-    r.require_sequence(sd, "seeds");
-    for (size_t i = 0; i < sd.size(); ++i)
-      s.seeds.push_back(static_cast<uint64_t>(r.integer(sd[i], fmt::format("seeds[{}]", i), 0, INT64_MAX)));
-  }
-  const YAML::Node jobs = Reader::get(root, "jobs");
-  if (!jobs) fail({file, 1}, "jobs is required: a list of {scenario, criteria}");
-  r.require_sequence(jobs, "jobs");
-  const auto dir = std::filesystem::path(file).parent_path();
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    const std::string where = fmt::format("jobs[{}]", i);
-    const YAML::Node j = jobs[i];
-    r.only_keys(j, {"scenario", "criteria"}, where);
-    SuiteJob job;
-    job.origin = r.at(j);
-    const YAML::Node sc = Reader::get(j, "scenario");
-    if (!sc) r.fail_at(j, where + ".scenario is required (a path relative to the suite file)");
-    job.scenario = r.string(sc, where + ".scenario");
-    job.scenario_path = (dir / job.scenario).lexically_normal().string();
-    std::error_code ec;  // a path the system refuses (too long, no permission) is an error of the file
-    if (!std::filesystem::exists(job.scenario_path, ec))
-      r.fail_at(sc, fmt::format("{}.scenario = '{}': no such file ({}){}", where, job.scenario.substr(0, 200),
-                                job.scenario_path.substr(0, 200), ec ? ": " + ec.message() : ""));
-    if (const auto cr = Reader::get(j, "criteria")) {
-      r.require_sequence(cr, where + ".criteria");
-      for (size_t k = 0; k < cr.size(); ++k) {
-        const std::string cw = fmt::format("{}.criteria[{}]", where, k);
-        const YAML::Node c = cr[k];
-        r.only_keys(c, {"detector", "metric", "dist", "min", "max", "scoring", "against", "versus"}, cw);
-        Criterion crit;
-        crit.origin = r.at(c);
-        const YAML::Node det = Reader::get(c, "detector"), met = Reader::get(c, "metric");
-        if (!det) r.fail_at(c, cw + ".detector is required");
-        if (!met) r.fail_at(c, cw + ".metric is required: precision, recall, f1, pos_err or ms_per_scan");
-        crit.detector = r.choice(det, cw + ".detector", s.detectors);
-        crit.metric = r.choice(met, cw + ".metric", {"precision", "recall", "f1", "pos_err", "ms_per_scan"});
-        if (const auto d = Reader::get(c, "dist")) crit.dist = r.number(d, cw + ".dist", 0.0, 5.0, "m", true);
-        if (crit.metric != "ms_per_scan" && !crit.dist)
-          r.fail_at(
-              c, fmt::format("{}: metric {} needs dist (the distance threshold in metres)", cw, crit.metric));
-        if (const auto m = Reader::get(c, "min")) crit.min = r.number(m, cw + ".min", -1e9, 1e9, "");
-        if (const auto m = Reader::get(c, "max")) crit.max = r.number(m, cw + ".max", -1e9, 1e9, "");
-        if (!crit.min && !crit.max) r.fail_at(c, cw + ": give min and/or max");
-        if (const auto how = Reader::get(c, "scoring")) crit.scoring = r.choice(how, cw + ".scoring", {"paper", "strict"});
-        if (const auto a = Reader::get(c, "against")) {
-          crit.against = r.string(a, cw + ".against");
-          if (!std::regex_match(crit.against, std::regex("[a-z0-9_-]+")))
-            r.fail_at(a, fmt::format("{}.against = '{}': a scenario name ([a-z0-9_-]+) of another job of the suite",
-                                     cw, crit.against.substr(0, 100)));
-        }
-        if (const auto v = Reader::get(c, "versus")) {
-          crit.versus = r.choice(v, cw + ".versus", s.detectors);
-          if (crit.versus == crit.detector)
-            r.fail_at(v, fmt::format("{}.versus = '{}': another detector than {}.detector", cw, crit.versus, cw));
-          if (!crit.against.empty())
-            r.fail_at(v, fmt::format("{}: against and versus together: one difference per criterion", cw));
-        }
-        job.criteria.push_back(crit);
-      }
-    }
-    s.jobs.push_back(std::move(job));
-  }
-  return s;
-}
-
-SuiteSpec load_suite(const std::string& path) { return parse_suite(read_text(path), path); }
-
-bool is_suite_file(const std::string& path) {
-  const YAML::Node root = parse_yaml(read_text(path), path);
-  return static_cast<bool>(Reader::get(root, "jobs"));
-}
 
 }  // namespace storm::scenarios

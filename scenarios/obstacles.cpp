@@ -269,13 +269,9 @@ void place_lab(const ScenarioSpec& spec, std::vector<Obstacle>& out, WalkGrid& w
   }
 }
 
-}  // namespace
-
-std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
+// The file's fixed obstacles, each inside the room, below the ceiling and clear of the others.
+void place_fixed(const ScenarioSpec& spec, sim::Rng& rng, std::vector<Obstacle>& out) {
   const double rx = spec.room.size[0], ry = spec.room.size[1];
-  sim::Rng rng(spec.seed, kLayoutStream);
-  std::vector<Obstacle> out;
-  const Vec2 sensor(spec.sensor.mount_at[0], spec.sensor.mount_at[1]);
   for (size_t i = 0; i < spec.obstacles.fixed.size(); ++i) {
     const FixedObstacle& f = spec.obstacles.fixed[i];
     Obstacle o = make_obstacle(f, rng, fmt::format("{}-{}", f.kind, i));
@@ -293,6 +289,16 @@ std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
         fail(f.origin, fmt::format("obstacles.fixed[{}] overlaps obstacles.fixed[{}]", i, j));
     out.push_back(std::move(o));
   }
+}
+
+}  // namespace
+
+std::vector<Obstacle> place_obstacles(const ScenarioSpec& spec) {
+  const double rx = spec.room.size[0], ry = spec.room.size[1];
+  sim::Rng rng(spec.seed, kLayoutStream);
+  std::vector<Obstacle> out;
+  const Vec2 sensor(spec.sensor.mount_at[0], spec.sensor.mount_at[1]);
+  place_fixed(spec, rng, out);
   const RandomObstacles& ro = spec.obstacles.random;
   WalkGrid walk(rx, ry);
   for (const auto& o : out) walk.add(o.footprint);

@@ -139,4 +139,10 @@ class Reader {
   std::string file_;
 };
 
+/// The YAML text of a scenario or suite file, which must be a mapping; syntax errors are
+/// ScenarioErrors with the file and line.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
+/// The file's text; a ScenarioError when it cannot be read.
+std::string read_text(const std::string& path);
+
 }  // namespace storm::scenarios::detail

@@ -89,24 +89,85 @@ double Simulator::proximity(const Aabb& box) const {
   return best;
 }
 
-Scan Simulator::scan(uint64_t frame) {
-  using Clock = std::chrono::steady_clock;
-  const auto ms_since = [](Clock::time_point a) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - a).count();
-  };
-  const auto t_prepare = Clock::now();
+// The odometry at the stamp (velocities from the platform's trajectory, with their noise) and,
+// for an estimated pose, the pose track as the estimator gives it (drift, noise, latency).
+void Simulator::add_odometry(Scan& out, uint64_t frame) const {
+  const auto ns = out.sensor_poses.poses.size();
+  {
+    const auto [a, b] = diff_window(out.stamp, rig_.platform->t_begin(), rig_.platform->t_end());
+    const Pose Ta = rig_.pose(a), Tb = rig_.pose(b);
+    const Eigen::Matrix3d Rt = out.T_world_sensor.linear().transpose();
+    Vec3 v = Vec3::Zero(), w = Vec3::Zero();
+    if (b > a) {
+      v = (Tb.translation() - Ta.translation()) / (b - a);
+      const Eigen::AngleAxisd aa(Tb.linear() * Ta.linear().transpose());
+      w = aa.axis() * aa.angle() / (b - a);
+    }
+    out.odometry.T_world_sensor = out.T_world_sensor;
+    out.odometry.v_body = Rt * v;
+    out.odometry.w_body = Rt * w;
+    if (config_.velocity_sigma > 0) {
+      Rng orng(config_.seed, kOdometryStream + frame);
+      for (int k = 0; k < 3; ++k) out.odometry.v_body[k] += orng.normal() * config_.velocity_sigma;
+    }
+  }
+
+  if (config_.odometry.estimated) {
+    const OdometryModel& m = config_.odometry;
+    const double t_lag = std::max(rig_.platform->t_begin(), out.stamp - m.latency);
+    const double flown = distance_flown(t_lag);
+    Rng nrng(config_.seed, kEstimateStream + 1 + frame);
+    Vec3 e = drift_dir_ * (m.drift * flown);
+    for (int k = 0; k < 3; ++k) e[k] += nrng.normal() * m.position_sigma;
+    const double yaw_err = drift_turn_ * m.yaw_drift * flown + nrng.normal() * m.yaw_sigma;
+    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw_err, Vec3::UnitZ()).toRotationMatrix();
+    out.odometry.poses.t0 = out.sensor_poses.t0;
+    out.odometry.poses.dt = out.sensor_poses.dt;
+    for (size_t j = 0; j < ns; ++j) {
+      const double tj = out.sensor_poses.t0 + out.sensor_poses.dt * static_cast<double>(j);
+      const Pose T = rig_.pose(std::max(rig_.platform->t_begin(), tj - m.latency));
+      Pose E = Pose::Identity();
+      E.linear() = Rz * T.linear();
+      E.translation() = T.translation() + e;
+      out.odometry.poses.poses.push_back(E);
+    }
+    out.odometry.T_world_sensor = out.odometry.poses.poses.back();
+  }
+
+}
+
+// Every actor present at the stamp: its box, marker, velocity, returns and proximity.
+void Simulator::add_truth(Scan& out, const std::vector<uint32_t>& returns) const {
+  for (uint32_t id = 1; id <= world_.bodies().size(); ++id) {
+    const Body& body = world_.body(id);
+    if (!body.present(out.stamp)) continue;
+    double lo = -kForever, hi = kForever;
+    for (const auto& part : body.parts) {
+      lo = std::max(lo, part.trajectory->t_begin());
+      hi = std::min(hi, part.trajectory->t_end());
+    }
+    ActorTruth t;
+    t.id = id;
+    t.name = body.name;
+    t.kind = body.kind;
+    t.box = world_.body_bounds(id, out.stamp);
+    t.center = t.box.center();
+    t.reference = world_.marker_position(id, out.stamp);
+    const auto [a, b] = diff_window(out.stamp, lo, hi);
+    if (b > a) t.velocity = (world_.marker_position(id, b) - world_.marker_position(id, a)) / (b - a);
+    t.returns = returns[id];
+    t.proximity = proximity(t.box);
+    out.truth.push_back(std::move(t));
+  }
+}
+
+// The frame's pose track, and its rays: each from the pose at its own firing time, its direction
+// scattered by the angle noise, with its dropout and range noise drawn (one random stream per
+// frame, in ray order).
+void Simulator::prepare_rays(Scan& out, uint64_t frame) {
   const Mid360Config& sc = config_.sensor;
   const uint32_t n = sc.points_per_frame();
   const uint64_t first = frame * n;
-  const double dt = sc.point_period();
-  Scan out;
-  out.index = frame;
-  out.t_start = frame_start(frame);
-  out.stamp = frame_stamp(frame);
-  const auto t_motion = Clock::now();
-  world_.set_interval(out.t_start, out.stamp);
-  timing_.motion_ms = ms_since(t_motion);
-
   // Sensor poses across the frame; each ray starts from the pose at its own firing time.
   const auto ns = static_cast<size_t>(config_.pose_samples);
   out.sensor_poses.t0 = out.t_start;
@@ -159,6 +220,27 @@ Scan Simulator::scan(uint64_t frame) {
     r.time = static_cast<float>(i) * inv_last;
     r.t_far = static_cast<float>(sc.max_range);
   }
+}
+
+Scan Simulator::scan(uint64_t frame) {
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point a) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - a).count();
+  };
+  const auto t_prepare = Clock::now();
+  const Mid360Config& sc = config_.sensor;
+  const uint32_t n = sc.points_per_frame();
+  const uint64_t first = frame * n;
+  const double dt = sc.point_period();
+  Scan out;
+  out.index = frame;
+  out.t_start = frame_start(frame);
+  out.stamp = frame_stamp(frame);
+  const auto t_motion = Clock::now();
+  world_.set_interval(out.t_start, out.stamp);
+  timing_.motion_ms = ms_since(t_motion);
+
+  prepare_rays(out, frame);
   timing_.prepare_ms = ms_since(t_prepare);
   const auto t_cast = Clock::now();
   world_.cast(rays_, hits_);
@@ -166,6 +248,8 @@ Scan Simulator::scan(uint64_t frame) {
   const auto t_points = Clock::now();
 
   out.points.reserve(n);
+  const std::vector<float>& range_noise = range_noise_;
+  const std::vector<uint8_t>& dropped = dropped_;
   const auto min_range = static_cast<float>(sc.min_range);
   const auto& statics = world_.statics();
   std::vector<uint32_t> returns(world_.bodies().size() + 1, 0);  // per actor id; [0]: static
@@ -183,70 +267,8 @@ Scan Simulator::scan(uint64_t frame) {
     ++returns[h.actor];
   }
 
-  // Odometry at the stamp.
-  {
-    const auto [a, b] = diff_window(out.stamp, rig_.platform->t_begin(), rig_.platform->t_end());
-    const Pose Ta = rig_.pose(a), Tb = rig_.pose(b);
-    const Eigen::Matrix3d Rt = out.T_world_sensor.linear().transpose();
-    Vec3 v = Vec3::Zero(), w = Vec3::Zero();
-    if (b > a) {
-      v = (Tb.translation() - Ta.translation()) / (b - a);
-      const Eigen::AngleAxisd aa(Tb.linear() * Ta.linear().transpose());
-      w = aa.axis() * aa.angle() / (b - a);
-    }
-    out.odometry.T_world_sensor = out.T_world_sensor;
-    out.odometry.v_body = Rt * v;
-    out.odometry.w_body = Rt * w;
-    if (config_.velocity_sigma > 0) {
-      Rng orng(config_.seed, kOdometryStream + frame);
-      for (int k = 0; k < 3; ++k) out.odometry.v_body[k] += orng.normal() * config_.velocity_sigma;
-    }
-  }
-
-  if (config_.odometry.estimated) {
-    const OdometryModel& m = config_.odometry;
-    const double t_lag = std::max(rig_.platform->t_begin(), out.stamp - m.latency);
-    const double flown = distance_flown(t_lag);
-    Rng nrng(config_.seed, kEstimateStream + 1 + frame);
-    Vec3 e = drift_dir_ * (m.drift * flown);
-    for (int k = 0; k < 3; ++k) e[k] += nrng.normal() * m.position_sigma;
-    const double yaw_err = drift_turn_ * m.yaw_drift * flown + nrng.normal() * m.yaw_sigma;
-    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw_err, Vec3::UnitZ()).toRotationMatrix();
-    out.odometry.poses.t0 = out.sensor_poses.t0;
-    out.odometry.poses.dt = out.sensor_poses.dt;
-    for (size_t j = 0; j < ns; ++j) {
-      const double tj = out.sensor_poses.t0 + out.sensor_poses.dt * static_cast<double>(j);
-      const Pose T = rig_.pose(std::max(rig_.platform->t_begin(), tj - m.latency));
-      Pose E = Pose::Identity();
-      E.linear() = Rz * T.linear();
-      E.translation() = T.translation() + e;
-      out.odometry.poses.poses.push_back(E);
-    }
-    out.odometry.T_world_sensor = out.odometry.poses.poses.back();
-  }
-
-  // Ground truth at the stamp.
-  for (uint32_t id = 1; id <= world_.bodies().size(); ++id) {
-    const Body& body = world_.body(id);
-    if (!body.present(out.stamp)) continue;
-    double lo = -kForever, hi = kForever;
-    for (const auto& part : body.parts) {
-      lo = std::max(lo, part.trajectory->t_begin());
-      hi = std::min(hi, part.trajectory->t_end());
-    }
-    ActorTruth t;
-    t.id = id;
-    t.name = body.name;
-    t.kind = body.kind;
-    t.box = world_.body_bounds(id, out.stamp);
-    t.center = t.box.center();
-    t.reference = world_.marker_position(id, out.stamp);
-    const auto [a, b] = diff_window(out.stamp, lo, hi);
-    if (b > a) t.velocity = (world_.marker_position(id, b) - world_.marker_position(id, a)) / (b - a);
-    t.returns = returns[id];
-    t.proximity = proximity(t.box);
-    out.truth.push_back(std::move(t));
-  }
+  add_odometry(out, frame);
+  add_truth(out, returns);
   timing_.points_ms = ms_since(t_points);
   return out;
 }

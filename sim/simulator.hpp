@@ -73,6 +73,9 @@ class Simulator {
   [[nodiscard]] double distance_flown(double t) const;
 
  private:
+  void prepare_rays(Scan& out, uint64_t frame);
+  void add_odometry(Scan& out, uint64_t frame) const;
+  void add_truth(Scan& out, const std::vector<uint32_t>& returns) const;
   World& world_;
   SensorRig rig_;
   SimulatorConfig config_;
