@@ -109,7 +109,7 @@ FUNCTION_END = re.compile(r"\)\s*(const)?\s*(noexcept)?\s*(override|final)?\s*(-
 
 def functions(code):
     """(first line, last line) of every function body at namespace or class scope."""
-    stack = []  # per open brace: "container", "function" or "block"
+    stack = []  # per open brace: "container", "function", "init" or "block"
     header_start = 0
     found = []
     line = 1
@@ -120,22 +120,27 @@ def functions(code):
         elif c in ";{}":
             if c == "{":
                 header = code[header_start:i].strip()
-                header_line = line - code[header_start:i].rstrip().count("\n") + code[header_start:i].count("\n") - code[header_start:i].count("\n")
                 outer = all(s == "container" for s in stack)
                 kind = "block"
                 if outer and CONTAINER.search(header.split("(")[0]) and "=" not in header.split("(")[0]:
                     kind = "container"
+                elif outer and re.search(r"\)\s*:", header) and re.search(r"\w$", header):
+                    kind = "init"  # a member's brace initialiser in a constructor's init list
                 elif outer and "=" not in re.sub(r"operator\s*\S+\s*\(", "operator(", header.split("(")[0]) and (
                         FUNCTION_END.search(header) or re.search(r"\)\s*:\s*\w", header)):
                     kind = "function"
                 stack.append(kind)
                 first = line - header.count("\n") if header else line
                 starts.append(first)
+                if kind == "init":
+                    continue  # the header goes on past it
             elif c == "}" and stack:
                 kind = stack.pop()
                 first = starts.pop()
                 if kind == "function":
                     found.append((first, line))
+                if kind == "init":
+                    continue
             header_start = i + 1
     return found
 
