@@ -32,6 +32,10 @@ struct ClusterStats {
 
 /// Voxel-connectivity clusters of `points` (26-neighbours at `voxel`), as lists of point
 /// indices, in order of their lowest voxel key (deterministic, independent of point order).
+/// Hand-written, not PCL's EuclideanClusterExtraction: sorted voxel keys and a union of touching
+/// voxels need no search tree. Measured (tests/bench/compare_pcl.cpp, humans_31, one thread):
+/// 0.040 ms against PCL's 1.52 ms with a k-d tree at the touching distance (0.35 m) on the 300
+/// points of the moving actors, 4.5 ms against 160 ms on a whole 20k-point scan.
 std::vector<std::vector<size_t>> cluster_indices(const std::vector<Eigen::Vector3d>& points, double voxel);
 
 /// Clusters `dynamic` (world frame) into detections, using `statics` for the nearest-neighbour

@@ -44,7 +44,10 @@ struct LvdotConfig {
 };
 
 /// DBSCAN over `points` (eps-neighbourhoods from a hash grid): clusters of point indices in order
-/// of their lowest index, noise left out. Deterministic for a given point order.
+/// of their lowest index, noise left out. Deterministic for a given point order. Hand-written: PCL
+/// has no DBSCAN, and its EuclideanClusterExtraction (DBSCAN with one neighbour, the cheaper job)
+/// took 23.6 ms against this one's 4.6 ms on LV-DOT's 5,900 downsampled points of a humans_31
+/// scan (tests/bench/compare_pcl.cpp, one thread).
 std::vector<std::vector<size_t>> dbscan(const std::vector<Eigen::Vector3d>& points, double eps,
                                         int min_neighbours);
 

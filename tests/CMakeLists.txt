@@ -49,3 +49,16 @@ set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
 # lines, no function over 80 lines without its reason.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_layout.py ${PROJECT_SOURCE_DIR})
+
+# Why the hand-written clustering and voxel walk stay (tests/bench/compare_pcl.cpp): each timed
+# beside PCL's way of doing the same job. A measurement, not a test: run it by hand. Not in the
+# sanitizer builds (PCL's templates compile slowly, and it checks nothing).
+if(NOT STORM_SANITIZE AND NOT STORM_FUZZ)
+  find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree segmentation filters)
+  add_executable(compare_pcl bench/compare_pcl.cpp)
+  target_include_directories(compare_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(compare_pcl PRIVATE storm::detector storm::scenarios storm::sim pcl_segmentation pcl_filters
+                                            pcl_search pcl_kdtree pcl_common ${TCMALLOC_LIB})
+  target_compile_definitions(compare_pcl PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
