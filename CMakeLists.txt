@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled on purpose: PCL's CMake config (used by common/pcd.cpp) pulls in VTK, which fails without it.
-project(storm_sil VERSION 0.1.0 LANGUAGES C CXX)
+project(storm_sil VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,7 +54,31 @@ target_compile_options(storm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
                                                 -Wno-sign-conversion)
 add_library(storm::warnings ALIAS storm_warnings)
 
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/storm_version.hpp)
+# storm_version.hpp: the version and the commit (git describe of the source tree, at every build;
+# "unknown" outside a git checkout). Written only when it changes.
+add_custom_target(storm_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/storm_version.hpp
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/storm_version.hpp
+  COMMENT "storm_version.hpp")
+
+# Installation (README, "Three ways in"): binaries in bin/, the libraries and public headers of
+# common, sim, models, detector and scenarios with a CMake package (find_package(StormSil)), the
+# shipped data in share/storm-sil/. storm_install_library() gives a library its include paths for
+# both trees and installs it and its folder's headers.
+include(GNUInstallDirs)
+set(STORM_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/storm-sil)
+set(STORM_DATA_DIR ${CMAKE_INSTALL_DATADIR}/storm-sil)
+set(STORM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/StormSil)
+function(storm_install_library target folder export_name)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${STORM_INCLUDE_DIR}>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  install(TARGETS ${target} EXPORT StormSilTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/storm-sil)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${STORM_INCLUDE_DIR}/${folder}
+          FILES_MATCHING PATTERN "*.hpp")
+endfunction()
+install(TARGETS storm_warnings EXPORT StormSilTargets)
 
 add_subdirectory(common)
 add_subdirectory(sim)
@@ -64,6 +88,42 @@ add_subdirectory(scenarios)
 add_subdirectory(harness)
 add_subdirectory(reports)
 add_subdirectory(cli)
+
+# The package: targets StormSil::common, ::sim, ::models, ::detector, ::scenarios (and ::pcd, which
+# sim links), a version file (same major version compatible), the dependencies found per component.
+include(CMakePackageConfigHelpers)
+install(EXPORT StormSilTargets NAMESPACE StormSil:: DESTINATION ${STORM_CMAKE_DIR})
+configure_package_config_file(cmake/StormSilConfig.cmake.in ${PROJECT_BINARY_DIR}/StormSilConfig.cmake
+                              INSTALL_DESTINATION ${STORM_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/StormSilConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/StormSilConfig.cmake ${PROJECT_BINARY_DIR}/StormSilConfigVersion.cmake
+        DESTINATION ${STORM_CMAKE_DIR})
+# The shipped data, found by an installed storm relative to its own prefix (common/data_path.hpp).
+foreach(dir ci paper platform reference stress suites training)
+  install(DIRECTORY scenarios/${dir} DESTINATION ${STORM_DATA_DIR}/scenarios)
+endforeach()
+install(FILES models/gridnet.pt models/recipe.yaml models/README.md DESTINATION ${STORM_DATA_DIR}/models)
+install(FILES reports/plots.py reports/paper_tables.csv DESTINATION ${STORM_DATA_DIR}/reports)
+install(DIRECTORY detector/configs DESTINATION ${STORM_DATA_DIR}/detector)
+install(FILES harness/clients/example_client.py DESTINATION ${STORM_DATA_DIR}/clients
+        PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# A Debian package (cpack -G DEB in the build folder): storm-sil_<version>_amd64.deb, installing
+# under /usr, its library dependencies computed by dpkg-shlibdeps (dpkg-dev).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME storm-sil)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "STORM-SIL <storm-sil@users.noreply.github.com>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Simulation-in-the-loop harness for the STORM LiDAR dynamic-object detector")
+set(CPACK_PACKAGE_DESCRIPTION "A Livox Mid-360 simulator (Embree) with exact ground truth, the STORM detector and its baselines, scored across clutter levels; the storm command, the detector and simulator libraries with a CMake package, the scenario library and the shipped GridNet model.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Beside the libraries: the figures' interpreter, and the faster BLAS LibTorch is meant to use here.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, libopenblas0-openmp")
+include(CPack)
 
 if(STORM_BUILD_TESTS)
   enable_testing()

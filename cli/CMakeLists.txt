@@ -24,9 +24,11 @@ add_library(storm_cli STATIC
   view.cpp)
 add_library(storm::cli ALIAS storm_cli)
 target_include_directories(storm_cli PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(storm_cli storm_version)
 target_link_libraries(storm_cli PUBLIC storm::harness storm::reports cxxopts::cxxopts PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(storm_cli PRIVATE Threads::Threads)
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::cli storm::warnings ${TCMALLOC_LIB})
+install(TARGETS storm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

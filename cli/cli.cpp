@@ -81,7 +81,7 @@ int run_cli(int argc, char** argv) {
     return 0;
   }
   if (first == "--version" || first == "-V") {
-    fmt::print("storm {}\n", STORM_VERSION);
+    fmt::print("storm {} (commit {})\n", STORM_VERSION, STORM_COMMIT);
     return 0;
   }
   for (const auto& v : verbs()) {

@@ -11,16 +11,24 @@ add_library(storm_common STATIC
   pose_track.cpp
   sha256.cpp)
 add_library(storm::common ALIAS storm_common)
-target_include_directories(storm_common PUBLIC ${PROJECT_SOURCE_DIR})
+storm_install_library(storm_common common common)
 target_link_libraries(storm_common PUBLIC Eigen3::Eigen PRIVATE PkgConfig::NETTLE fmt::fmt storm::warnings)
-target_compile_definitions(storm_common PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A binary inside the build tree finds the shipped files in the source tree; an installed one
+# only under its own prefix (data_path.cpp).
+target_compile_definitions(storm_common PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                STORM_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                                                STORM_DATA_DIR="${STORM_DATA_DIR}")
 
 # storm::pcd: PCD files through PCL's reader and writer (pcd.hpp has no PCL header). Its own
 # library so that only what reads or writes PCD files (sim's writers, harness's recordings) links
-# PCL. PCL's CMake config pulls in VTK, which needs the C language (project(... C CXX)).
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+# PCL. PCL's two libraries are linked by their files, not through PCL's CMake config, whose
+# targets would link VTK, Qt and OpenNI into every program (and make users of the installed
+# package find VTK): libpcl_io brings what it needs itself.
+find_path(STORM_PCL_INCLUDE_DIR pcl/io/pcd_io.h PATH_SUFFIXES pcl-1.13 REQUIRED)
+find_library(STORM_PCL_IO_LIB NAMES pcl_io REQUIRED)
+find_library(STORM_PCL_COMMON_LIB NAMES pcl_common REQUIRED)
 add_library(storm_pcd STATIC pcd.cpp)
 add_library(storm::pcd ALIAS storm_pcd)
-target_include_directories(storm_pcd PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(storm_pcd SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_link_libraries(storm_pcd PRIVATE pcl_io pcl_common fmt::fmt storm::warnings)
+storm_install_library(storm_pcd common pcd)
+target_include_directories(storm_pcd SYSTEM PRIVATE ${STORM_PCL_INCLUDE_DIR})
+target_link_libraries(storm_pcd PRIVATE ${STORM_PCL_IO_LIB} ${STORM_PCL_COMMON_LIB} Eigen3::Eigen fmt::fmt storm::warnings)

@@ -14,6 +14,5 @@ add_library(storm_detector STATIC
   storm_ng.cpp
   tracker.cpp)
 add_library(storm::detector ALIAS storm_detector)
-target_include_directories(storm_detector PUBLIC ${PROJECT_SOURCE_DIR})
+storm_install_library(storm_detector detector detector)
 target_link_libraries(storm_detector PUBLIC storm::common Eigen3::Eigen PRIVATE storm::models fmt::fmt storm::warnings)
-target_compile_definitions(storm_detector PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "common/data_path.hpp"
+
 #include "detector/clustering.hpp"
 #include "detector/dynablox/dynablox.hpp"
 #include "detector/motion_segmenter.hpp"
@@ -67,8 +69,8 @@ class LvdotNcDetector final : public Detector {
 
 std::string resolve_model(const std::string& path) {
   if (std::filesystem::exists(path) || std::filesystem::path(path).is_absolute()) return path;
-  const auto in_source = std::filesystem::path(STORM_SOURCE_DIR) / path;
-  return std::filesystem::exists(in_source) ? in_source.string() : path;
+  const std::string shipped = common::data_path(path);  // installed, or the source tree's
+  return std::filesystem::exists(shipped) ? shipped : path;
 }
 
 // The full STORM (paper, Fig. 2 and Algorithm 1): the OGM pipeline of STORM NG, and GridNet on the

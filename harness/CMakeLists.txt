@@ -18,6 +18,7 @@ add_library(storm_harness STATIC
   suite_output.cpp)
 add_library(storm::harness ALIAS storm_harness)
 target_include_directories(storm_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(storm_harness storm_version)
 target_link_libraries(storm_harness PUBLIC storm::common storm::sim storm::scenarios storm::detector storm::models fmt::fmt nlohmann_json::nlohmann_json PRIVATE yaml-cpp storm::pcd storm::warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(storm_harness PRIVATE Threads::Threads)
@@ -25,3 +26,4 @@ target_link_libraries(storm_harness PRIVATE Threads::Threads)
 # The example external detector (harness/clients/): the exec protocol around a built-in detector.
 add_executable(storm-exec-client clients/builtin_client.cpp)
 target_link_libraries(storm-exec-client PRIVATE storm::detector storm::warnings ${TCMALLOC_LIB})
+install(TARGETS storm-exec-client RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

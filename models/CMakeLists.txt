@@ -9,7 +9,7 @@ add_library(storm_models STATIC
   model_file.cpp
   train.cpp)
 add_library(storm::models ALIAS storm_models)
-target_include_directories(storm_models PUBLIC ${PROJECT_SOURCE_DIR})
+storm_install_library(storm_models models models)
 target_link_libraries(storm_models PUBLIC Eigen3::Eigen PRIVATE ${TORCH_LIBRARIES} storm::common fmt::fmt storm::warnings)
 # LibTorch's headers are not -Wshadow / -Wconversion clean: keep them quiet, our code is checked.
 set_source_files_properties(gridnet.cpp gridnet_net.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-conversion;-Wno-unused-parameter;-Wno-pedantic")

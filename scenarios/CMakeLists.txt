@@ -10,5 +10,5 @@ add_library(storm_scenarios STATIC
   suite_loader.cpp
   topview.cpp)
 add_library(storm::scenarios ALIAS storm_scenarios)
-target_include_directories(storm_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
+storm_install_library(storm_scenarios scenarios scenarios)
 target_link_libraries(storm_scenarios PUBLIC storm::sim PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs storm::warnings)

@@ -8,5 +8,5 @@ add_library(storm_sim STATIC
   world.cpp
   writers.cpp)
 add_library(storm::sim ALIAS storm_sim)
-target_include_directories(storm_sim PUBLIC ${PROJECT_SOURCE_DIR})
+storm_install_library(storm_sim sim sim)
 target_link_libraries(storm_sim PUBLIC storm::common Eigen3::Eigen fmt::fmt PRIVATE embree storm::pcd storm::warnings)

@@ -62,3 +62,10 @@ if(NOT STORM_SANITIZE AND NOT STORM_FUZZ)
   target_compile_definitions(compare_pcl PRIVATE STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Installed, packaged and used from another project (tests/install/check_install.sh). Not in the
+# sanitizer builds: their libraries need the sanitizers' runtime in every program that links them.
+if(NOT STORM_SANITIZE AND NOT STORM_FUZZ)
+  add_test(NAME install.package
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.package PROPERTIES TIMEOUT 900)
+endif()

@@ -1,0 +1,17 @@
+# Writes storm_version.hpp (STORM_VERSION, STORM_COMMIT) if it changed. -DSRC -DOUT -DVERSION.
+set(commit "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${SRC}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${SRC}" describe --always --dirty --abbrev=12
+                  OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR commit STREQUAL "")
+    set(commit "unknown")
+  endif()
+endif()
+set(text "#pragma once\n// Generated at build time by cmake/version.cmake.\n#define STORM_VERSION \"${VERSION}\"\n#define STORM_COMMIT \"${commit}\"\n")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT "${old}" STREQUAL "${text}")
+  file(WRITE "${OUT}" "${text}")
+endif()
