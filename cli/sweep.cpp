@@ -60,20 +60,9 @@ void print_level_tables(const ReportData& data) {
                table == 1 ? "I" : table == 2 ? "II" : std::to_string(table), actors);
     for (; i < data.levels.size() && data.levels[i].actors == actors; ++i) {
       const LevelResult& l = data.levels[i];
-      std::string seeds;
-      for (const auto sd : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(sd);
-      fmt::print("\n# Obs {}  ({}, seeds {})\n", l.obstacles, l.scenario, seeds);
-      std::vector<std::string> names;
-      std::vector<std::array<Metrics, 3>> m;
-      for (const auto& d : data.methods) {
-        const auto it = l.counts.find(d);
-        if (it == l.counts.end()) continue;
-        names.push_back(d);
-        std::array<Metrics, 3> row;
-        for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
-        m.push_back(row);
-      }
-      print_table(stdout, names, m);
+      fmt::print("\n# Obs {}  ({}, seeds {})\n", l.obstacles, l.scenario, seeds_text(l));
+      const LevelTable t = level_table(data, l);
+      print_table(stdout, t.names, t.rows);
     }
   }
 }

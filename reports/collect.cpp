@@ -148,4 +148,23 @@ ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<
   return d;
 }
 
+LevelTable level_table(const ReportData& d, const LevelResult& l) {
+  LevelTable t;
+  for (const auto& name : d.methods) {
+    const auto it = l.counts.find(name);
+    if (it == l.counts.end()) continue;
+    t.names.push_back(name);
+    std::array<Metrics, 3> row;
+    for (size_t k = 0; k < 3; ++k) row[k] = metrics(it->second[static_cast<size_t>(kTableIdx[k])]);
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+std::string seeds_text(const LevelResult& l) {
+  std::string seeds;
+  for (const auto s : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+  return seeds;
+}
+
 }  // namespace storm::reports

@@ -117,27 +117,17 @@ int level_tables(const ReportData& d, std::vector<Block>& doc) {
     heading(doc, 2, fmt::format("Table {}: {} among static obstacles", roman(++table), actors));
     for (; i < d.levels.size() && d.levels[i].actors == actors; ++i) {
       const LevelResult& l = d.levels[i];
-      std::string seeds;
-      for (const auto s : l.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+      const std::string seeds = seeds_text(l);
       const bool moving = l.platform != "static" || l.odometry != "exact";
       heading(doc, 3, l.obstacles >= 0 ? fmt::format("{} obstacles{}", l.obstacles, moving ? ", " + l.name : "")
                                   : l.name);
       text(doc, fmt::format("`{}`{}; sensor {}, {} odometry", l.scenario, seeds.empty() ? "" : ", seeds " + seeds,
                        l.platform == "static" ? "at rest" : l.platform, l.odometry));
-      std::vector<std::string> names;
-      std::vector<std::array<Metrics, 3>> m;
-      for (const auto& name : d.methods) {
-        const auto it = l.counts.find(name);
-        if (it == l.counts.end()) continue;
-        names.push_back(name);
-        std::array<Metrics, 3> row;
-        for (size_t t = 0; t < 3; ++t) row[t] = metrics(it->second[static_cast<size_t>(kTableIdx[t])]);
-        m.push_back(row);
-      }
-      const auto ranked = rank_table(m);
+      const LevelTable lt = level_table(d, l);
+      const auto ranked = rank_table(lt.rows);
       Block t = Block::make_table(header);
-      for (size_t r = 0; r < names.size(); ++r) {
-        std::vector<std::string> cells = {names[r]};
+      for (size_t r = 0; r < lt.names.size(); ++r) {
+        std::vector<std::string> cells = {lt.names[r]};
         for (const auto& c : ranked[r]) cells.push_back(cell_text(c));
         t.rows.push_back(cells);
       }

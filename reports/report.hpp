@@ -84,6 +84,16 @@ std::vector<std::filesystem::path> find_results(const std::vector<std::string>& 
 /// Groups and sums the runs. `files` (optional) names each run's results.json.
 ReportData collect_report(const std::vector<RunResult>& runs, const std::vector<std::string>& files = {});
 
+/// One clutter level's table (Tables I and II): the methods that ran on it, in report order, and
+/// their metrics at 0.75 / 0.5 / 0.25 m.
+struct LevelTable {
+  std::vector<std::string> names;
+  std::vector<std::array<Metrics, 3>> rows;
+};
+LevelTable level_table(const ReportData& d, const LevelResult& l);
+/// The level's seeds, "1,2,3".
+std::string seeds_text(const LevelResult& l);
+
 /// Table cells "0.95" with the best per column marked "*" and the second best "+" (text tables).
 struct TableCell {
   double value = 0;
