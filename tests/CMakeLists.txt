@@ -3,6 +3,7 @@ include(Catch)
 
 add_executable(storm_tests
   main.cpp
+  run_helpers.cpp
   sim_helpers.cpp
   test_bad_input.cpp
   test_bad_input_rows.cpp
@@ -20,6 +21,7 @@ add_executable(storm_tests
   test_lab_worlds.cpp
   test_lvdot.cpp
   test_mid360.cpp
+  test_replay.cpp
   test_report.cpp
   test_motion_segmenter.cpp
   test_scenarios.cpp

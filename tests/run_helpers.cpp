@@ -1,0 +1,35 @@
+#include "run_helpers.hpp"
+
+#include <catch2/catch.hpp>
+
+namespace storm::test {
+
+using namespace harness;
+
+RunResult run_scenario(const std::string& file, double seconds, const std::string& detectors) {
+  SourceInfo info;
+  auto src = simulated_source(file, std::nullopt, seconds, info);
+  return run_job(*src, info, detector_specs(detectors));
+}
+
+void check_same_counts(const RunResult& a, const RunResult& b) {
+  REQUIRE(a.detectors.size() == b.detectors.size());
+  CHECK(a.scored_frames == b.scored_frames);
+  for (size_t d = 0; d < a.detectors.size(); ++d) {
+    for (const Scoring sc : {Scoring::paper, Scoring::strict})
+      for (int k = 0; k < kCurvePoints; ++k) {
+        const auto& x = a.detectors[d].counts(sc)[static_cast<size_t>(k)];
+        const auto& y = b.detectors[d].counts(sc)[static_cast<size_t>(k)];
+        INFO(a.detectors[d].name << " at " << curve_threshold(k) << " m, " << scoring_name(sc));
+        CHECK(x.tp == y.tp);
+        CHECK(x.fp == y.fp);
+        CHECK(x.fn == y.fn);
+        CHECK(x.hits == y.hits);
+        CHECK(x.err_sum == Approx(y.err_sum).margin(1e-4 * static_cast<double>(x.tp + 1)));
+      }
+    CHECK(a.detectors[d].fn_causes == b.detectors[d].fn_causes);
+    CHECK(a.detectors[d].fp_causes == b.detectors[d].fp_causes);
+  }
+}
+
+}  // namespace storm::test

@@ -1,0 +1,15 @@
+#pragma once
+// Jobs run and compared in the harness's tests (test_harness.cpp, test_replay.cpp).
+#include <string>
+
+#include "harness/run.hpp"
+
+namespace storm::test {
+
+/// A simulated job of `file` for `seconds`, the scenario's own seed.
+harness::RunResult run_scenario(const std::string& file, double seconds,
+                                const std::string& detectors = "storm-ng,dynablox,lvdot-nc");
+/// Both scorings' counts at every threshold, and the causes, equal (position errors to 1e-4 m).
+void check_same_counts(const harness::RunResult& a, const harness::RunResult& b);
+
+}  // namespace storm::test
