@@ -168,6 +168,10 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   last_rejected_ = false;
   last_stamp_ = frame.stamp;
   if (!grid_) {
+    // The voxels keep times as float seconds since epoch_, a multiple of 1024 s at or before the
+    // first stamp: a robot's clock (1.7e9 s) would leave a float 128 s apart, and a simulation's
+    // stamps (under 1024 s) keep epoch 0, their own values.
+    epoch_ = 1024.0 * std::floor(frame.stamp / 1024.0);
     grid_.emplace(config_.grid, frame.T_world_sensor.translation());
     const size_t cells = static_cast<size_t>(grid_->dims().prod());
     free_mark_.assign(cells, 0);
@@ -199,7 +203,7 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   }
   mark_occupied(out, mark);
   cast_free(frame, out, mark);
-  update_voxels(static_cast<float>(frame.stamp), mark);
+  update_voxels(static_cast<float>(frame.stamp - epoch_), mark);
   return out;
 }
 

@@ -84,6 +84,7 @@ class MotionSegmenter {
   InputWarnings warnings_;
   bool last_rejected_ = false;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
+  double epoch_ = 0;  // s: voxel times are float seconds since it (set at the first frame)
   std::vector<Eigen::Vector3d> origin_;  // per point: the sensor's position at its firing time
   void touch(size_t i, uint32_t mark) {
     if (touch_mark_[i] != mark) {
