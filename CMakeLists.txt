@@ -87,6 +87,7 @@ add_subdirectory(detector)
 add_subdirectory(scenarios)
 add_subdirectory(harness)
 add_subdirectory(reports)
+add_subdirectory(ros)
 add_subdirectory(cli)
 
 # The package: targets StormSil::common, ::sim, ::models, ::detector, ::scenarios (and ::pcd, which

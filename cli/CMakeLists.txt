@@ -10,6 +10,7 @@ add_library(storm_cli STATIC
   job.cpp
   merge.cpp
   options.cpp
+  recording.cpp
   replay.cpp
   report.cpp
   run.cpp
@@ -28,6 +29,11 @@ add_dependencies(storm_cli storm_version)
 target_link_libraries(storm_cli PUBLIC storm::harness storm::reports cxxopts::cxxopts PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(storm_cli PRIVATE Threads::Threads)
+# Bags in storm replay / simulate / run / score where ROS 1 is installed (ros/CMakeLists.txt).
+if(TARGET storm_rosbag)
+  target_link_libraries(storm_cli PRIVATE storm::rosbag)
+  target_compile_definitions(storm_cli PRIVATE STORM_HAVE_ROS=1)
+endif()
 
 add_executable(storm main.cpp)
 target_link_libraries(storm PRIVATE storm::cli storm::warnings ${TCMALLOC_LIB})

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/options.hpp"
+#include "cli/recording.hpp"
 #include "harness/progress.hpp"
 #include "harness/results.hpp"
 
@@ -31,7 +32,8 @@ void add_job_flags(cxxopts::OptionAdder& add, const std::string& default_detecto
       cxxopts::value<double>());
   add("burn-in", "s at the start left out of the scores (default: the scenario's, 2 for the demo)",
       cxxopts::value<double>());
-  add("out", "write results.json and frames.csv into this folder", cxxopts::value<std::string>());
+  add("out", "write results.json, frames.csv, detections/*.csv (and detections.bag, with ROS) into this folder",
+      cxxopts::value<std::string>());
   add("per-scan", "print one line per scan");
   add("breakdown", "print recall by kind, speed, visibility and proximity");
   add("scoring", "the table's scoring: paper (markers, ground plane, harness/README.md) or strict (box centres, 3D)",
@@ -83,7 +85,10 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
     if (s.recorded && s.recorded->unused_rows())
       fmt::print(stderr, "warning: {}: {} of {} detections have a stamp within {} s of no frame's stamp\n",
                  s.recorded->file, s.recorded->unused_rows(), s.recorded->rows, s.stamp_tolerance);
-  if (out) write_results(*out, res);
+  if (out) {
+    write_results(*out, res);
+    write_run_bag(*out, res);
+  }
   fmt::print("{}{}: {} scans ({:.1f} s), {} scored after {:.1f} s of burn-in; {} {:.2f} ms per scan",
              quiet ? "" : "\n", info.name, res.frames, info.duration, res.scored_frames, info.burn_in,
              info.seed ? "simulation" : "reading", res.sim_ms);
@@ -94,7 +99,7 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
       fmt::print("warning: {}: {} frames rejected, {} points dropped (last: {})\n", d.name,
                  d.warnings.rejected_frames, d.warnings.dropped_points, d.warnings.last);
   if (!res.has_truth) {
-    fmt::print("no ground truth (no truth.csv): nothing scored{}\n",
+    fmt::print("no ground truth (no truth.csv, no storm_sil/Truth topic): nothing scored{}\n",
                out ? "; tracks per frame are in " + *out + "/frames.csv" : "");
     return 0;
   }
@@ -106,7 +111,9 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
   }
   if (res.detectors.size() > 1) fmt::print("(* best in its column)\n");
   fmt::print("{}\n", scoring_note(scoring));
-  if (out) fmt::print("results: {}/results.json, per frame: {}/frames.csv\n", *out, *out);
+  if (out)
+    fmt::print("results: {}/results.json, per frame: {}/frames.csv{}\n", *out, *out,
+               have_ros() ? fmt::format(", detections for RViz/Foxglove: {}/detections.bag", *out) : "");
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include "cli/cli.hpp"
 #include "cli/job.hpp"
 #include "cli/options.hpp"
+#include "cli/recording.hpp"
 
 namespace storm::cli {
 
@@ -27,7 +28,8 @@ static VerbOptions score_verb_options() {
       "mine\n");
   auto add = opts.add();
   add_job_flags(add, "");
-  add("detections", "CSV of recorded detections (repeatable)", cxxopts::value<std::vector<std::string>>());
+  add_bag_flags(add);
+  add("detections", "recorded detections: FILE.csv, or FILE.bag[:TOPIC] of storm_sil/Detections (repeatable)", cxxopts::value<std::vector<std::string>>());
   add("name", "name of each --detections file in the tables (repeatable, in the same order)",
       cxxopts::value<std::vector<std::string>>());
   add("stamp-tolerance", "s between a detection's stamp and its frame's (default 0.001)",
@@ -65,18 +67,19 @@ int cmd_score(int argc, char** argv) {
       if (names[j] == names[i]) throw UsageError(fmt::format("--name {} given twice", names[i]));
     DetectorSpec s;
     s.name = names[i];
-    s.recorded = read_detections_csv(files[i]);
+    s.recorded = read_recorded_detections(files[i]);
     s.config_source = "recorded: " + files[i];
     s.stamp_tolerance = tolerance;
     recorded.push_back(std::move(s));
   }
   SourceInfo info;
   std::unique_ptr<FrameSource> src;
-  if (std::filesystem::is_directory(source)) {
+  if (std::filesystem::is_directory(source) || std::filesystem::path(source).extension() == ".bag") {
     if (r.count("seed") || r.count("seconds")) throw UsageError("--seed and --seconds are for scenario files");
-    src = recorded_source(source, info);
+    src = open_recording({source}, r, info, r.count("quiet") > 0);
     if (!src->has_truth())
-      throw InputError(fmt::format("{}: no truth.csv: nothing to score the detections against", source));
+      throw InputError(fmt::format("{}: no ground truth (truth.csv, or a storm_sil/Truth topic): nothing to score "
+                                   "the detections against", source));
   } else {
     src = simulated_source(source, seed_flag(r), seconds_or_scenario(r), info);
   }

@@ -13,6 +13,7 @@
 #include "detector/detector.hpp"
 #include "cli/cli.hpp"
 #include "cli/options.hpp"
+#include "cli/recording.hpp"
 #include "harness/detector_config.hpp"
 #include "harness/frame_from_scan.hpp"
 #include "harness/scoring.hpp"
@@ -35,6 +36,7 @@ struct SimulateOptions {
   bool per_scan = true;
   std::optional<std::string> out;
   sim::ScanFormat format = sim::ScanFormat::kitti;
+  bool rosbag = false, livox_custom = false;  // --format rosbag: OUT/NAME.bag instead of a sequence folder
 };
 
 int simulate_scene(const std::string& name, sim::World& world, const sim::SensorRig& rig,
@@ -48,7 +50,9 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
   const uint64_t frames = frames_for(o.seconds, cfg.sensor.frame_rate);
   simulator.check_covers(frames);
   std::optional<sim::SequenceWriter> writer;
-  if (o.out) writer.emplace(*o.out, o.format);
+  std::unique_ptr<ScanSink> bag;
+  if (o.out && o.rosbag) bag = bag_sink(*o.out, name, o.livox_custom);
+  else if (o.out) writer.emplace(*o.out, o.format);
 
   const auto& bodies = world.bodies();
   if (o.per_scan) {
@@ -65,6 +69,7 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
     total_ms += ms;
     total_points += static_cast<double>(scan.points.size());
     if (writer) writer->write(scan);
+    if (bag) bag->write(scan);
     if (o.per_scan) {
       size_t moving = 0;
       for (const auto& t : scan.truth) moving += t.returns;
@@ -79,13 +84,14 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
     }
   }
   if (writer) writer->finish();
+  if (bag) bag->finish();
   const double sim_seconds = static_cast<double>(frames) / cfg.sensor.frame_rate;
   fmt::print(
       "{}: {} scans ({:.1f} s simulated), {:.0f} points per scan, {:.2f} ms per scan, "
       "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
       name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
       total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
-      o.out ? fmt::format("; written to {}", *o.out) : std::string());
+      o.out ? fmt::format("; written to {}", o.rosbag ? *o.out + "/" + name + ".bag" : *o.out) : std::string());
   return 0;
 }
 
@@ -99,16 +105,21 @@ static VerbOptions simulate_verb_options() {
       "exact ground truth.\n\n"
       "examples:\n  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
       "  storm simulate --demo --seconds 5 --out out/demo\n"
-      "  storm simulate --demo --format pcd --out out/demo-pcd\n\n"
+      "  storm simulate --demo --format pcd --out out/demo-pcd\n"
+      "  storm simulate scenarios/paper/humans_16.yaml --format rosbag --out out/h16\n\n"
       "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
-      "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md).\n");
+      "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md);\n"
+      "with --format rosbag one ROS 1 bag, NAME.bag: /livox/lidar (livox_ros_driver2's PointCloud2\n"
+      "layout, or CustomMsg with --livox-custom), /odom, /tf, /storm/truth and /storm/truth_markers\n"
+      "(ros/README.md).\n");
   auto add = opts.add();
   add("demo", "simulate the built-in demo room");
   add("seconds", "simulated time, s (default: the scenario's duration; 5 for the demo)",
       cxxopts::value<double>());
   add("out", "output folder (required)", cxxopts::value<std::string>());
-  add("format", "kitti, pcd (DATA binary) or pcd-compressed (DATA binary_compressed, as PCL's tools write)",
-      cxxopts::value<std::string>()->default_value("kitti"));
+  add("format", "kitti, pcd (DATA binary), pcd-compressed (DATA binary_compressed, as PCL's tools write) or "
+      "rosbag (one ROS 1 bag)", cxxopts::value<std::string>()->default_value("kitti"));
+  add("livox-custom", "--format rosbag: /livox/lidar as livox_ros_driver2/CustomMsg instead of PointCloud2");
   add("seed", "replace the seed of all randomness (layout, paths, noise)", cxxopts::value<uint64_t>());
   add("no-noise", "turn range and angle noise off");
   add("quiet", "no per-scan lines");
@@ -133,10 +144,13 @@ int cmd_simulate(int argc, char** argv) {
   o.noise = !r.count("no-noise");
   o.per_scan = !r.count("quiet");
   o.out = r["out"].as<std::string>();
+  o.rosbag = r["format"].as<std::string>() == "rosbag";
+  o.livox_custom = r.count("livox-custom") > 0;
+  if (o.livox_custom && !o.rosbag) throw UsageError("--livox-custom is for --format rosbag");
   try {
-    o.format = sim::parse_scan_format(r["format"].as<std::string>());
+    if (!o.rosbag) o.format = sim::parse_scan_format(r["format"].as<std::string>());
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw UsageError(std::string(e.what()) + ", rosbag");
   }
   if (demo) {
     o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 5.0;

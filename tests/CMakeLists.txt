@@ -31,6 +31,13 @@ add_executable(storm_tests
 target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness storm::reports storm::cli storm::pcd Catch2::Catch2 storm::warnings opencv_videoio opencv_core ${TCMALLOC_LIB})
 target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>" STORM_EXEC_CLIENT="$<TARGET_FILE:storm-exec-client>" STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(storm_tests storm storm-exec-client)
+# ROS 1 bags, where this build has them (ros/CMakeLists.txt).
+if(TARGET storm_rosbag)
+  target_sources(storm_tests PRIVATE test_rosbag.cpp)
+  target_link_libraries(storm_tests PRIVATE storm::rosbag)
+endif()
+target_sources(storm_tests PRIVATE test_rosmsg.cpp)
+target_link_libraries(storm_tests PRIVATE storm::rosmsg)
 catch_discover_tests(storm_tests)
 
 # CLI smoke tests on the installed binary itself.

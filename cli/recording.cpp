@@ -1,0 +1,130 @@
+#include "cli/recording.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "cli/options.hpp"
+#ifdef STORM_HAVE_ROS
+#include "ros/bag_source.hpp"
+#include "ros/bag_writer.hpp"
+#endif
+
+namespace storm::cli {
+
+namespace fs = std::filesystem;
+using namespace harness;
+
+namespace {
+
+bool is_bag_name(const std::string& p) {
+  if (fs::path(p).extension() == ".bag") return true;
+  std::error_code ec;
+  if (!fs::is_directory(p, ec) || fs::is_directory(fs::path(p) / "velodyne", ec)) return false;
+  for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".bag") return true;
+  return false;
+}
+
+#ifndef STORM_HAVE_ROS
+[[noreturn]] void no_ros(const fs::path& what) {
+  throw InputError(fmt::format("{}: this storm was built without ROS 1, so it reads and writes no bags "
+                               "(bash scripts/setup.sh installs Debian's ROS 1 packages; then rebuild)",
+                               what.string()));
+}
+#endif
+
+}  // namespace
+
+bool have_ros() {
+#ifdef STORM_HAVE_ROS
+  return true;
+#else
+  return false;
+#endif
+}
+
+void add_bag_flags(cxxopts::OptionAdder& add) {
+  add("topic", "bags: the point-cloud topic (default: the bag's one sensor_msgs/PointCloud2 or "
+      "livox_ros_driver2/CustomMsg topic)", cxxopts::value<std::string>());
+  add("odom-topic", "bags: the sensor's poses from this nav_msgs/Odometry topic (default: the bag's one)",
+      cxxopts::value<std::string>());
+  add("frames", "bags: WORLD,SENSOR: the sensor's poses from /tf and /tf_static instead of odometry",
+      cxxopts::value<std::string>());
+  add("static", "bags: the sensor is at rest (at the world origin): read no poses");
+}
+
+std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
+                                            SourceInfo& info, bool quiet) {
+  const bool bags = std::all_of(paths.begin(), paths.end(), is_bag_name);
+  const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static");
+  if (!bags) {
+    if (paths.size() != 1) throw UsageError("name one recording folder, or .bag files");
+    if (bag_flags) throw UsageError("--topic, --odom-topic, --frames and --static are for bags");
+    return recorded_source(paths.front(), info);
+  }
+#ifdef STORM_HAVE_ROS
+  std::vector<fs::path> files;
+  for (const auto& p : paths)
+    for (const auto& f : rosio::bag_files(p)) files.push_back(f);
+  rosio::BagOptions o;
+  if (r.count("topic")) o.topic = r["topic"].as<std::string>();
+  if (r.count("odom-topic")) o.odom_topic = r["odom-topic"].as<std::string>();
+  o.is_static = r.count("static") > 0;
+  if (r.count("frames")) {
+    const std::string f = r["frames"].as<std::string>();
+    const size_t comma = f.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == f.size() || f.find(',', comma + 1) != std::string::npos)
+      throw UsageError(fmt::format("--frames '{}': allowed WORLD,SENSOR (two frame names)", f));
+    o.world_frame = f.substr(0, comma);
+    o.sensor_frame = f.substr(comma + 1);
+  }
+  if ((r.count("frames") > 0) + o.is_static + (r.count("odom-topic") > 0) > 1)
+    throw UsageError("give one of --odom-topic, --frames and --static");
+  std::string summary;
+  auto src = rosio::bag_source(files, o, info, summary);
+  if (!quiet) fmt::print("{}\n", summary);
+  return src;
+#else
+  no_ros(paths.front());
+#endif
+}
+
+std::shared_ptr<RecordedDetections> read_recorded_detections(const std::string& spec) {
+  if (spec.find(".bag") == std::string::npos || fs::path(spec).extension() == ".csv") return read_detections_csv(spec);
+#ifdef STORM_HAVE_ROS
+  return rosio::read_detections_bag(spec);
+#else
+  no_ros(spec);
+#endif
+}
+
+void write_run_bag(const std::string& dir, const RunResult& result) {
+#ifdef STORM_HAVE_ROS
+  rosio::write_detections_bag(fs::path(dir) / "detections.bag", result);
+#else
+  (void)dir;
+  (void)result;
+#endif
+}
+
+std::unique_ptr<ScanSink> bag_sink(const std::string& dir, const std::string& name, bool livox_custom) {
+#ifdef STORM_HAVE_ROS
+  class BagSink final : public ScanSink {
+   public:
+    BagSink(const fs::path& file, bool custom) : w_(file, rosio::SimBagOptions{custom}) {}
+    void write(const sim::Scan& scan) override { w_.write(scan); }
+    void finish() override { w_.finish(); }
+
+   private:
+    rosio::SimBagWriter w_;
+  };
+  return std::make_unique<BagSink>(fs::path(dir) / (name + ".bag"), livox_custom);
+#else
+  (void)livox_custom;
+  no_ros(fs::path(dir) / (name + ".bag"));
+#endif
+}
+
+}  // namespace storm::cli

@@ -1,0 +1,45 @@
+#pragma once
+// ROS 1 bags as a frame source (storm replay BAG): a point-cloud topic (sensor_msgs/PointCloud2
+// with any per-point time field, or livox_ros_driver2/CustomMsg through the definition the bag
+// carries), the sensor's poses from nav_msgs/Odometry or a /tf chain interpolated per point, and
+// ground truth from storm_sil/Truth where the bag has it (storm simulate --format rosbag).
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "harness/external.hpp"
+#include "harness/source.hpp"
+
+namespace storm::rosio {
+
+struct BagOptions {
+  std::string topic;       // the cloud topic; empty: the bag's one cloud topic
+  std::string odom_topic;  // nav_msgs/Odometry; empty: the bag's one Odometry topic, if any
+  std::string world_frame, sensor_frame;  // --frames WORLD,SENSOR: poses from /tf (+ /tf_static)
+  bool is_static = false;  // a sensor at rest at the world origin: no poses read
+};
+
+/// Whether `path` names bags: a *.bag file, or a folder holding *.bag files.
+bool names_bags(const std::filesystem::path& path);
+/// The bags `path` names, in name order. Throws harness::InputError when there are none.
+std::vector<std::filesystem::path> bag_files(const std::filesystem::path& path);
+
+/// The frames of `bags` (one sequence, in time order). Checks the topics, reads every pose and
+/// truth message first; a cloud that does not decode, stamps going back, or poses that do not
+/// cover a scan throw harness::InputError naming the file, topic and stamp. `summary` gets what
+/// was chosen (topics, the time convention), for the user.
+std::unique_ptr<harness::FrameSource> bag_source(const std::vector<std::filesystem::path>& bags,
+                                                 const BagOptions& options, harness::SourceInfo& info,
+                                                 std::string& summary);
+
+}  // namespace storm::rosio
+
+namespace storm::rosio {
+
+/// Detections recorded as storm_sil/Detections (storm_node's output recorded by `rosbag record`,
+/// or storm run --out's detections.bag): "FILE.bag" (its one Detections topic) or
+/// "FILE.bag:TOPIC". Throws harness::InputError naming the file and the topics it has.
+std::shared_ptr<harness::RecordedDetections> read_detections_bag(const std::string& spec);
+
+}  // namespace storm::rosio

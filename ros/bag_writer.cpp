@@ -1,0 +1,199 @@
+#include "ros/bag_writer.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_msgs/TFMessage.h>
+#include <topic_tools/shape_shifter.h>
+
+#include "common/atomic_file.hpp"
+#include "common/errors.hpp"
+#include "ros/clouds.hpp"
+#include "ros/markers.hpp"
+#include "ros/storm_msgs.hpp"
+
+namespace storm::rosio {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A message we serialised ourselves, written with its type's MD5 and definition.
+void write_raw(rosbag::Bag& bag, const std::string& topic, double t, const std::string& type, const std::string& md5,
+               const std::string& definition, std::vector<uint8_t> bytes) {
+  topic_tools::ShapeShifter ss;
+  ss.morph(md5, type, definition, "");
+  ros::serialization::IStream in(bytes.data(), static_cast<uint32_t>(bytes.size()));
+  ss.read(in);
+  bag.write(topic, ros_time(t), ss);
+}
+
+void write_shipped(rosbag::Bag& bag, const std::string& topic, double t, const std::string& type,
+                   std::vector<uint8_t> bytes) {
+  const auto& defs = MsgDefinitions::shipped(type);
+  write_raw(bag, topic, t, type, defs.md5(), defs.full_text(), std::move(bytes));
+}
+
+geometry_msgs::Pose pose_msg(const detector::Pose& T) {
+  geometry_msgs::Pose p;
+  p.position.x = T.translation().x(), p.position.y = T.translation().y(), p.position.z = T.translation().z();
+  const Eigen::Quaterniond q(T.linear());
+  p.orientation.x = q.x(), p.orientation.y = q.y(), p.orientation.z = q.z(), p.orientation.w = q.w();
+  return p;
+}
+
+fs::path temporary_name(const fs::path& file) { return file.parent_path() / ("." + file.filename().string() + ".tmp"); }
+
+void open_for_writing(rosbag::Bag& bag, const fs::path& tmp, const fs::path& file) {
+  try {
+    bag.open(tmp.string(), rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw common::OutputError(fmt::format("{}: cannot write the bag: {}", file.string(), e.what()));
+  }
+}
+
+}  // namespace
+
+std::string ros_name(const std::string& name) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out = "d_" + out;
+  return out;
+}
+
+struct SimBagWriter::Impl {
+  fs::path file, tmp;
+  SimBagOptions o;
+  rosbag::Bag bag;
+  uint32_t seq = 0;
+  bool done = false;
+};
+
+SimBagWriter::SimBagWriter(fs::path file, SimBagOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->file = std::move(file);
+  impl_->tmp = temporary_name(impl_->file);
+  impl_->o = std::move(options);
+  if (!impl_->file.parent_path().empty()) common::ensure_writable_dir(impl_->file.parent_path());
+  open_for_writing(impl_->bag, impl_->tmp, impl_->file);
+}
+
+SimBagWriter::~SimBagWriter() {
+  if (impl_ && !impl_->done) {
+    try {
+      impl_->bag.close();
+    } catch (...) {
+    }
+    std::error_code ec;
+    fs::remove(impl_->tmp, ec);
+  }
+}
+
+void SimBagWriter::write(const sim::Scan& scan) {
+  Impl& w = *impl_;
+  const uint32_t seq = w.seq++;
+  std::vector<LivoxPoint> points;
+  points.reserve(scan.points.size());
+  for (const auto& p : scan.points)
+    points.push_back({p.x, p.y, p.z, p.intensity, 0, static_cast<uint8_t>(p.line),
+                      static_cast<uint32_t>(std::llround(static_cast<double>(p.t) * 1e9))});
+  if (w.o.livox_custom)
+    write_shipped(w.bag, "/livox/lidar", scan.stamp, kLivoxCustomType,
+                  encode_livox_custom(scan.t_start, seq, w.o.sensor_frame, points));
+  else
+    write_raw(w.bag, "/livox/lidar", scan.stamp, "sensor_msgs/PointCloud2",
+              ros::message_traits::MD5Sum<sensor_msgs::PointCloud2>::value(),
+              ros::message_traits::Definition<sensor_msgs::PointCloud2>::value(),
+              encode_livox_pointcloud2(scan.t_start, seq, w.o.sensor_frame, points));
+  // Odometry (the estimate where the scenario has one) every 10th pose sample and at the stamp.
+  const auto& track = scan.odometry.poses.poses.empty() ? scan.sensor_poses : scan.odometry.poses;
+  const size_t n = track.poses.size();
+  std::vector<size_t> samples;
+  for (size_t j = 0; j + 1 < n; j += 10) samples.push_back(j);
+  if (n) samples.push_back(n - 1);
+  for (const size_t j : samples) {
+    const double t = track.t0 + track.dt * static_cast<double>(j);
+    nav_msgs::Odometry odom;
+    odom.header.stamp = ros_time(t);
+    odom.header.frame_id = w.o.world_frame;
+    odom.child_frame_id = w.o.sensor_frame;
+    odom.pose.pose = pose_msg(track.poses[j]);
+    const auto& v = scan.odometry.v_body;
+    const auto& om = scan.odometry.w_body;
+    odom.twist.twist.linear.x = v.x(), odom.twist.twist.linear.y = v.y(), odom.twist.twist.linear.z = v.z();
+    odom.twist.twist.angular.x = om.x(), odom.twist.twist.angular.y = om.y(), odom.twist.twist.angular.z = om.z();
+    w.bag.write("/odom", odom.header.stamp, odom);
+    tf2_msgs::TFMessage tf;
+    geometry_msgs::TransformStamped x;
+    x.header = odom.header;
+    x.child_frame_id = w.o.sensor_frame;
+    x.transform.translation.x = odom.pose.pose.position.x;
+    x.transform.translation.y = odom.pose.pose.position.y;
+    x.transform.translation.z = odom.pose.pose.position.z;
+    x.transform.rotation = odom.pose.pose.orientation;
+    tf.transforms.push_back(x);
+    w.bag.write("/tf", odom.header.stamp, tf);
+  }
+  TruthMessage truth;
+  truth.stamp = scan.stamp;
+  truth.scan_start = scan.t_start;
+  truth.scan_end = scan.stamp;
+  truth.frame_id = w.o.world_frame;
+  truth.sensor = scan.T_world_sensor;
+  for (const auto& a : scan.truth) {
+    harness::TruthObject o;
+    o.id = a.id;
+    o.kind = a.kind;
+    o.center = a.center;
+    o.reference = a.reference;
+    o.box_min = a.box.min;
+    o.box_max = a.box.max;
+    o.velocity = a.velocity;
+    o.returns = a.returns;
+    o.proximity = a.proximity;
+    truth.objects.push_back(o);
+    truth.names.push_back(a.name);
+  }
+  write_shipped(w.bag, "/storm/truth", scan.stamp, kTruthType, encode_truth(truth, seq));
+  w.bag.write("/storm/truth_markers", ros_time(scan.stamp),
+              truth_markers(truth.objects, truth.names, ros_time(scan.stamp), w.o.world_frame));
+}
+
+void SimBagWriter::finish() {
+  Impl& w = *impl_;
+  w.bag.close();
+  std::error_code ec;
+  fs::rename(w.tmp, w.file, ec);
+  if (ec) throw common::OutputError(fmt::format("{}: cannot rename the finished bag into place: {}", w.file.string(), ec.message()));
+  w.done = true;
+}
+
+void write_detections_bag(const fs::path& file, const harness::RunResult& result) {
+  const fs::path tmp = temporary_name(file);
+  {
+    rosbag::Bag bag;
+    open_for_writing(bag, tmp, file);
+    for (size_t d = 0; d < result.detectors.size(); ++d) {
+      const auto& det = result.detectors[d];
+      const std::string ns = ros_name(det.name);
+      uint32_t seq = 0;
+      for (const auto& f : det.detections) {
+        DetectionsMessage m;
+        m.stamp = f.stamp;
+        m.detector = det.name;
+        m.tracks = f.tracks;
+        write_shipped(bag, "/storm/" + ns + "/detections", f.stamp, kDetectionsType, encode_detections(m, seq++));
+        bag.write("/storm/" + ns + "/markers", ros_time(f.stamp),
+                  track_markers(f.tracks, ns, detector_colour(d), ros_time(f.stamp), "world"));
+      }
+    }
+    bag.close();
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) throw common::OutputError(fmt::format("{}: cannot rename the bag into place: {}", file.string(), ec.message()));
+}
+
+}  // namespace storm::rosio

@@ -1,0 +1,45 @@
+#pragma once
+// ROS 1 bags written: a simulated run (storm simulate --format rosbag) as a robot with a Mid-360
+// and livox_ros_driver2 would record it, with the exact ground truth beside it; and a run's
+// detections (storm run --out), so that both open in RViz or Foxglove. Topics: ros/README.md.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "harness/result.hpp"
+#include "sim/scan.hpp"
+
+namespace storm::rosio {
+
+struct SimBagOptions {
+  bool livox_custom = false;  // /livox/lidar as livox_ros_driver2/CustomMsg (xfer_format 1), else PointCloud2
+  std::string world_frame = "world";
+  std::string sensor_frame = "livox_frame";
+};
+
+/// Writes under a temporary name; finish() closes the bag and renames it, so a `.bag` that exists
+/// is complete. Destroyed unfinished (an error mid-run), the temporary file is removed.
+class SimBagWriter {
+ public:
+  SimBagWriter(std::filesystem::path file, SimBagOptions options);
+  ~SimBagWriter();
+  SimBagWriter(const SimBagWriter&) = delete;
+  SimBagWriter& operator=(const SimBagWriter&) = delete;
+  /// /livox/lidar, /odom and /tf over the scan (100 Hz), /storm/truth and /storm/truth_markers.
+  void write(const sim::Scan& scan);
+  void finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A run's detections, per detector: /storm/<name>/detections (storm_sil/Detections) and
+/// /storm/<name>/markers (visualization_msgs/MarkerArray, one colour per detector). Names become
+/// ROS names ("storm-ng" -> storm_ng). Written under a temporary name, then renamed.
+void write_detections_bag(const std::filesystem::path& file, const harness::RunResult& result);
+
+/// A detector's name as a ROS graph name: [A-Za-z0-9_] only ("storm-ng" -> "storm_ng").
+std::string ros_name(const std::string& name);
+
+}  // namespace storm::rosio

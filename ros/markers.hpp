@@ -1,0 +1,30 @@
+#pragma once
+// What RViz and Foxglove draw for ground truth and detections: visualization_msgs/MarkerArray
+// with a box, a label and a velocity arrow per object, cleared first every message.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "detector/tracker.hpp"
+#include "harness/source.hpp"
+
+namespace storm::rosio {
+
+using Rgba = std::array<float, 4>;
+
+/// The colour of the i-th detector of a run (and of storm_node's detector, i = 0).
+Rgba detector_colour(size_t i);
+
+visualization_msgs::MarkerArray truth_markers(const std::vector<harness::TruthObject>& objects,
+                                              const std::vector<std::string>& names, const ros::Time& stamp,
+                                              const std::string& frame_id);
+visualization_msgs::MarkerArray track_markers(const std::vector<detector::Track>& tracks, const std::string& ns,
+                                              const Rgba& colour, const ros::Time& stamp, const std::string& frame_id);
+
+/// ROS time of `seconds` (>= 0), at least ros::TIME_MIN (a bag holds no message at time 0).
+ros::Time ros_time(double seconds);
+
+}  // namespace storm::rosio

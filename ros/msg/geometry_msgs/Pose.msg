@@ -1,0 +1,3 @@
+# A position and an orientation (geometry_msgs/Pose).
+Point position
+Quaternion orientation
