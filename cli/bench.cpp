@@ -23,12 +23,11 @@
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "sim/builtin_scenes.hpp"
+#include "cli/bench.hpp"
 
 namespace storm::cli {
 
 using namespace harness;
-
-namespace {
 
 // --cpu N: benchmarks on one named core (this VM's cores differ in speed); -1 leaves it open.
 void pin_to_core(int cpu) {
@@ -39,6 +38,13 @@ void pin_to_core(int cpu) {
   if (sched_setaffinity(0, sizeof(set), &set) != 0)
     throw UsageError(fmt::format("--cpu {}: cannot pin to that core", cpu));
 }
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+}
+
+namespace {
 
 // The world a benchmark runs in: a scenario file's, or the built-in bench room with `obstacles`
 // and `movers`, covering `frames` scans.
@@ -66,11 +72,6 @@ struct BenchWorld {
   sim::World& world() { return built ? built->world : bench->world; }
   const sim::SensorRig& rig() const { return built ? built->rig : bench->rig; }
 };
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
-}
 
 // storm bench sim's options and help.
 static VerbOptions bench_sim_verb_options() {
@@ -337,15 +338,17 @@ int cmd_bench(int argc, char** argv) {
   if (what == "sim") return bench_sim(argc - 1, argv + 1);
   if (what == "detector" || what == "mos") return bench_mos(argc - 1, argv + 1);
   if (what == "gridnet") return bench_gridnet(argc - 1, argv + 1);
+  if (what == "replay") return bench_replay(argc - 1, argv + 1);
   if (what == "--help" || what == "-h" || what.empty()) {
     fmt::print(
         "usage: storm bench <target> [options]\n\ntargets:\n  sim    the Mid-360 simulator, ms per scan\n"
         "  detector  STORM NG's stages (MOS, clustering, tracking), ms per scan (alias: mos)\n"
-        "  gridnet   GridNet inference per scan (cached) and training samples per second\n\n"
+        "  gridnet   GridNet inference per scan (cached) and training samples per second\n"
+        "  replay    a recording or bag read and run through a detector: ms per scan, real-time factor\n\n"
         "example:\n  storm bench sim --scans 300\n");
     return what.empty() ? 2 : 0;
   }
-  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector, gridnet", what));
+  throw UsageError(fmt::format("unknown bench target '{}': allowed sim, detector, gridnet, replay", what));
 }
 
 }  // namespace storm::cli

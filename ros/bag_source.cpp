@@ -91,9 +91,11 @@ void open_bags(Bags& b, const std::vector<fs::path>& files) {
       }
       b.spans.emplace_back(all.size() ? all.getBeginTime().toSec() : 0, all.size() ? all.getEndTime().toSec() : 0);
     } catch (const rosbag::BagException& e) {
-      throw InputError(fmt::format("{}: not a readable ROS 1 bag ({}); a bag cut short or still being recorded "
-                                   "may be recovered with `rosbag reindex`",
-                                   f.string(), e.what()));
+      const std::string why = e.what();
+      const bool cut = why.find("reading from file") != std::string::npos || why.find("ndex") != std::string::npos;
+      throw InputError(fmt::format("{}: not a readable ROS 1 bag ({}){}", f.string(), why,
+                                   cut ? "; it looks cut short or still being recorded: `rosbag reindex` may recover it"
+                                       : ""));
     }
     b.bags.push_back(std::move(bag));
   }
@@ -369,6 +371,7 @@ std::unique_ptr<harness::FrameSource> bag_source(const std::vector<fs::path>& fi
     end = clouds.getEndTime().toSec();
     const double n = static_cast<double>(clouds.size());
     info.duration = end - begin + (n > 1 ? (end - begin) / (n - 1) : 0.1);
+    info.burn_in = std::min(2.0, info.duration / 2);  // the scenarios' 2 s, or half of a shorter bag
   }
   auto src = std::make_unique<BagSource>(std::move(b), topic, std::move(poses), pose_source, std::move(truth), has_truth);
   summary = fmt::format("{}: {} scans on {} ({}), poses: {}, ground truth: {}", info.file, src->frames(), topic,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -154,6 +155,10 @@ detector::Frame make_frame(const Cloud& c, const PoseSeries* poses, const ScanTi
   f.points.reserve(c.points.size());
   for (const auto& p : c.points)
     f.points.push_back({p.x, p.y, p.z, p.intensity, static_cast<float>(std::max(0.0, p.time - f.t_start))});
+  // Points without a position (NaN or infinite: no return) go on as NaN, after the others, so that
+  // each detector drops and counts them as it does for any recording (the run's warning line).
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  f.points.insert(f.points.end(), c.nan_points, detector::FramePoint{nan, nan, nan, 0.f, 0.f});
   if (!poses) return f;
   f.T_world_sensor = poses->at(f.stamp);
   f.v_body = poses->v_body_at(f.stamp);

@@ -135,7 +135,7 @@ void StormNode::drain() {
     double t_start = 0, stamp = 0;
     frame_times(pending_.front(), t_start, stamp);
     if (!static_) {
-      if (poses_.empty() || stamp > poses_.last()) {
+      if (poses_.empty() || !poses_.covers(poses_.first(), stamp)) {  // not yet: wait for odometry up to the stamp
         if (pending_.size() <= max_pending_) return;  // wait for odometry
         ROS_WARN_THROTTLE(5, "storm_node: no odometry up to %.6f s after %zu scans waiting; dropping the oldest", stamp, pending_.size());
         ++dropped_;

@@ -17,7 +17,7 @@ fi
 BUILD=${STORM_ASAN_DIR:-build-asan}
 FUZZ_SECONDS=${FUZZ_SECONDS:-12}
 CC=clang CXX=clang++ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTORM_FUZZ=ON >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTORM_FUZZ=ON -DSTORM_WITH_ROS=OFF >/dev/null
 cmake --build "$BUILD" -j2
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
@@ -36,7 +36,7 @@ slow+="|storm dataset writes|killed|the same suite and seeds|storm fidelity --re
 (cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.
-for t in scenario detector_config recording detections model; do
+for t in scenario detector_config recording detections model ros_messages; do
   work=$(mktemp -d)
   cp -r "tests/fuzz/corpus/$t/." "$work/"
   if [[ $t == model ]]; then  # a tiny valid model, written by the target itself

@@ -10,6 +10,11 @@ PACKAGES=(
   libembree-dev libeigen3-dev libfmt-dev libcxxopts-dev catch2 libyaml-cpp-dev libopencv-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libtcmalloc-minimal4 libpcl-dev nettle-dev
   python3 python3-matplotlib
+  # ROS 1 (Debian's Noetic-era 1.15): bags in storm replay / simulate / run / score, storm_node, and
+  # the real parts its tests start (roscore, rosbag play / record, python3-rosbag)
+  librosbag-dev libroscpp-dev libtopic-tools-dev libsensor-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
+  libgeometry-msgs-dev libtf2-msgs-dev ros-core python3-rosbag python3-sensor-msgs python3-nav-msgs
+  python3-tf2-msgs python3-numpy
 )
 
 missing=()

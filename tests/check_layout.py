@@ -8,6 +8,8 @@
      detector   common, models            (never sim, scenarios, harness: it must run on real scans)
      scenarios  common, sim
      harness    common, sim, models, detector, scenarios
+     ros        common, sim, models, detector, scenarios, harness (bags are a frame source and a
+                results writer; storm_node runs a detector)
      reports    common, and of harness only the results' vocabulary (result.hpp, results.hpp,
                 scoring.hpp, errors.hpp): reports read results, they never run a detector or the
                 simulator
@@ -24,7 +26,7 @@ import sys
 
 MAX_FILE_LINES = 400
 MAX_FUNCTION_LINES = 80
-FOLDERS = ["common", "sim", "models", "detector", "scenarios", "harness", "reports", "cli"]
+FOLDERS = ["common", "sim", "models", "detector", "scenarios", "harness", "reports", "ros", "cli"]
 ALLOWED = {
     "common": {"common"},
     "sim": {"common", "sim"},
@@ -33,6 +35,7 @@ ALLOWED = {
     "scenarios": {"common", "sim", "scenarios"},
     "harness": {"common", "sim", "models", "detector", "scenarios", "harness"},
     "reports": {"common", "reports"},
+    "ros": {"common", "sim", "models", "detector", "scenarios", "harness", "ros"},
     "cli": set(FOLDERS),
 }
 REPORTS_MAY_READ = {"harness/result.hpp", "harness/results.hpp", "harness/scoring.hpp", "harness/errors.hpp"}

@@ -224,7 +224,7 @@ TEST_CASE("bad input rows: KITTI-layout recordings", "[bad-input]") {
          "--seed and --seconds are for scenario files");
   fs::remove(rec / "truth.csv");
   expect("score " + r + " --detections " + csv.string() + " --name none", 2,
-         ": no truth.csv: nothing to score the detections against");
+         ": no ground truth (truth.csv, or a storm_sil/Truth topic): nothing to score the detections against");
   fs::remove_all(rec / "velodyne");
   expect("replay " + r, 2, ": no velodyne/ folder and no .pcd files: not a recording");
 }

@@ -6,9 +6,16 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/PointCloud2.h>
+
 #include "harness/run.hpp"
 #include "harness/source.hpp"
 #include "ros/bag_source.hpp"
+#include "ros/bag_writer.hpp"
+#include "ros/clouds.hpp"
+#include "ros/markers.hpp"
 #include "run_helpers.hpp"
 #include "sim_helpers.hpp"
 
@@ -65,4 +72,117 @@ TEST_CASE("rosbag: a simulated bag replays into the frames the live run fed the 
       }
     }
   }
+}
+
+namespace {
+
+struct TestScan {
+  double start;             // header stamp, s
+  std::vector<float> xs;    // one point per value at (x, 0, 1), 1 ms apart
+};
+
+// A bag written here with librosbag: livox-layout clouds on /points, odometry of a sensor at rest
+// at the origin on /odom over [odom_from, odom_to] (100 Hz), optionally a second cloud topic.
+void write_test_bag(const std::filesystem::path& file, const std::vector<TestScan>& scans, double odom_from,
+                    double odom_to, bool second_cloud_topic = false) {
+  rosbag::Bag bag;
+  bag.open(file.string(), rosbag::bagmode::Write);
+  for (double t = odom_from; t <= odom_to + 1e-9; t += 0.01) {
+    nav_msgs::Odometry o;
+    o.header.stamp = rosio::ros_time(t);
+    o.header.frame_id = "world";
+    o.pose.pose.orientation.w = 1;
+    bag.write("/odom", o.header.stamp, o);
+  }
+  uint32_t seq = 0;
+  for (const auto& s : scans) {
+    std::vector<rosio::LivoxPoint> pts;
+    for (size_t i = 0; i < s.xs.size(); ++i) pts.push_back({s.xs[i], 0.f, 1.f, 10.f, 0, 0, static_cast<uint32_t>(i * 1000000)});
+    auto bytes = rosio::encode_livox_pointcloud2(s.start, seq++, "lidar", pts);
+    sensor_msgs::PointCloud2 msg;
+    ros::serialization::IStream in(bytes.data(), static_cast<uint32_t>(bytes.size()));
+    ros::serialization::deserialize(in, msg);
+    bag.write("/points", rosio::ros_time(s.start + 0.1), msg);
+    if (second_cloud_topic) bag.write("/points2", rosio::ros_time(s.start + 0.1), msg);
+  }
+  bag.close();
+}
+
+std::vector<TestScan> still_scans(int n, double t0 = 100.0) {
+  std::vector<TestScan> out;
+  for (int k = 0; k < n; ++k) out.push_back({t0 + 0.1 * k, {2.f, 2.5f, 3.f, 3.5f}});
+  return out;
+}
+
+std::string replay_error(const std::string& args) {
+  const auto [rc, out] = test::shell("replay " + args + " --detector storm-ng --quiet");
+  INFO(out);
+  CHECK(rc == 2);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rosbag: bad bags are clear errors naming the file, topic and stamp, exit 2", "[ros][replay][errors]") {
+  const auto dir = test::temp_dir("rosbag-errors");
+  SECTION("not a bag, and a bag cut short") {
+    test::write_text(dir / "text.bag", "hello, not a bag\n");
+    CHECK_THAT(replay_error((dir / "text.bag").string()), Catch::Contains("text.bag: not a readable ROS 1 bag"));
+    write_test_bag(dir / "whole.bag", still_scans(20), 99.9, 102.5);
+    std::ifstream in(dir / "whole.bag", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    test::write_text(dir / "cut.bag", bytes.substr(0, bytes.size() / 2));
+    CHECK_THAT(replay_error((dir / "cut.bag").string()), Catch::Contains("cut short"));
+  }
+  SECTION("a topic of another type, two cloud topics, no poses") {
+    write_test_bag(dir / "two.bag", still_scans(5), 99.9, 101, true);
+    CHECK_THAT(replay_error((dir / "two.bag").string()),
+               Catch::Contains("2 point-cloud") && Catch::Contains("/points2 (sensor_msgs/PointCloud2)"));
+    CHECK_THAT(replay_error((dir / "two.bag").string() + " --topic /odom"),
+               Catch::Contains("topic /odom is nav_msgs/Odometry, not point-cloud"));
+    write_test_bag(dir / "noposes.bag", still_scans(5), 1, 0);  // no odometry at all
+    CHECK_THAT(replay_error((dir / "noposes.bag").string()),
+               Catch::Contains("no poses") && Catch::Contains("--static") && Catch::Contains("/points (sensor_msgs/PointCloud2)"));
+    const auto [rc, out] = test::shell("replay " + (dir / "noposes.bag").string() + " --static --detector storm-ng --quiet");
+    CHECK(rc == 0);
+  }
+  SECTION("stamps going back, odometry that does not cover the scans") {
+    auto back = still_scans(10);
+    back[6].start = back[4].start;
+    write_test_bag(dir / "back.bag", back, 99.9, 102);
+    CHECK_THAT(replay_error((dir / "back.bag").string()),
+               Catch::Contains("back.bag: topic /points") && Catch::Contains("stamps going back") &&
+                   Catch::Contains("100.403000 s follows"));
+    write_test_bag(dir / "short.bag", still_scans(20), 99.9, 100.8);
+    CHECK_THAT(replay_error((dir / "short.bag").string()),
+               Catch::Contains("short.bag: topic /points, message at 100.900000 s") &&
+                   Catch::Contains("covers only [99.900000, 100.800000] s"));
+  }
+  SECTION("points with NaN coordinates are dropped and counted") {
+    auto scans = still_scans(10);
+    for (auto& s : scans) s.xs.push_back(std::numeric_limits<float>::quiet_NaN());
+    write_test_bag(dir / "nan.bag", scans, 99.9, 102);
+    const auto [rc, out] = test::shell("replay " + (dir / "nan.bag").string() + " --detector storm-ng --quiet");
+    CHECK(rc == 0);
+    CHECK_THAT(out, Catch::Contains("10 points dropped"));
+  }
+}
+
+TEST_CASE("rosbag: an unfinished bag leaves nothing behind; a finished one appears whole", "[ros][writer]") {
+  const auto dir = test::temp_dir("rosbag-writer");
+  sim::Scan scan;  // an empty scan at t = 0.1: enough for the writer
+  scan.stamp = 0.1;
+  {
+    rosio::SimBagWriter w(dir / "a.bag", {});
+    w.write(scan);
+  }  // destroyed unfinished: an error mid-run
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 0);
+  {
+    rosio::SimBagWriter w(dir / "a.bag", {});
+    w.write(scan);
+    CHECK_FALSE(std::filesystem::exists(dir / "a.bag"));
+    w.finish();
+  }
+  CHECK(std::filesystem::exists(dir / "a.bag"));
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
 }
