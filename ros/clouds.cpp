@@ -79,26 +79,6 @@ double absolute_time(TimeKind kind, double v, double header) {
   }
 }
 
-struct Header {
-  uint32_t seq = 0;
-  double stamp = 0;
-  std::string frame_id;
-};
-
-Header read_header(WireReader& r) {
-  Header h;
-  h.seq = r.get<uint32_t>();
-  h.stamp = r.time();
-  h.frame_id = r.string();
-  return h;
-}
-
-void write_header(WireWriter& w, uint32_t seq, double stamp, const std::string& frame_id) {
-  w.put(seq);
-  w.time(stamp);
-  w.string(frame_id);
-}
-
 float intensity_of(double v) { return static_cast<float>(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 255.0)); }
 
 }  // namespace
@@ -120,7 +100,7 @@ std::string describe_time(const Cloud& c) {
 Cloud decode_pointcloud2(const uint8_t* data, size_t size) {
   WireReader r(data, size);
   Cloud c;
-  const Header h = read_header(r);
+  const WireHeader h = read_header(r);
   c.header_stamp = h.stamp;
   c.frame_id = h.frame_id;
   const auto height = r.get<uint32_t>(), width = r.get<uint32_t>();
@@ -174,7 +154,7 @@ Cloud decode_pointcloud2(const uint8_t* data, size_t size) {
       const uint8_t* p = points + static_cast<size_t>(row) * row_step + static_cast<size_t>(col) * point_step;
       const double x = load_field(p + fx->offset, fx->type), y = load_field(p + fy->offset, fy->type),
                    z = load_field(p + fz->offset, fz->type);
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || (x == 0 && y == 0 && z == 0)) {
         ++c.nan_points;
         continue;
       }
@@ -225,7 +205,7 @@ Cloud decode_livox_custom(const MsgDefinitions& defs, const uint8_t* data, size_
   bool have_timebase = false, have_points = false;
   for (const MsgField& f : defs.root().fields) {
     if (f.name == "header" && f.type == "std_msgs/Header" && f.array == MsgField::kNotArray) {
-      const Header h = read_header(r);
+      const WireHeader h = read_header(r);
       c.header_stamp = h.stamp;
       c.frame_id = h.frame_id;
     } else if (f.name == "timebase" && f.type == "uint64" && f.array == MsgField::kNotArray) {
@@ -258,7 +238,7 @@ Cloud decode_livox_custom(const MsgDefinitions& defs, const uint8_t* data, size_
       for (uint32_t i = 0; i < n; ++i, p += step) {
         const float x = static_cast<float>(load<float>(p + ox)), y = static_cast<float>(load<float>(p + oy)),
                     z = static_cast<float>(load<float>(p + oz));
-        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || (x == 0 && y == 0 && z == 0)) {
           ++c.nan_points;
           continue;
         }

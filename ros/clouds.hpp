@@ -25,7 +25,8 @@ struct Cloud {
   double header_stamp = 0;  // s
   std::string frame_id;
   std::vector<CloudPoint> points;  // the finite ones, in message order
-  size_t nan_points = 0;           // left out: a coordinate NaN or infinite (no return)
+  size_t nan_points = 0;           // left out: no return (a coordinate NaN or infinite, or exactly
+                                   // (0, 0, 0), which Livox and Ouster drivers send for an empty slot)
   std::string time_field;          // the field the times came from, empty: none
   std::string time_type;           // its type (float64, uint32, ...)
   TimeKind time_kind = TimeKind::none;

@@ -26,12 +26,6 @@ Eigen::Vector3d get_vec(WireReader& r, const char* what) {
   return v;
 }
 
-void put_header(WireWriter& w, uint32_t seq, double stamp, const std::string& frame_id) {
-  w.put(seq);
-  w.time(stamp);
-  w.string(frame_id);
-}
-
 void expect_end(const WireReader& r, const char* type) {
   if (r.left()) throw WireError(fmt::format("{}: {} bytes after the message's end", type, r.left()));
 }
@@ -40,7 +34,7 @@ void expect_end(const WireReader& r, const char* type) {
 
 std::vector<uint8_t> encode_truth(const TruthMessage& m, uint32_t seq) {
   WireWriter w;
-  put_header(w, seq, m.stamp, m.frame_id);
+  write_header(w, seq, m.stamp, m.frame_id);
   w.put(m.scan_start);
   w.put(m.scan_end);
   put_vec(w, m.sensor.translation());
@@ -62,9 +56,9 @@ std::vector<uint8_t> encode_truth(const TruthMessage& m, uint32_t seq) {
 TruthMessage decode_truth(const uint8_t* data, size_t size) {
   WireReader r(data, size);
   TruthMessage m;
-  r.get<uint32_t>();
-  m.stamp = r.time();
-  m.frame_id = r.string();
+  const WireHeader h = read_header(r);
+  m.stamp = h.stamp;
+  m.frame_id = h.frame_id;
   m.scan_start = r.get<double>();
   m.scan_end = r.get<double>();
   if (!std::isfinite(m.scan_start) || !std::isfinite(m.scan_end) || m.scan_end < m.scan_start)
@@ -102,7 +96,7 @@ TruthMessage decode_truth(const uint8_t* data, size_t size) {
 
 std::vector<uint8_t> encode_detections(const DetectionsMessage& m, uint32_t seq) {
   WireWriter w;
-  put_header(w, seq, m.stamp, m.frame_id);
+  write_header(w, seq, m.stamp, m.frame_id);
   w.string(m.detector);
   w.put(static_cast<uint32_t>(m.tracks.size()));
   for (const auto& t : m.tracks) {
@@ -115,9 +109,9 @@ std::vector<uint8_t> encode_detections(const DetectionsMessage& m, uint32_t seq)
 DetectionsMessage decode_detections(const uint8_t* data, size_t size) {
   WireReader r(data, size);
   DetectionsMessage m;
-  r.get<uint32_t>();
-  m.stamp = r.time();
-  m.frame_id = r.string();
+  const WireHeader h = read_header(r);
+  m.stamp = h.stamp;
+  m.frame_id = h.frame_id;
   m.detector = r.string();
   const uint32_t n = r.count(4 + 4 * 24);
   for (uint32_t i = 0; i < n; ++i) {

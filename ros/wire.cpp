@@ -64,4 +64,18 @@ void WireWriter::bytes(const void* data, size_t n) {
   if (n) std::memcpy(out_.data() + at, data, n);
 }
 
+WireHeader read_header(WireReader& r) {
+  WireHeader h;
+  h.seq = r.get<uint32_t>();
+  h.stamp = r.time();
+  h.frame_id = r.string();
+  return h;
+}
+
+void write_header(WireWriter& w, uint32_t seq, double stamp, const std::string& frame_id) {
+  w.put(seq);
+  w.time(stamp);
+  w.string(frame_id);
+}
+
 }  // namespace storm::rosio

@@ -67,6 +67,15 @@ class WireWriter {
   std::vector<uint8_t> out_;
 };
 
+/// std_msgs/Header: the first field of every stamped message.
+struct WireHeader {
+  uint32_t seq = 0;
+  double stamp = 0;  // s
+  std::string frame_id;
+};
+WireHeader read_header(WireReader& r);
+void write_header(WireWriter& w, uint32_t seq, double stamp, const std::string& frame_id);
+
 /// ROS time (sec, nsec) of a time in seconds (>= 0), rounded to the nanosecond.
 void split_time(double seconds, uint32_t& sec, uint32_t& nsec);
 

@@ -39,9 +39,12 @@ if(TARGET storm_rosbag)
   # rosbag play and record; and bags written by python3-rosbag in every time convention.
   add_test(NAME ros.node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/node_test.sh $<TARGET_FILE:storm>
                                  ${PROJECT_BINARY_DIR}/ros ${PROJECT_SOURCE_DIR}/scenarios/ci/human_04_short.yaml 6)
+  add_test(NAME ros.node_custom COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/node_test.sh $<TARGET_FILE:storm>
+                                        ${PROJECT_BINARY_DIR}/ros ${PROJECT_SOURCE_DIR}/scenarios/ci/human_04_short.yaml 4
+                                        --livox-custom)
   add_test(NAME ros.python_bags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/python_bags.sh $<TARGET_FILE:storm>
                                         ${PROJECT_SOURCE_DIR})
-  set_tests_properties(ros.node ros.python_bags PROPERTIES TIMEOUT 300)
+  set_tests_properties(ros.node ros.node_custom ros.python_bags PROPERTIES TIMEOUT 300)
 endif()
 target_sources(storm_tests PRIVATE test_rosmsg.cpp)
 target_link_libraries(storm_tests PRIVATE storm::rosmsg)

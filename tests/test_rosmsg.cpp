@@ -71,6 +71,9 @@ TEST_CASE("rosmsg: MD5 sums as ROS computes them (genmsg's rule)", "[ros][msg]")
   CHECK(MsgDefinitions::shipped("geometry_msgs/Point").md5() == "4a842b65f413084dc2b10fb484ea7f17");
   CHECK(MsgDefinitions::shipped("geometry_msgs/Pose").md5() == "e45d45a5a1ce597b249e23fb30fc871f");
   CHECK(MsgDefinitions::shipped("geometry_msgs/Vector3").md5() == "4a842b65f413084dc2b10fb484ea7f17");
+  // livox_ros_driver2's (and livox_ros_driver's) CustomMsg, as rosbag info shows it in real bags.
+  CHECK(MsgDefinitions::shipped(kLivoxCustomType).md5() == "e4d6829bdfe657cb6c21a746c86b21a6");
+  CHECK(MsgDefinitions::shipped("livox_ros_driver2/CustomPoint").md5() == "109a3cc548bb1f96626be89a5008bd6d");
   // Comments, blank lines and spacing do not change a sum; a field's type or name does.
   const auto a = MsgDefinitions::parse("p/A", "# c\nuint32 x   # the x\n\nfloat64[] ys\nstring S=a # b\n");
   const auto b = MsgDefinitions::parse("p/A", "string S=a # b\nuint32 x\nfloat64[] ys\n");
@@ -203,13 +206,15 @@ TEST_CASE("rosmsg: damaged clouds are errors that say what is wrong", "[ros][clo
   auto huge = good;
   std::memcpy(huge.data() + 4 + 8 + 4 + 5 + 8, "\xff\xff\xff\x7f", 4);  // the fields' count
   CHECK_THAT(message(huge), Catch::Contains("needs at least"));
-  // NaN coordinates (no return) are left out and counted.
-  const auto holes = cloud_bytes(1.0, kXyz, 12, 4, [](uint8_t* p, uint32_t i) {
-    store(p, i % 2 ? std::numeric_limits<float>::quiet_NaN() : 1.f), store(p + 4, 2.f), store(p + 8, 0.5f);
+  // NaN coordinates and (0, 0, 0), a driver's empty slot (no return), are left out and counted.
+  const auto holes = cloud_bytes(1.0, kXyz, 12, 6, [](uint8_t* p, uint32_t i) {
+    const float zero = i >= 4 ? 0.f : 1.f;
+    store(p, i % 2 && i < 4 ? std::numeric_limits<float>::quiet_NaN() : zero), store(p + 4, 2.f * zero),
+        store(p + 8, 0.5f * zero);
   });
   const Cloud c = decode_pointcloud2(holes.data(), holes.size());
   CHECK(c.points.size() == 2);
-  CHECK(c.nan_points == 2);
+  CHECK(c.nan_points == 4);
 }
 
 TEST_CASE("rosmsg: truth and detections round-trip", "[ros][msg]") {

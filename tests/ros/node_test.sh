@@ -9,9 +9,11 @@
 # stamps from the points where the replay takes the truth's exact ones, microseconds apart).
 # Every process it starts, it ends (trap), and it leaves nothing behind but its temporary folder,
 # which it removes.
-#   node_test.sh STORM_BINARY BUILD_ROS_DIR SCENARIO [SECONDS]
+#   node_test.sh STORM_BINARY BUILD_ROS_DIR SCENARIO [SECONDS] [SIMULATE_FLAGS]
+# (SIMULATE_FLAGS --livox-custom: the scans as livox_ros_driver2/CustomMsg, which the node tells
+# apart from PointCloud2 at run time.)
 set -euo pipefail
-STORM=$1 ROS_PKGS=$2 SCENARIO=$3 SECONDS_=${4:-6}
+STORM=$1 ROS_PKGS=$2 SCENARIO=$3 SECONDS_=${4:-6} SIM_FLAGS=${5:-}
 work=$(mktemp -d /tmp/storm-node-test.XXXXXX)
 pids=()
 stop() {  # SIGINT first (rosbag record closes its bag on it), then SIGTERM, then SIGKILL
@@ -37,7 +39,7 @@ export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log ROS_PACKAGE_PATH=$ROS_P
 # Python's ROS tools are Debian's, for /usr/bin/python3 (not a pyenv or venv python3 on PATH).
 export PATH=/usr/bin:$PATH
 
-"$STORM" simulate "$SCENARIO" --seconds "$SECONDS_" --format rosbag --out "$work/sim" --quiet > "$work/simulate.log"
+"$STORM" simulate "$SCENARIO" --seconds "$SECONDS_" --format rosbag $SIM_FLAGS --out "$work/sim" --quiet > "$work/simulate.log"
 bag=$(ls "$work"/sim/*.bag)
 scans=$(/usr/bin/python3 -c "import rosbag,sys; print(rosbag.Bag(sys.argv[1]).get_message_count('/livox/lidar'))" "$bag")
 
