@@ -87,6 +87,7 @@ std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& path
   if (!quiet) fmt::print("{}\n", summary);
   return src;
 #else
+  (void)quiet;
   no_ros(paths.front());
 #endif
 }

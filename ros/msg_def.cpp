@@ -134,12 +134,26 @@ MsgDefinitions MsgDefinitions::parse(const std::string& datatype, const std::str
     text += line + "\n";
   }
   flush();
-  // Every message type a field names must be defined.
+  // Every message type a field names must be defined, no type may contain itself (ROS has no
+  // recursive messages), and nesting stops at kMaxDepth (the walks over types recurse).
   for (const auto& [t, spec] : d.specs_)
     for (const auto& f : spec.fields)
       if (!f.builtin() && !d.specs_.count(f.type))
         throw WireError(fmt::format("{}: field '{}' of {} has type {}, which the definition does not hold",
                                     datatype, f.name, t, f.type));
+  constexpr int kMaxDepth = 32;
+  std::map<std::string, int> state;  // 1: being walked, 2: done
+  std::function<void(const std::string&, int)> walk = [&](const std::string& type, int depth) {
+    if (depth > kMaxDepth) throw WireError(fmt::format("{}: types nested deeper than {}", datatype, kMaxDepth));
+    int& st = state[type];
+    if (st == 2) return;
+    if (st == 1) throw WireError(fmt::format("{}: type {} contains itself", datatype, type));
+    st = 1;
+    for (const auto& f : d.specs_.at(type).fields)
+      if (!f.builtin()) walk(f.type, depth + 1);
+    state[type] = 2;
+  };
+  walk(d.root_, 0);
   return d;
 }
 

@@ -84,6 +84,10 @@ TEST_CASE("rosmsg: MD5 sums as ROS computes them (genmsg's rule)", "[ros][msg]")
   CHECK(MsgDefinitions::parse(kTruthType, truth.full_text()).md5() == truth.md5());
   CHECK_THROWS_AS(MsgDefinitions::parse("p/A", "Missing thing\n"), WireError);
   CHECK_THROWS_AS(MsgDefinitions::parse("p/A", "uint32\n"), WireError);
+  // A type that contains itself (found by fuzz_ros_messages: the walks recursed without end).
+  const std::string sep = "\n" + std::string(80, '=') + "\nMSG: ";
+  CHECK_THROWS_WITH(MsgDefinitions::parse("p/A", "A child\n"), Catch::Contains("contains itself"));
+  CHECK_THROWS_WITH(MsgDefinitions::parse("p/A", "B b\n" + sep + "p/B\nA[] a\n"), Catch::Contains("contains itself"));
 }
 
 TEST_CASE("rosmsg: each per-point time convention gives the same absolute times", "[ros][clouds]") {
@@ -141,7 +145,10 @@ TEST_CASE("rosmsg: each per-point time convention gives the same absolute times"
 
 TEST_CASE("rosmsg: the livox layouts written decode to the same points", "[ros][clouds]") {
   std::vector<LivoxPoint> pts;
-  for (uint32_t i = 0; i < 50; ++i) pts.push_back({0.1f * i, -0.2f * i, 1.5f, 10.f + i, 0, static_cast<uint8_t>(i % 4), i * 5000});
+  for (uint32_t i = 0; i < 50; ++i) {
+    const float f = static_cast<float>(i);
+    pts.push_back({0.1f * f, -0.2f * f, 1.5f, 10.f + f, 0, static_cast<uint8_t>(i % 4), i * 5000});
+  }
   const auto pc2 = encode_livox_pointcloud2(12.5, 3, "livox_frame", pts);
   const auto custom = encode_livox_custom(12.5, 3, "livox_frame", pts);
   const Cloud a = decode_pointcloud2(pc2.data(), pc2.size());
