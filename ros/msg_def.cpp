@@ -143,15 +143,15 @@ MsgDefinitions MsgDefinitions::parse(const std::string& datatype, const std::str
                                     datatype, f.name, t, f.type));
   constexpr int kMaxDepth = 32;
   std::map<std::string, int> state;  // 1: being walked, 2: done
-  std::function<void(const std::string&, int)> walk = [&](const std::string& type, int depth) {
+  std::function<void(const std::string&, int)> walk = [&](const std::string& t, int depth) {
     if (depth > kMaxDepth) throw WireError(fmt::format("{}: types nested deeper than {}", datatype, kMaxDepth));
-    int& st = state[type];
+    int& st = state[t];
     if (st == 2) return;
-    if (st == 1) throw WireError(fmt::format("{}: type {} contains itself", datatype, type));
+    if (st == 1) throw WireError(fmt::format("{}: type {} contains itself", datatype, t));
     st = 1;
-    for (const auto& f : d.specs_.at(type).fields)
+    for (const auto& f : d.specs_.at(t).fields)
       if (!f.builtin()) walk(f.type, depth + 1);
-    state[type] = 2;
+    state[t] = 2;
   };
   walk(d.root_, 0);
   return d;
