@@ -27,7 +27,7 @@ add_library(storm_cli STATIC
 add_library(storm::cli ALIAS storm_cli)
 target_include_directories(storm_cli PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 add_dependencies(storm_cli storm_version)
-target_link_libraries(storm_cli PUBLIC storm::harness storm::reports cxxopts::cxxopts PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
+target_link_libraries(storm_cli PUBLIC storm::harness storm::reports cxxopts::cxxopts PRIVATE storm::rosmsg yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio storm::warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(storm_cli PRIVATE Threads::Threads)
 # Bags in storm replay / simulate / run / score where ROS 1 is installed (ros/CMakeLists.txt).

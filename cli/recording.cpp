@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/options.hpp"
+#include "ros/bag_files.hpp"
 #ifdef STORM_HAVE_ROS
 #include "ros/bag_source.hpp"
 #include "ros/bag_writer.hpp"
@@ -18,14 +19,6 @@ using namespace harness;
 
 namespace {
 
-bool is_bag_name(const std::string& p) {
-  if (fs::path(p).extension() == ".bag") return true;
-  std::error_code ec;
-  if (!fs::is_directory(p, ec) || fs::is_directory(fs::path(p) / "velodyne", ec)) return false;
-  for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".bag") return true;
-  return false;
-}
 
 #ifndef STORM_HAVE_ROS
 [[noreturn]] void no_ros(const fs::path& what) {
@@ -57,7 +50,7 @@ void add_bag_flags(cxxopts::OptionAdder& add) {
 
 std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
                                             SourceInfo& info, bool quiet) {
-  const bool bags = std::all_of(paths.begin(), paths.end(), is_bag_name);
+  const bool bags = std::all_of(paths.begin(), paths.end(), [](const std::string& p) { return rosio::names_bags(p); });
   const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static");
   if (!bags) {
     if (paths.size() != 1) throw UsageError("name one recording folder, or .bag files");

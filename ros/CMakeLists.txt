@@ -22,7 +22,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/ros_messages.inc
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-add_library(storm_rosmsg STATIC wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp)
+add_library(storm_rosmsg STATIC bag_files.cpp wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp)
 add_library(storm::rosmsg ALIAS storm_rosmsg)
 target_include_directories(storm_rosmsg PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(storm_rosmsg PUBLIC storm::detector storm::harness fmt::fmt PRIVATE PkgConfig::NETTLE storm::warnings)

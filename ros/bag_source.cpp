@@ -35,10 +35,12 @@ std::vector<uint8_t> raw_bytes(const rosbag::MessageInstance& m) {
   return b;
 }
 
-detector::Pose pose_of(const geometry_msgs::Point& p, const geometry_msgs::Quaternion& q, const std::string& where) {
+// `where` names the message for the error, formatted only when there is one.
+template <typename Where>
+detector::Pose pose_of(const geometry_msgs::Point& p, const geometry_msgs::Quaternion& q, const Where& where) {
   const Eigen::Quaterniond quat(q.w, q.x, q.y, q.z);
   if (!(std::abs(quat.norm() - 1) < 1e-3) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-    throw InputError(fmt::format("{}: the pose is not finite or its quaternion is not of unit length", where));
+    throw InputError(fmt::format("{}: the pose is not finite or its quaternion is not of unit length", where()));
   detector::Pose T = detector::Pose::Identity();
   T.linear() = quat.normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(p.x, p.y, p.z);
@@ -129,15 +131,17 @@ PoseSeries read_odometry(const Bags& b, const std::string& topic) {
   for (const auto& bag : b.bags) view.addQuery(*bag, rosbag::TopicQuery(topic));
   for (const rosbag::MessageInstance& m : view) {
     const auto odom = m.instantiate<nav_msgs::Odometry>();
-    const std::string where = fmt::format("{}: topic {}, message at {:.6f} s", b.file_of(m.getTime().toSec()),
-                                          topic, odom ? odom->header.stamp.toSec() : m.getTime().toSec());
-    if (!odom) throw InputError(fmt::format("{}: not a nav_msgs/Odometry of this ROS version (MD5 differs)", where));
+    const auto where = [&] {
+      return fmt::format("{}: topic {}, message at {:.6f} s", b.file_of(m.getTime().toSec()), topic,
+                         odom ? odom->header.stamp.toSec() : m.getTime().toSec());
+    };
+    if (!odom) throw InputError(fmt::format("{}: not a nav_msgs/Odometry of this ROS version (MD5 differs)", where()));
     const auto& v = odom->twist.twist.linear;
     const double t = odom->header.stamp.toSec();
     const detector::Vec3 v_body(v.x, v.y, v.z);
-    if (!v_body.allFinite()) throw InputError(fmt::format("{}: the twist is not finite", where));
+    if (!v_body.allFinite()) throw InputError(fmt::format("{}: the twist is not finite", where()));
     if (!s.add(t, pose_of(odom->pose.pose.position, odom->pose.pose.orientation, where), v_body))
-      throw InputError(fmt::format("{}: stamps going back: {:.6f} s follows {:.6f} s", where, t, s.last()));
+      throw InputError(fmt::format("{}: stamps going back: {:.6f} s follows {:.6f} s", where(), t, s.last()));
   }
   if (s.empty()) throw InputError(fmt::format("{}: topic {} has no messages", b.name(), topic));
   return s;
@@ -149,9 +153,11 @@ PoseSeries read_tf(const Bags& b, const std::string& world, const std::string& s
   for (const auto& bag : b.bags) view.addQuery(*bag, rosbag::TopicQuery(std::vector<std::string>{"/tf", "/tf_static"}));
   for (const rosbag::MessageInstance& m : view) {
     const auto tf = m.instantiate<tf2_msgs::TFMessage>();
-    const std::string where =
-        fmt::format("{}: topic {}, message at {:.6f} s", b.file_of(m.getTime().toSec()), m.getTopic(), m.getTime().toSec());
-    if (!tf) throw InputError(fmt::format("{}: not a tf2_msgs/TFMessage", where));
+    const auto where = [&] {
+      return fmt::format("{}: topic {}, message at {:.6f} s", b.file_of(m.getTime().toSec()), m.getTopic(),
+                         m.getTime().toSec());
+    };
+    if (!tf) throw InputError(fmt::format("{}: not a tf2_msgs/TFMessage", where()));
     for (const auto& x : tf->transforms) {
       const auto& r = x.transform.rotation;
       const auto& p = x.transform.translation;
@@ -160,7 +166,7 @@ PoseSeries read_tf(const Bags& b, const std::string& world, const std::string& s
       const double t = x.header.stamp.toSec();
       if (!tree.add(strip_slash(x.header.frame_id), strip_slash(x.child_frame_id), t, pose_of(pt, r, where),
                     m.getTopic() == "/tf_static"))
-        throw InputError(fmt::format("{}: stamps going back on {} -> {} at {:.6f} s", where, x.header.frame_id,
+        throw InputError(fmt::format("{}: stamps going back on {} -> {} at {:.6f} s", where(), x.header.frame_id,
                                      x.child_frame_id, t));
     }
   }
@@ -208,7 +214,12 @@ class BagSource final : public harness::FrameSource {
   [[nodiscard]] uint64_t frames() const override { return frames_; }
   [[nodiscard]] bool has_truth() const override { return has_truth_; }
   harness::SourceFrame get(uint64_t k) override;
-  [[nodiscard]] Cloud decode_next(std::string& where);
+  /// The next cloud; `bag_time` gets its message's time (for where()).
+  [[nodiscard]] Cloud decode_next(double& bag_time);
+  /// "FILE: topic T, message at S s", for errors only.
+  [[nodiscard]] std::string where(double bag_time) const {
+    return fmt::format("{}: topic {}, message at {:.6f} s", b_.file_of(bag_time), topic_, bag_time);
+  }
   /// How the first scan's points are timed (the convention found), for the summary.
   [[nodiscard]] std::string first_scan() const;
 
@@ -226,18 +237,17 @@ class BagSource final : public harness::FrameSource {
   double last_stamp_ = -1e300;
 };
 
-Cloud BagSource::decode_next(std::string& where) {
+Cloud BagSource::decode_next(double& bag_time) {
   if (it_ == view_.end()) throw InputError(fmt::format("{}: topic {} ended early", b_.name(), topic_));
   const rosbag::MessageInstance& m = *it_;
-  const double bag_time = m.getTime().toSec();
-  where = fmt::format("{}: topic {}, message at {:.6f} s", b_.file_of(bag_time), topic_, bag_time);
+  bag_time = m.getTime().toSec();
   const auto bytes = raw_bytes(m);
   ++it_;
   try {
     return custom_ ? decode_livox_custom(*custom_, bytes.data(), bytes.size())
                    : decode_pointcloud2(bytes.data(), bytes.size());
   } catch (const WireError& e) {
-    throw InputError(fmt::format("{}: {}", where, e.what()));
+    throw InputError(fmt::format("{}: {}", where(bag_time), e.what()));
   }
 }
 
@@ -259,10 +269,10 @@ std::string BagSource::first_scan() const {
 
 harness::SourceFrame BagSource::get(uint64_t k) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::string where;
+  double bag_time = 0;
   Cloud cloud;
   try {
-    cloud = decode_next(where);
+    cloud = decode_next(bag_time);
   } catch (const rosbag::BagException& e) {
     throw InputError(fmt::format("{}: topic {}, scan {}: the bag does not read on ({})", b_.name(), topic_, k, e.what()));
   }
@@ -271,7 +281,7 @@ harness::SourceFrame BagSource::get(uint64_t k) {
   double t_start = 0, stamp = 0;
   frame_times(cloud, t_start, stamp);
   if (!(stamp > last_stamp_))
-    throw InputError(fmt::format("{}: stamps going back: the scan of {:.6f} s follows one of {:.6f} s", where, stamp,
+    throw InputError(fmt::format("{}: stamps going back: the scan of {:.6f} s follows one of {:.6f} s", where(bag_time), stamp,
                                  last_stamp_));
   last_stamp_ = stamp;
   const TruthMessage* truth = nullptr;
@@ -280,7 +290,7 @@ harness::SourceFrame BagSource::get(uint64_t k) {
     const auto it = std::lower_bound(truth_.begin(), truth_.end(), stamp - 0.05,
                                      [](const TruthMessage& t, double s) { return t.stamp < s; });
     if (it == truth_.end() || it->stamp > stamp + 0.05)
-      throw InputError(fmt::format("{}: no ground truth (storm_sil/Truth) within 50 ms of the scan at {:.6f} s", where, stamp));
+      throw InputError(fmt::format("{}: no ground truth (storm_sil/Truth) within 50 ms of the scan at {:.6f} s", where(bag_time), stamp));
     truth = &*it;
     // A simulated scan's start and end, exact: the header stamp is rounded to the ns, and the last
     // point may be earlier than the last firing (its ray returned nothing).
@@ -290,9 +300,9 @@ harness::SourceFrame BagSource::get(uint64_t k) {
   if (poses_ && !poses_->covers(t_start, stamp))
     throw InputError(fmt::format("{}: the scan spans [{:.6f}, {:.6f}] s, but {} covers only [{:.6f}, {:.6f}] s "
                                  "(the poses must cover every scan; --static for a sensor at rest)",
-                                 where, t_start, stamp, pose_source_, poses_->first(), poses_->last()));
+                                 where(bag_time), t_start, stamp, pose_source_, poses_->first(), poses_->last()));
   const ScanTimes times{t_start, stamp};
-  f.frame = make_frame(cloud, poses_ ? &*poses_ : nullptr, truth ? &times : nullptr);
+  f.frame = make_frame(cloud, poses_ ? &*poses_ : nullptr, &times);
   if (truth) {
     f.truth = truth->objects;
     f.sensor_truth = truth->sensor;
@@ -302,29 +312,6 @@ harness::SourceFrame BagSource::get(uint64_t k) {
 }
 
 }  // namespace
-
-bool names_bags(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return path.extension() == ".bag";
-  if (!fs::is_directory(path, ec) || fs::is_directory(path / "velodyne", ec)) return false;
-  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".bag") return true;
-  return false;
-}
-
-std::vector<fs::path> bag_files(const fs::path& path) {
-  std::vector<fs::path> out;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-      if (it->is_regular_file() && it->path().extension() == ".bag") out.push_back(it->path());
-    std::sort(out.begin(), out.end());
-  } else if (fs::exists(path, ec)) {
-    out.push_back(path);
-  }
-  if (out.empty()) throw InputError(fmt::format("{}: no such bag, and not a folder of *.bag files", path.string()));
-  return out;
-}
 
 }  // namespace storm::rosio
 

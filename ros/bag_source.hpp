@@ -10,6 +10,7 @@
 
 #include "harness/external.hpp"
 #include "harness/source.hpp"
+#include "ros/bag_files.hpp"
 
 namespace storm::rosio {
 
@@ -19,11 +20,6 @@ struct BagOptions {
   std::string world_frame, sensor_frame;  // --frames WORLD,SENSOR: poses from /tf (+ /tf_static)
   bool is_static = false;  // a sensor at rest at the world origin: no poses read
 };
-
-/// Whether `path` names bags: a *.bag file, or a folder holding *.bag files.
-bool names_bags(const std::filesystem::path& path);
-/// The bags `path` names, in name order. Throws harness::InputError when there are none.
-std::vector<std::filesystem::path> bag_files(const std::filesystem::path& path);
 
 /// The frames of `bags` (one sequence, in time order). Checks the topics, reads every pose and
 /// truth message first; a cloud that does not decode, stamps going back, or poses that do not

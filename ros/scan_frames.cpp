@@ -147,10 +147,11 @@ void frame_times(const Cloud& c, double& t_start, double& stamp) {
 
 detector::Frame make_frame(const Cloud& c, const PoseSeries* poses, const ScanTimes* times) {
   detector::Frame f;
-  frame_times(c, f.t_start, f.stamp);
   if (times) {
     f.t_start = times->t_start;
     f.stamp = std::max(times->stamp, times->t_start);
+  } else {
+    frame_times(c, f.t_start, f.stamp);
   }
   f.points.reserve(c.points.size());
   for (const auto& p : c.points)

@@ -67,14 +67,15 @@ class TfTree {
 /// older) and its stamp (the last point's time).
 void frame_times(const Cloud& cloud, double& t_start, double& stamp);
 
-/// A scan's start and end where another topic states them exactly (a simulated bag's truth).
+/// A scan's start and end: frame_times', or where another topic states them exactly (a simulated
+/// bag's truth).
 struct ScanTimes {
   double t_start = 0, stamp = 0;
 };
 
 /// A cloud as a detector frame: poses from `poses` (interpolated over [t_start, stamp], 5 ms apart),
-/// or a sensor at rest at the world origin when `poses` is null; `times` replaces the scan's start
-/// and end that frame_times gives.
+/// or a sensor at rest at the world origin when `poses` is null; `times`, where the caller has them,
+/// saves frame_times' pass over the points.
 detector::Frame make_frame(const Cloud& cloud, const PoseSeries* poses, const ScanTimes* times = nullptr);
 
 }  // namespace storm::rosio

@@ -38,7 +38,7 @@ class StormNode {
 
  private:
   void drain();
-  void process(const Cloud& cloud);
+  void process(const Cloud& cloud, const ScanTimes& times);
   void publish(const detector::Frame& frame, const std::vector<detector::Track>& tracks);
 
   std::string detector_name_, world_frame_;
@@ -148,14 +148,14 @@ void StormNode::drain() {
         continue;
       }
     }
-    process(pending_.front());
+    process(pending_.front(), {t_start, stamp});
     pending_.pop_front();
   }
 }
 
-void StormNode::process(const Cloud& cloud) {
+void StormNode::process(const Cloud& cloud, const ScanTimes& times) {
   const auto t0 = std::chrono::steady_clock::now();
-  const detector::Frame frame = make_frame(cloud, static_ ? nullptr : &poses_);
+  const detector::Frame frame = make_frame(cloud, static_ ? nullptr : &poses_, &times);
   const auto tracks = detector_->process(frame);
   total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++processed_;
