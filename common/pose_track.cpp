@@ -10,9 +10,6 @@ Pose PoseTrack::at(double t) const {
   const double u = std::clamp((t - t0) / dt, 0.0, static_cast<double>(poses.size() - 1));
   const size_t j = std::min(static_cast<size_t>(u), poses.size() - 2);
   const double w = u - static_cast<double>(j);
-  // Equal neighbours (a sensor at rest): exactly that pose, whatever the spacing of the samples, so
-  // that one recording sampled two ways (the simulator's track, a bag's odometry) de-skews alike.
-  if (poses[j].matrix() == poses[j + 1].matrix()) return poses[j];
   const Eigen::Quaterniond qa(poses[j].linear()), qb(poses[j + 1].linear());
   Pose p = Pose::Identity();
   p.linear() = qa.slerp(w, qb).toRotationMatrix();
