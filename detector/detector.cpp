@@ -1,5 +1,6 @@
 #include "detector/detector.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -93,10 +94,7 @@ class StormDetector final : public Detector {
       const auto t0 = Clock::now();
       Eigen::Vector2d center;
       const auto prob = net_.infer(in, center);
-      auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{}
-                               : models::dynamic_cells_to_detections(net_.config().bev, center, prob,
-                                                                     static_cast<float>(cfg_.threshold),
-                                                                     cfg_.min_cells);
+      auto dets = prob.empty() ? std::vector<Detection2d>{} : blobs(in, center, prob);
       grid_ms = ms(t0, Clock::now());
       cells_.clear();  // for views: the cells over the threshold
       for (size_t k = 0; k < prob.size(); ++k)
@@ -118,6 +116,36 @@ class StormDetector final : public Detector {
   [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
 
  private:
+  // GridNet's dynamic cells as 2D detections, each with the median height of this scan's returns
+  // in its cells above the floor band (what a track started from it is placed at).
+  std::vector<Detection2d> blobs(const models::ScanInput& in, const Eigen::Vector2d& center,
+                                 const std::vector<float>& prob) const {
+    const auto& bev = net_.config().bev;
+    std::vector<int> component;
+    auto xy = models::dynamic_cells_to_detections(bev, center, prob, static_cast<float>(cfg_.threshold),
+                                                  cfg_.min_cells, &component);
+    if (cfg_.peak_radius > 0) xy = models::split_at_peaks(bev, center, prob, cfg_.peak_radius, component);
+    std::vector<std::vector<double>> heights(xy.size());
+    for (const auto& p : in.points) {
+      const Eigen::Vector3d w = in.T_world_sensor * Eigen::Vector3d(p[0], p[1], p[2]);
+      if (w.z() < kFloorBand) continue;
+      const int64_t cell = models::cell_of(bev, center, w.head<2>());
+      if (cell >= 0 && component[static_cast<size_t>(cell)] >= 0)
+        heights[static_cast<size_t>(component[static_cast<size_t>(cell)])].push_back(w.z());
+    }
+    std::vector<Detection2d> out;
+    for (size_t i = 0; i < xy.size(); ++i) {
+      auto& h = heights[i];
+      double z = std::numeric_limits<double>::quiet_NaN();
+      if (!h.empty()) {
+        std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
+        z = h[h.size() / 2];
+      }
+      out.emplace_back(xy[i], z);
+    }
+    return out;
+  }
+  static constexpr double kFloorBand = 0.15;  // m: floor returns (and their noise) are below
   static models::GridNet load(const GridNetUse& g) {
     try {
       return models::GridNet::load(resolve_model(g.model));
@@ -131,6 +159,25 @@ class StormDetector final : public Detector {
   StageTimes times_;
   std::vector<Eigen::Vector2d> cells_;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
+};
+
+// STORM with a perfect GridNet: STORM NG whose Algorithm 1 second loop gets the ground-truth xy
+// of every visible mover (Frame::truth_2d) as its 2D detections, under storm's fusion rules. An
+// upper bound of what any network can add through the fusion, not a detector.
+class StormOracleDetector final : public Detector {
+ public:
+  explicit StormOracleDetector(const DetectorConfig& c) : impl_(c) {}
+  std::vector<Track> process(const Frame& f) override {
+    if (!f.truth_2d) throw std::invalid_argument("detector 'storm-oracle' needs ground truth (a simulated scenario)");
+    return impl_.process(f, [&f] { return std::vector<Detection2d>(f.truth_2d->begin(), f.truth_2d->end()); });
+  }
+  [[nodiscard]] std::string name() const override { return "storm-oracle"; }
+  [[nodiscard]] FrameInsight insight() const override { return {impl_.dynamic_points(), {}, 0.2}; }
+  [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
+  [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
+
+ private:
+  StormNg impl_;
 };
 
 }  // namespace
@@ -152,6 +199,12 @@ const std::vector<std::string>& available_detectors() {
 }
 
 bool uses_camera(const std::string& name) { return name == "lvdot"; }
+bool uses_truth(const std::string& name) { return name == "storm-oracle"; }
+
+const std::vector<std::string>& diagnostic_detectors() {
+  static const std::vector<std::string> names = {"storm-oracle"};
+  return names;
+}
 
 DetectorConfig default_config(const std::string& name) {
   DetectorConfig c;
@@ -162,14 +215,16 @@ DetectorConfig default_config(const std::string& name) {
     c.lvdot.camera.use = true;
     return c;
   }
-  if (name == "storm") {  // STORM NG's defaults plus gridnet
+  if (name == "storm" || name == "storm-oracle") {  // STORM NG's defaults plus gridnet
     // Chosen on the validation seeds (models/README.md): without it a 2D cell beside a person's
     // new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict precision.
-    c.tracker.explained_2d = true;
+    c.tracker.explain_2d = TrackerConfig::Explain::gate;
     return c;
   }
   throw std::invalid_argument(
-      fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc, lvdot", name));
+      fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc, lvdot (and storm-oracle, a "
+                  "diagnostic fed with ground truth)",
+                  name));
 }
 
 std::unique_ptr<Detector> make_detector(const std::string& name) {
@@ -180,6 +235,7 @@ std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorC
   default_config(name);  // rejects unknown names
   if (name == "storm-ng") return std::make_unique<StormNgDetector>(config);
   if (name == "storm") return std::make_unique<StormDetector>(config);
+  if (name == "storm-oracle") return std::make_unique<StormOracleDetector>(config);
   if (name == "dynablox") return std::make_unique<DynabloxDetector>(config);
   return std::make_unique<LvdotNcDetector>(config);
 }

@@ -44,6 +44,7 @@ struct GridNetUse {
   std::string model = "models/gridnet.pt";  // relative: from the working folder, else the source tree
   double threshold = 0.6;                   // dynamic probability of a cell (chosen on the val split)
   int min_cells = 3;                        // cells of a component to make a 2D detection
+  double peak_radius = 0;                   // m: split components at peaks this far apart (0: never)
   int threads = 1;                          // LibTorch threads of the GridNet thread
 };
 
@@ -69,5 +70,9 @@ std::string model_path(const std::string& path);
 const std::vector<std::string>& available_detectors();
 /// Whether a built-in detector reads the frames' camera (lvdot): the harness renders it only then.
 bool uses_camera(const std::string& name);
+/// Whether a variant reads ground truth (Frame::truth_2d): storm-oracle only.
+bool uses_truth(const std::string& name);
+/// Variants outside `all` and the tables' methods: storm-oracle (storm with a perfect GridNet).
+const std::vector<std::string>& diagnostic_detectors();
 
 }  // namespace storm::detector

@@ -50,6 +50,10 @@ struct Frame {
   /// The latest camera frame at or before the stamp, where the platform has a camera and the
   /// job's detectors use it; none otherwise.
   std::shared_ptr<const CameraObservation> camera;
+  /// Ground truth, never a sensor's: the world xy (box centre) of every actor moving faster than
+  /// 0.2 m/s with a return in this scan. Only for `storm-oracle` (what a perfect GridNet could add
+  /// through Algorithm 1), and only where the source has truth; none otherwise.
+  std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d;
 };
 
 /// Input problems a detector met and survived: rejected frames are skipped whole (the state stays

@@ -202,6 +202,15 @@ FrameTruth frame_truth(uint64_t k, SourceFrame& sf, double t_first, const std::v
   return ft;
 }
 
+// storm-oracle's 2D detections: the box centre of every actor moving faster than 0.2 m/s (the
+// visible targets' speed) with a return in the scan.
+std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth) {
+  auto out = std::make_shared<std::vector<Eigen::Vector2d>>();
+  for (const auto& t : truth)
+    if (t.returns > 0 && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
+  return out;
+}
+
 // One detector on one frame: its tracks, times and rows (scored when `scored`).
 void run_detector(detector::Detector& det, DetectorResult& r, BinMap& bins, const SourceFrame& sf,
                   const FrameTruth& ft, bool scored, bool has_truth, FrameReport& rep) {
@@ -287,8 +296,14 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
   double sim_ms = 0;
   const std::vector<ObstacleFootprint> obstacles = source.obstacles();
   MarkerHistory history;
+  const bool truth_used = std::any_of(specs.begin(), specs.end(), [](const DetectorSpec& s) {
+    return !s.exec && !s.recorded && detector::uses_truth(s.name);
+  });
+  if (truth_used && !res.has_truth)
+    throw InputError("--detector storm-oracle needs ground truth: a simulated scenario, not a recording");
   for (uint64_t k = 0; k < res.frames; ++k) {
     SourceFrame sf = source.get(k);
+    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);
     sim_ms += sf.sim_ms;
     if (k == 0) t_first = sf.frame.t_start;
     const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;

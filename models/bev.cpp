@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace storm::models {
@@ -126,9 +127,10 @@ std::vector<uint8_t> radius_mask(const BevConfig& c) {
 
 std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, const Eigen::Vector2d& center,
                                                          const std::vector<float>& prob, float threshold,
-                                                         int min_cells) {
+                                                         int min_cells, std::vector<int>* component) {
   const int n = c.cells;
   std::vector<int> label(prob.size(), -1);  // the component a cell joined (its first cell's index)
+  std::vector<int> index_of(component ? prob.size() : 0, -1);  // first cell -> detection index
   std::vector<Eigen::Vector2d> out;
   std::vector<int64_t> stack;
   for (int64_t s = 0; s < static_cast<int64_t>(prob.size()); ++s) {
@@ -158,8 +160,58 @@ std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, con
           }
         }
     }
-    if (count >= min_cells) out.push_back(sum / w);
+    if (count >= min_cells) {
+      out.push_back(sum / w);
+      if (component) index_of[static_cast<size_t>(s)] = static_cast<int>(out.size() - 1);
+    }
   }
+  if (component) {
+    component->assign(prob.size(), -1);
+    for (size_t q = 0; q < prob.size(); ++q)
+      if (label[q] >= 0) (*component)[q] = index_of[static_cast<size_t>(label[q])];
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector2d> split_at_peaks(const BevConfig& c, const Eigen::Vector2d& center,
+                                            const std::vector<float>& prob, double radius,
+                                            std::vector<int>& component) {
+  std::vector<int64_t> cells;
+  for (size_t k = 0; k < component.size(); ++k)
+    if (component[k] >= 0) cells.push_back(static_cast<int64_t>(k));
+  std::stable_sort(cells.begin(), cells.end(), [&](int64_t a, int64_t b) {
+    return prob[static_cast<size_t>(a)] > prob[static_cast<size_t>(b)];
+  });
+  struct Peak {
+    int blob;
+    Eigen::Vector2d at;
+  };
+  std::vector<Peak> peaks;
+  auto nearest = [&](int blob, const Eigen::Vector2d& p, double within) {
+    int best = -1;
+    double best_d = within;
+    for (size_t i = 0; i < peaks.size(); ++i) {
+      const double d = (peaks[i].at - p).norm();
+      if (peaks[i].blob == blob && d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    return best;
+  };
+  for (const int64_t k : cells) {
+    const Eigen::Vector2d p = cell_center(c, center, k);
+    const int blob = component[static_cast<size_t>(k)];
+    if (nearest(blob, p, radius) < 0) peaks.push_back({blob, p});
+  }
+  std::vector<Eigen::Vector2d> sum(peaks.size(), Eigen::Vector2d::Zero());
+  std::vector<double> weight(peaks.size(), 0.0);
+  for (const int64_t k : cells) {
+    const Eigen::Vector2d p = cell_center(c, center, k);
+    const int i = nearest(component[static_cast<size_t>(k)], p, std::numeric_limits<double>::infinity());
+    component[static_cast<size_t>(k)] = i;
+    sum[static_cast<size_t>(i)] += prob[static_cast<size_t>(k)] * p;
+    weight[static_cast<size_t>(i)] += prob[static_cast<size_t>(k)];
+  }
+  std::vector<Eigen::Vector2d> out(peaks.size());
+  for (size_t i = 0; i < peaks.size(); ++i) out[i] = sum[i] / weight[i];
   return out;
 }
 

@@ -77,8 +77,19 @@ std::vector<uint8_t> radius_mask(const BevConfig& c);
 
 /// Connected components (8-neighbours) of the cells with probability >= threshold: each gives
 /// its probability-weighted centroid in world xy. Components in order of their first cell.
+/// `component` (optional): per cell, the index of the detection it belongs to, -1 for none.
 std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, const Eigen::Vector2d& center,
                                                          const std::vector<float>& probability,
-                                                         float threshold, int min_cells = 1);
+                                                         float threshold, int min_cells = 1,
+                                                         std::vector<int>* component = nullptr);
+
+/// Splits each detection of dynamic_cells_to_detections at its probability peaks: cells in
+/// descending probability become peaks when no peak of their component lies within `radius` m;
+/// every cell joins its component's nearest peak, and each peak gives the probability-weighted
+/// centroid of its cells (two people side by side make one component but two peaks).
+/// `component` (in: per cell, the detection index; out: the peak index).
+std::vector<Eigen::Vector2d> split_at_peaks(const BevConfig& c, const Eigen::Vector2d& center,
+                                            const std::vector<float>& probability, double radius,
+                                            std::vector<int>& component);
 
 }  // namespace storm::models

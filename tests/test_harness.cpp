@@ -1,6 +1,7 @@
 // The harness: jobs, results files, suites, shards, merging, criteria (replay: test_replay.cpp).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "detector/detector.hpp"
 #include "harness/results.hpp"
 #include "harness/run.hpp"
 #include "harness/source.hpp"
@@ -308,4 +310,21 @@ TEST_CASE("criteria versus another detector: the difference from it in the same 
                                          "      - {detector: storm-ng, metric: recall, dist: 0.5, versus: storm-ng, min: 0}\n");
   CHECK_THROWS_WITH(scenarios::load_suite((dir / "bad.yaml").string()),
                     Catch::Contains("versus = 'storm-ng': another detector than"));
+}
+
+TEST_CASE("storm-oracle: storm-ng with every visible mover's truth as 2D detections finds more", "[harness][fusion]") {
+  // Among 31 obstacles storm-ng misses visible people whose confirmed tracks are coasting; the
+  // ground truth's 2D detections recover some of them through Algorithm 1. Were truth_2d not
+  // fed, the oracle would be storm-ng to the last count.
+  const RunResult r = run_scenario(kSrc + "/scenarios/paper/humans_31.yaml", 12.0, "storm-ng,storm-oracle");
+  REQUIRE(r.detectors.size() == 2);
+  const auto ng = r.detectors[0].at(0.25, Scoring::paper), oracle = r.detectors[1].at(0.25, Scoring::paper);
+  CHECK(oracle.tp > ng.tp);
+  CHECK(oracle.tp + oracle.fn == ng.tp + ng.fn);
+  // It is a diagnostic: not one of `all`, and it refuses a source without truth.
+  const auto& all = detector::available_detectors();
+  CHECK(std::find(all.begin(), all.end(), "storm-oracle") == all.end());
+  auto oracle_alone = detector::make_detector("storm-oracle");
+  detector::Frame f;
+  CHECK_THROWS_WITH(oracle_alone->process(f), Catch::Contains("needs ground truth"));
 }
