@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled on purpose: PCL's CMake config (used by common/pcd.cpp) pulls in VTK, which fails without it.
-project(storm_sil VERSION 0.4.0 LANGUAGES C CXX)
+project(storm_sil VERSION 0.5.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

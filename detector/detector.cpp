@@ -1,6 +1,5 @@
 #include "detector/detector.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -94,7 +93,7 @@ class StormDetector final : public Detector {
       const auto t0 = Clock::now();
       Eigen::Vector2d center;
       const auto prob = net_.infer(in, center);
-      auto dets = prob.empty() ? std::vector<Detection2d>{} : blobs(in, center, prob);
+      auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{} : blobs(center, prob);
       grid_ms = ms(t0, Clock::now());
       cells_.clear();  // for views: the cells over the threshold
       for (size_t k = 0; k < prob.size(); ++k)
@@ -116,36 +115,15 @@ class StormDetector final : public Detector {
   [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
 
  private:
-  // GridNet's dynamic cells as 2D detections, each with the median height of this scan's returns
-  // in its cells above the floor band (what a track started from it is placed at).
-  std::vector<Detection2d> blobs(const models::ScanInput& in, const Eigen::Vector2d& center,
-                                 const std::vector<float>& prob) const {
+  // GridNet's dynamic cells as 2D detections: components, split at their peaks (peak_radius).
+  std::vector<Eigen::Vector2d> blobs(const Eigen::Vector2d& center, const std::vector<float>& prob) const {
     const auto& bev = net_.config().bev;
     std::vector<int> component;
     auto xy = models::dynamic_cells_to_detections(bev, center, prob, static_cast<float>(cfg_.threshold),
-                                                  cfg_.min_cells, &component);
+                                                  cfg_.min_cells, cfg_.peak_radius > 0 ? &component : nullptr);
     if (cfg_.peak_radius > 0) xy = models::split_at_peaks(bev, center, prob, cfg_.peak_radius, component);
-    std::vector<std::vector<double>> heights(xy.size());
-    for (const auto& p : in.points) {
-      const Eigen::Vector3d w = in.T_world_sensor * Eigen::Vector3d(p[0], p[1], p[2]);
-      if (w.z() < kFloorBand) continue;
-      const int64_t cell = models::cell_of(bev, center, w.head<2>());
-      if (cell >= 0 && component[static_cast<size_t>(cell)] >= 0)
-        heights[static_cast<size_t>(component[static_cast<size_t>(cell)])].push_back(w.z());
-    }
-    std::vector<Detection2d> out;
-    for (size_t i = 0; i < xy.size(); ++i) {
-      auto& h = heights[i];
-      double z = std::numeric_limits<double>::quiet_NaN();
-      if (!h.empty()) {
-        std::nth_element(h.begin(), h.begin() + static_cast<long>(h.size() / 2), h.end());
-        z = h[h.size() / 2];
-      }
-      out.emplace_back(xy[i], z);
-    }
-    return out;
+    return xy;
   }
-  static constexpr double kFloorBand = 0.15;  // m: floor returns (and their noise) are below
   static models::GridNet load(const GridNetUse& g) {
     try {
       return models::GridNet::load(resolve_model(g.model));
@@ -169,7 +147,7 @@ class StormOracleDetector final : public Detector {
   explicit StormOracleDetector(const DetectorConfig& c) : impl_(c) {}
   std::vector<Track> process(const Frame& f) override {
     if (!f.truth_2d) throw std::invalid_argument("detector 'storm-oracle' needs ground truth (a simulated scenario)");
-    return impl_.process(f, [&f] { return std::vector<Detection2d>(f.truth_2d->begin(), f.truth_2d->end()); });
+    return impl_.process(f, [&f] { return *f.truth_2d; });
   }
   [[nodiscard]] std::string name() const override { return "storm-oracle"; }
   [[nodiscard]] FrameInsight insight() const override { return {impl_.dynamic_points(), {}, 0.2}; }
@@ -215,10 +193,15 @@ DetectorConfig default_config(const std::string& name) {
     c.lvdot.camera.use = true;
     return c;
   }
-  if (name == "storm" || name == "storm-oracle") {  // STORM NG's defaults plus gridnet
-    // Chosen on the validation seeds (models/README.md): without it a 2D cell beside a person's
-    // new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict precision.
-    c.tracker.explain_2d = TrackerConfig::Explain::gate;
+  if (name == "storm" || name == "storm-oracle") {  // STORM NG's defaults plus storm's fusion rules
+    // Chosen on the validation seeds (models/README.md): without explained_2d a 2D cell beside a
+    // person's new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict
+    // precision; explaining only within 0.55 m (not the 0.75 m gate) and splitting blobs at peaks
+    // 0.5 m apart lets a person beside another's cluster be recovered (+0.006 recall at 0.25 m
+    // among 31 obstacles on val, strict precision within 0.007).
+    c.tracker.explained_2d = true;
+    c.tracker.explain_radius = 0.55;
+    if (name == "storm") c.gridnet.peak_radius = 0.5;
     return c;
   }
   throw std::invalid_argument(

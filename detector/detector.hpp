@@ -44,7 +44,7 @@ struct GridNetUse {
   std::string model = "models/gridnet.pt";  // relative: from the working folder, else the source tree
   double threshold = 0.6;                   // dynamic probability of a cell (chosen on the val split)
   int min_cells = 3;                        // cells of a component to make a 2D detection
-  double peak_radius = 0;                   // m: split components at peaks this far apart (0: never)
+  double peak_radius = 0;                   // m: split components at peaks this far apart (0: never; storm: 0.5)
   int threads = 1;                          // LibTorch threads of the GridNet thread
 };
 

@@ -12,7 +12,7 @@ StormNg::StormNg(const StormNgConfig& config) : config_(config), mos_(config.mos
 std::vector<Track> StormNg::process(const Frame& frame) { return process(frame, {}); }
 
 std::vector<Track> StormNg::process(const Frame& frame,
-                                    const std::function<std::vector<Detection2d>()>& detections_2d) {
+                                    const std::function<std::vector<Eigen::Vector2d>()>& detections_2d) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -27,7 +27,7 @@ std::vector<Track> StormNg::process(const Frame& frame,
   const auto detections = cluster_detections(dynamic, statics, config_.cluster);
   const auto t2 = Clock::now();
   auto tracks = tracker_.step(frame.stamp, detections,
-                              detections_2d ? detections_2d() : std::vector<Detection2d>{});
+                              detections_2d ? detections_2d() : std::vector<Eigen::Vector2d>{});
   const auto t3 = Clock::now();
   times_ = {0.0, ms(t0, t1), ms(t1, t2), ms(t2, t3)};
   return tracks;

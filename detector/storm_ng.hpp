@@ -33,7 +33,7 @@ class StormNg {
   /// The same, with Algorithm 1's second loop fed by `detections_2d` (called after clustering,
   /// so a GridNet running beside the MOS has until then; its wait counts as fusion time).
   std::vector<Track> process(const Frame& frame,
-                             const std::function<std::vector<Detection2d>()>& detections_2d);
+                             const std::function<std::vector<Eigen::Vector2d>()>& detections_2d);
   [[nodiscard]] const StageTimes& last_times() const { return times_; }
   /// The last frame's points called dynamic (world frame, the clusters' seeds grown), for views.
   [[nodiscard]] const std::vector<Eigen::Vector3d>& dynamic_points() const { return dynamic_; }

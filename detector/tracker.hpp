@@ -5,7 +5,6 @@
 // detection, measured as (x_s, y_s, z_k(t-1)) (eq. 8). Unassigned 3D detections start tentative
 // tracks, confirmed after a few hits; unmeasured tracks coast (predict only) and die after a timeout.
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "detector/clustering.hpp"
@@ -23,32 +22,12 @@ struct TrackerConfig {
   // after max_2d_only s without a 3D detection (a static false cell must not hold a track forever).
   double max_2d_only = 1.0;
   double min_speed_2d = 0.3;  // m/s: a track that does not move is not recovered by 2D cells
-  // Which 2D detections a 3D detection explains (they recover nothing; ours): none; gate, every one
-  // within the gate; nearest, one each, matched greedily in ascending distance within the gate
-  // (a person's own blob is explained, a second person's blob beside a merged cluster is not).
-  enum class Explain : uint8_t { none, gate, nearest };
-  Explain explain_2d = Explain::none;
-  double explain_radius = 0;  // m: how near a 3D detection explains a 2D one (0: the gate)
-  // Ours, outside Algorithm 1 (which never starts a track from a 2D detection): a 2D detection
-  // that neither a 3D detection explains nor a track takes, seen start_2d steps in a row (each
-  // within the gate of the last) and moved at least start_2d_move over them, starts a confirmed
-  // track at its measured height. 0: never (the paper's Algorithm 1).
-  int start_2d = 0;
-  double start_2d_move = 0.3;  // m
+  bool explained_2d = false;  // a 2D cell near a 3D detection recovers nothing (storm: true)
+  double explain_radius = 0;  // m: how near "near" is (0: the gate; storm: 0.55)
   void validate() const;
 };
 
 enum class Source : uint8_t { detection_3d, recovered_2d };
-
-/// A 2D detection (a GridNet blob): world xy, and the height of the scan's returns in its cells
-/// (NaN when none; Algorithm 1 takes z from the track it recovers, eq. 8).
-struct Detection2d {
-  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
-  double z = std::numeric_limits<double>::quiet_NaN();
-  Detection2d() = default;
-  Detection2d(const Eigen::Vector2d& p, double height = std::numeric_limits<double>::quiet_NaN())  // NOLINT
-      : xy(p), z(height) {}
-};
 
 struct Track {
   uint32_t id = 0;
@@ -63,16 +42,11 @@ class Tracker {
   explicit Tracker(const TrackerConfig& config = {});
   /// One step of Algorithm 1 at time `stamp`. Returns the confirmed tracks measured in this step.
   std::vector<Track> step(double stamp, const std::vector<Detection>& detections_3d,
-                          const std::vector<Detection2d>& detections_2d = {});
+                          const std::vector<Eigen::Vector2d>& detections_2d = {});
   [[nodiscard]] size_t live_tracks() const { return tracks_.size(); }
 
  private:
-  [[nodiscard]] std::vector<bool> explained_2d(const std::vector<Detection>& det3,
-                                             const std::vector<Detection2d>& det2) const;
-  void start_from_2d(double stamp, const std::vector<Detection2d>& det2, const std::vector<bool>& taken,
-                     std::vector<Track>& out);
-  struct Candidate;
-  bool start_track(const Candidate& k, std::vector<Track>& out);
+  [[nodiscard]] bool explained(const std::vector<Detection>& det3, const Eigen::Vector2d& s2) const;
   struct Estimate {
     uint32_t id;
     DubinsEkf ekf;
@@ -85,10 +59,6 @@ class Tracker {
   };
   TrackerConfig config_;
   std::vector<Estimate> tracks_;
-  struct Candidate {  // a free 2D detection seen in consecutive steps: (stamp, x, y, z)
-    std::vector<Eigen::Vector4d> seen;
-  };
-  std::vector<Candidate> candidates_;
   uint32_t next_id_ = 1;
 };
 

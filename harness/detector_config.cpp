@@ -237,7 +237,7 @@ void parse_cluster(const Reader& r, const YAML::Node& m, const std::string& w, d
 void parse_tracker(const Reader& r, const YAML::Node& m, const std::string& w, detector::DetectorConfig& c) {
   const std::string p = w + ".tracker";
   r.only_keys(m,
-              {"gate", "confirm_hits", "max_coast", "max_2d_only", "min_speed_2d", "explained_2d", "explain_2d", "explain_radius", "start_2d", "start_2d_move",
+              {"gate", "confirm_hits", "max_coast", "max_2d_only", "min_speed_2d", "explained_2d", "explain_radius",
                "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
               p);
   auto& o = c.tracker;
@@ -247,19 +247,8 @@ void parse_tracker(const Reader& r, const YAML::Node& m, const std::string& w, d
   o.max_coast = r.number(m, "max_coast", p + ".max_coast", o.max_coast, 0.0, 10.0, "s");
   o.max_2d_only = r.number(m, "max_2d_only", p + ".max_2d_only", o.max_2d_only, 0.0, 60.0, "s");
   o.min_speed_2d = r.number(m, "min_speed_2d", p + ".min_speed_2d", o.min_speed_2d, 0.0, 100.0, "m/s");
-  if (const auto b = Reader::get(m, "explained_2d"))  // the older key: true is explain_2d: gate
-    o.explain_2d = r.boolean(b, p + ".explained_2d") ? detector::TrackerConfig::Explain::gate
-                                                      : detector::TrackerConfig::Explain::none;
-  if (const auto e = Reader::get(m, "explain_2d")) {
-    const std::string v = r.choice(e, p + ".explain_2d", {"none", "gate", "nearest"});
-    o.explain_2d = v == "gate"      ? detector::TrackerConfig::Explain::gate
-                   : v == "nearest" ? detector::TrackerConfig::Explain::nearest
-                                    : detector::TrackerConfig::Explain::none;
-  }
+  if (const auto b = Reader::get(m, "explained_2d")) o.explained_2d = r.boolean(b, p + ".explained_2d");
   o.explain_radius = r.number(m, "explain_radius", p + ".explain_radius", o.explain_radius, 0.0, 5.0, "m");
-  if (const auto n = Reader::get(m, "start_2d"))
-    o.start_2d = static_cast<int>(r.integer(n, p + ".start_2d", 0, 20));
-  o.start_2d_move = r.number(m, "start_2d_move", p + ".start_2d_move", o.start_2d_move, 0.0, 5.0, "m");
   o.ekf.sigma_meas = r.number(m, "sigma_meas", p + ".sigma_meas", o.ekf.sigma_meas, 0.0, 100.0, "m", true);
   o.ekf.sigma_accel =
       r.number(m, "sigma_accel", p + ".sigma_accel", o.ekf.sigma_accel, 0.0, 100.0, "m/s^2", true);

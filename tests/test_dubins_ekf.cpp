@@ -219,7 +219,7 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
   still.step(0.2, {det(1, 1, 1)});                                  // confirmed, but not moving
   CHECK(still.step(0.3, {}, {Eigen::Vector2d(1.0, 1.0)}).empty());
   // With explained_2d, a cell beside a 3D detection recovers nothing even for an unassigned track.
-  cfg.explain_2d = detector::TrackerConfig::Explain::gate;
+  cfg.explained_2d = true;
   detector::Tracker ex(cfg);
   ex.step(0.0, {det(0, 0, 1), det(0.9, 0, 1)});
   const auto o2 = ex.step(0.1, {det(0.0, 0, 1)}, {Eigen::Vector2d(0.5, 0.0)});
@@ -227,8 +227,7 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
   CHECK(o2[0].source == detector::Source::detection_3d);
 }
 
-TEST_CASE("fusion: explain_2d nearest frees a second person's blob beside a merged cluster; start_2d",
-          "[tracker][fusion]") {
+TEST_CASE("fusion: explain_radius frees a second person's blob beside another's cluster", "[tracker][fusion]") {
   auto det = [](double x, double y, double z) {
     detector::Detection d;
     d.centroid = Eigen::Vector3d(x, y, z);
@@ -239,71 +238,25 @@ TEST_CASE("fusion: explain_2d nearest frees a second person's blob beside a merg
   detector::TrackerConfig cfg;
   cfg.confirm_hits = 1;
   cfg.min_speed_2d = 0;
-  // Two people 0.6 m apart with their own tracks; then one cluster between them (merged) and a
-  // blob on each person. gate: both blobs lie in the gate of the merged detection, nothing is
-  // recovered. nearest: the merged detection explains the nearer blob only; the other recovers.
-  for (const auto mode : {detector::TrackerConfig::Explain::gate, detector::TrackerConfig::Explain::nearest}) {
-    cfg.explain_2d = mode;
+  cfg.explained_2d = true;
+  // Two people 0.7 m apart with their own tracks; then a 3D detection of the first only, and a
+  // blob on each. With the gate (0.75 m) both blobs are explained and nothing is recovered; with
+  // explain_radius 0.55 only the first person's blob is, and the second's recovers its track with
+  // z from the estimate (eq. 8).
+  for (const double radius : {0.0, 0.55}) {
+    cfg.explain_radius = radius;
     detector::Tracker tr(cfg);
-    tr.step(0.0, {det(0, 0, 1), det(0.6, 0, 1)});
+    tr.step(0.0, {det(0, 0, 1), det(0.7, 0, 1.1)});
     const auto out =
-        tr.step(0.1, {det(0.25, 0, 1)}, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.6, 0.0)});
-    const bool gate = mode == detector::TrackerConfig::Explain::gate;
-    REQUIRE(out.size() == (gate ? 1u : 2u));
+        tr.step(0.1, {det(0.02, 0, 1)}, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.72, 0.0)});
+    REQUIRE(out.size() == (radius > 0 ? 2u : 1u));
     CHECK(out[0].source == detector::Source::detection_3d);
-    if (!gate) {
+    if (radius > 0) {
       CHECK(out[1].source == detector::Source::recovered_2d);
-      CHECK(out[1].position.x() == Approx(0.6).margin(0.05));
-      CHECK(out[1].position.z() == Approx(1.0).margin(0.01));  // eq. 8: z from the estimate
+      CHECK(out[1].position.x() == Approx(0.72).margin(0.05));
+      CHECK(out[1].position.z() == Approx(1.1).margin(0.01));
     }
   }
-  // gate with explain_radius 0.3: only the blob within 0.3 m of the merged detection is explained.
-  cfg.explain_2d = detector::TrackerConfig::Explain::gate;
-  cfg.explain_radius = 0.3;
-  {
-    detector::Tracker tr(cfg);
-    tr.step(0.0, {det(0, 0, 1), det(0.6, 0, 1)});
-    const auto out =
-        tr.step(0.1, {det(0.25, 0, 1)}, {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.6, 0.0)});
-    REQUIRE(out.size() == 2);
-    CHECK(out[1].source == detector::Source::recovered_2d);
-    CHECK(out[1].position.x() == Approx(0.6).margin(0.05));
-  }
-  cfg.explain_radius = 0;
-  // nearest still explains a person's own blob beside its detection: an old track 0.5 m away
-  // (unassigned: the detection took the nearer, newer one) is not revived by it.
-  cfg.explain_2d = detector::TrackerConfig::Explain::nearest;
-  detector::Tracker dup(cfg);
-  dup.step(0.0, {det(0, 0, 1), det(0.5, 0, 1)});
-  const auto d2 = dup.step(0.1, {det(0.52, 0, 1)}, {Eigen::Vector2d(0.55, 0.0)});
-  REQUIRE(d2.size() == 1);
-  CHECK(d2[0].source == detector::Source::detection_3d);
-
-  // start_2d: blobs alone (no 3D detection ever) of a mover at 1 m/s, 0.1 s apart, at 1.1 m
-  // height, start a confirmed track on the 3rd step, with that height and about that velocity.
-  detector::TrackerConfig s;
-  s.start_2d = 3;
-  s.start_2d_move = 0.15;
-  detector::Tracker st(s);
-  CHECK(st.step(0.0, {}, {detector::Detection2d(Eigen::Vector2d(1.0, 2.0), 1.1)}).empty());
-  CHECK(st.step(0.1, {}, {detector::Detection2d(Eigen::Vector2d(1.1, 2.0), 1.1)}).empty());
-  const auto started = st.step(0.2, {}, {detector::Detection2d(Eigen::Vector2d(1.2, 2.0), 1.1)});
-  REQUIRE(started.size() == 1);
-  CHECK(started[0].source == detector::Source::recovered_2d);
-  CHECK(started[0].position.x() == Approx(1.2).margin(0.03));
-  CHECK(started[0].position.z() == Approx(1.1).margin(1e-9));
-  CHECK(started[0].velocity.x() == Approx(1.0).margin(0.3));
-  CHECK(st.live_tracks() == 1);
-  // A still blob (a false cell on a pillar) never starts one; nor does a blob with no return in
-  // its cells (no height), nor a chain broken by a step without the blob.
-  detector::Tracker still(s), blind(s), broken(s);
-  for (int k = 0; k < 10; ++k) {
-    CHECK(still.step(0.1 * k, {}, {detector::Detection2d(Eigen::Vector2d(1.0, 2.0), 1.1)}).empty());
-    CHECK(blind.step(0.1 * k, {}, {Eigen::Vector2d(1.0 + 0.1 * k, 2.0)}).empty());
-    const std::vector<detector::Detection2d> b =
-        k % 3 == 2 ? std::vector<detector::Detection2d>{}
-                   : std::vector<detector::Detection2d>{{Eigen::Vector2d(1.0 + 0.1 * k, 2.0), 1.1}};
-    CHECK(broken.step(0.1 * k, {}, b).empty());
-  }
-  CHECK(still.live_tracks() + blind.live_tracks() + broken.live_tracks() == 0);
+  cfg.explain_radius = -0.1;
+  CHECK_THROWS_WITH(detector::Tracker(cfg), Catch::Contains("tracker.explain_radius"));
 }

@@ -32,6 +32,7 @@ storm-ng:
     max_2d_only: 1.0    # s a track may live on 2D cells alone (storm)
     min_speed_2d: 0.3   # m/s: slower tracks are not recovered by 2D cells (storm)
     explained_2d: false # true: a 2D cell near a 3D detection recovers nothing (storm)
+    explain_radius: 0   # m, how near (0: the gate; storm: 0.55)
     sigma_meas: 0.08    # m
     sigma_accel: 4.0    # m/s^2
     sigma_turn: 2.0     # rad/s
@@ -93,6 +94,8 @@ storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus 
     model: models/gridnet.pt   # relative: from the working folder, then the source tree
     threshold: 0.6             # dynamic probability of a cell
     min_cells: 3               # cells of a component to make a 2D detection
+    peak_radius: 0.5           # m: components split at probability peaks this far apart (0: never)
     threads: 1                 # LibTorch threads of the GridNet thread
   tracker:
     explained_2d: true         # storm's default: a 2D cell near a 3D detection recovers nothing
+    explain_radius: 0.55       # m: near means within this (0: the gate)
