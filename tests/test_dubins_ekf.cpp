@@ -178,18 +178,23 @@ TEST_CASE("tracker: Algorithm 1 on hand-built cases", "[tracker]") {
   CHECK(rec.live_tracks() == 0);
 }
 
+namespace {
+// A 3D detection at (x, y, z) with a 0.4 m box.
+detector::Detection box_detection(double x, double y, double z) {
+  detector::Detection d;
+  d.centroid = Eigen::Vector3d(x, y, z);
+  d.min = d.centroid - Eigen::Vector3d::Constant(0.2);
+  d.max = d.centroid + Eigen::Vector3d::Constant(0.2);
+  return d;
+}
+}  // namespace
+
 TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, never spawns one",
           "[tracker][fusion]") {
   detector::TrackerConfig cfg;
   cfg.confirm_hits = 1;
   cfg.min_speed_2d = 0;  // Algorithm 1 alone (the speed rule is checked below)
-  auto det = [](double x, double y, double z) {
-    detector::Detection d;
-    d.centroid = Eigen::Vector3d(x, y, z);
-    d.min = d.centroid - Eigen::Vector3d::Constant(0.2);
-    d.max = d.centroid + Eigen::Vector3d::Constant(0.2);
-    return d;
-  };
+  const auto det = box_detection;
   detector::Tracker tr(cfg);
   tr.step(0.0, {det(0, 0, 1.2), det(3, 0, 0.9)});
   REQUIRE(tr.live_tracks() == 2);
@@ -228,13 +233,7 @@ TEST_CASE("fusion: a 2D detection recovers only a track without a 3D match, neve
 }
 
 TEST_CASE("fusion: explain_radius frees a second person's blob beside another's cluster", "[tracker][fusion]") {
-  auto det = [](double x, double y, double z) {
-    detector::Detection d;
-    d.centroid = Eigen::Vector3d(x, y, z);
-    d.min = d.centroid - Eigen::Vector3d::Constant(0.2);
-    d.max = d.centroid + Eigen::Vector3d::Constant(0.2);
-    return d;
-  };
+  const auto det = box_detection;
   detector::TrackerConfig cfg;
   cfg.confirm_hits = 1;
   cfg.min_speed_2d = 0;
