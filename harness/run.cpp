@@ -300,7 +300,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     return !s.exec && !s.recorded && detector::uses_truth(s.name);
   });
   if (truth_used && !res.has_truth)
-    throw InputError("--detector storm-oracle needs ground truth: a simulated scenario, not a recording");
+    throw InputError("--detector storm-oracle needs ground truth: a simulated scenario or a recording with truth");
   for (uint64_t k = 0; k < res.frames; ++k) {
     SourceFrame sf = source.get(k);
     if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);

@@ -127,3 +127,19 @@ TEST_CASE("replay and run: bad input is a clear error, exit 2", "[harness][repla
   test::write_text(dir / "results.json", "{\"schema\": \"storm-sil/results/1\", \"source\": 3}");
   CHECK_THROWS_WITH(read_results(dir / "results.json"), Catch::Contains("not a results.json of storm run"));
 }
+
+TEST_CASE("replay: storm-oracle reads a recording's truth, and refuses a recording without it",
+          "[harness][replay][fusion]") {
+  const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml";
+  const auto dir = test::temp_dir("replay-oracle");
+  REQUIRE(test::shell("simulate " + scenario + " --seconds 4 --quiet --format kitti --out " + dir.string()).first == 0);
+  SourceInfo info;
+  auto src = recorded_source(dir, info);
+  const RunResult r = run_job(*src, info, detector_specs("storm-oracle"));
+  REQUIRE(r.detectors.size() == 1);
+  CHECK(r.detectors[0].at(0.5, Scoring::paper).tp > 0);
+  std::filesystem::remove(dir / "truth.csv");
+  const auto [rc, out] = test::shell("replay " + dir.string() + " --detector storm-oracle");
+  CHECK(rc == 2);
+  CHECK_THAT(out, Catch::Contains("storm-oracle needs ground truth"));
+}
