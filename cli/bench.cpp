@@ -202,6 +202,8 @@ int bench_mos(int argc, char** argv) {
   BenchWorld bw(scenario, 31, 3, 1, scans + kWarmup);
   std::string what = bw.what;
   std::vector<detector::Frame> frames;
+  if (detector::uses_truth(name))
+    throw UsageError(fmt::format("--detector {}: a diagnostic fed with ground truth; bench times the detectors", name));
   if (detector::uses_camera(name)) {  // frames with the camera's, as a job makes them
     if (!scenario) throw UsageError(fmt::format("--detector {} uses the camera: name a --scenario", name));
     SourceInfo info;

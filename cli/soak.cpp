@@ -2,6 +2,7 @@
 // per-scan times every simulated minute; flat memory and steady times are the verdict.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 
@@ -76,8 +77,11 @@ int cmd_soak(int argc, char** argv) {
   uint64_t tracks = 0;
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
+  const bool truth_used =
+      std::any_of(specs.begin(), specs.end(), [](const auto& s) { return detector::uses_truth(s.name); });
   for (uint64_t k = 0; k < src->frames(); ++k) {
-    const SourceFrame sf = src->get(k);
+    SourceFrame sf = src->get(k);
+    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
     sim_sum += sf.sim_ms;
     for (size_t d = 0; d < dets.size(); ++d) {
       const auto t0 = Clock::now();

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -184,8 +185,11 @@ int cmd_view(int argc, char** argv) {
   uint64_t written = 0;
   size_t pngs = 0;
   std::vector<Eigen::Vector3d> world;
+  const bool truth_used =
+      std::any_of(specs.begin(), specs.end(), [](const auto& s) { return detector::uses_truth(s.name); });
   for (uint64_t k = 0; k <= last; ++k) {
-    const SourceFrame sf = src->get(k);
+    SourceFrame sf = src->get(k);
+    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
     std::vector<TruthObject> truth;
     for (const auto& t : sf.truth)
       if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), t.box_min, t.box_max, ro)) truth.push_back(t);

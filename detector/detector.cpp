@@ -146,7 +146,7 @@ class StormOracleDetector final : public Detector {
  public:
   explicit StormOracleDetector(const DetectorConfig& c) : impl_(c) {}
   std::vector<Track> process(const Frame& f) override {
-    if (!f.truth_2d) throw std::invalid_argument("detector 'storm-oracle' needs ground truth (a simulated scenario)");
+    if (!f.truth_2d) throw std::invalid_argument("detector 'storm-oracle' needs ground truth (Frame::truth_2d)");
     return impl_.process(f, [&f] { return *f.truth_2d; });
   }
   [[nodiscard]] std::string name() const override { return "storm-oracle"; }

@@ -202,15 +202,6 @@ FrameTruth frame_truth(uint64_t k, SourceFrame& sf, double t_first, const std::v
   return ft;
 }
 
-// storm-oracle's 2D detections: the box centre of every actor moving faster than 0.2 m/s (the
-// visible targets' speed) with a return in the scan.
-std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth) {
-  auto out = std::make_shared<std::vector<Eigen::Vector2d>>();
-  for (const auto& t : truth)
-    if (t.returns > 0 && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
-  return out;
-}
-
 // One detector on one frame: its tracks, times and rows (scored when `scored`).
 void run_detector(detector::Detector& det, DetectorResult& r, BinMap& bins, const SourceFrame& sf,
                   const FrameTruth& ft, bool scored, bool has_truth, FrameReport& rep) {

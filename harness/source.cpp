@@ -174,4 +174,11 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
   return std::make_unique<SimSource>(std::move(built), nullptr, cfg, frames, std::move(rig));
 }
 
+std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth) {
+  auto out = std::make_shared<std::vector<Eigen::Vector2d>>();
+  for (const auto& t : truth)
+    if (t.returns > 0 && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
+  return out;
+}
+
 }  // namespace storm::harness

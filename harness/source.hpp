@@ -36,6 +36,10 @@ struct TruthObject {
   int in_camera_view = -1;
 };
 
+/// storm-oracle's 2D detections (detector::Frame::truth_2d): the box centre of every actor moving
+/// faster than 0.2 m/s (the visible targets' speed) with a return in the scan.
+std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth);
+
 /// A static obstacle's footprint on the floor and its height (walls included), for the causes of
 /// misses and false positives.
 struct ObstacleFootprint {
