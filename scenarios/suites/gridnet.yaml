@@ -3,8 +3,8 @@
 # precision unchanged. The shipped model with storm's fusion rules (models/README.md: explained
 # within 0.55 m, blobs split at peaks 0.5 m apart, chosen on the validation seeds) gives no recall
 # loss anywhere and, among 31 obstacles at this seed, +0.043 at 0.25 m and +0.057 at 0.5 m, for
-# strict precision 0.015 lower (a person's second track beside the first; the paper's precision
-# is unchanged). Measured 2026-12-18; the same seed gives the same bytes. A model or a fusion that
+# strict precision 0.015 lower (a second track on one person; the paper's precision is
+# unchanged). Measured 2026-12-18; the same seed gives the same bytes. A model or a fusion that
 # stops helping among 31 obstacles, or costs more precision, fails here. The paper's +0.05 at
 # every clutter level is not reached, and even a perfect GridNet (storm-oracle) does not reach it
 # at 16 and 21 obstacles (models/README.md, "What it does in STORM").
