@@ -1,9 +1,10 @@
 # The paper's experiments (Tables I and II) rebuilt: every built detector, three seeds, 60 s each
 # (storm sweep runs it). Criteria hold STORM NG to a margin below the paper's STORM NG figures at
 # DistThresh 0.5 m, and the full STORM (GridNet) to the paper's claim where it makes it: recall over
-# STORM NG's in clutter with precision unchanged. Ours reaches no loss and +0.001 .. +0.008, not the
-# paper's +0.05 (models/README.md), so the criteria ask for no loss; scenarios/suites/gridnet.yaml
-# holds the measured gain in CI. LV-DOT with its camera (lvdot) is held to the paper's argument:
+# STORM NG's in clutter with precision unchanged. Ours reaches no loss and +0.000 .. +0.021 at
+# 0.25 m (seeds 1-3), not the paper's +0.05, which even a perfect GridNet (storm-oracle) misses at
+# 16 and 21 obstacles (models/README.md), so the criteria ask for no loss;
+# scenarios/suites/gridnet.yaml holds the measured gain in CI. LV-DOT with its camera (lvdot) is held to the paper's argument:
 # its camera adds recall over lvdot-nc in clutter, and, YOLO being closed-set, nothing on the
 # quadcopter.
 name: paper
