@@ -2,7 +2,6 @@
 // per-scan times every simulated minute; flat memory and steady times are the verdict.
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <fstream>
 
@@ -77,11 +76,10 @@ int cmd_soak(int argc, char** argv) {
   uint64_t tracks = 0;
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
-  const bool truth_used =
-      std::any_of(specs.begin(), specs.end(), [](const auto& s) { return detector::uses_truth(s.name); });
+  const bool with_truth_2d = truth_used(specs);
   for (uint64_t k = 0; k < src->frames(); ++k) {
     SourceFrame sf = src->get(k);
-    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
+    if (with_truth_2d) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
     sim_sum += sf.sim_ms;
     for (size_t d = 0; d < dets.size(); ++d) {
       const auto t0 = Clock::now();

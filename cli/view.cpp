@@ -4,7 +4,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -185,11 +184,10 @@ int cmd_view(int argc, char** argv) {
   uint64_t written = 0;
   size_t pngs = 0;
   std::vector<Eigen::Vector3d> world;
-  const bool truth_used =
-      std::any_of(specs.begin(), specs.end(), [](const auto& s) { return detector::uses_truth(s.name); });
+  const bool with_truth_2d = truth_used(specs);
   for (uint64_t k = 0; k <= last; ++k) {
     SourceFrame sf = src->get(k);
-    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
+    if (with_truth_2d) sf.frame.truth_2d = truth_2d(sf.truth);  // storm-oracle's
     std::vector<TruthObject> truth;
     for (const auto& t : sf.truth)
       if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), t.box_min, t.box_max, ro)) truth.push_back(t);

@@ -67,6 +67,11 @@ bool camera_used(const std::vector<DetectorSpec>& specs) {
                      [](const DetectorSpec& s) { return !s.exec && !s.recorded && detector::uses_camera(s.name); });
 }
 
+bool truth_used(const std::vector<DetectorSpec>& specs) {
+  return std::any_of(specs.begin(), specs.end(),
+                     [](const DetectorSpec& s) { return !s.exec && !s.recorded && detector::uses_truth(s.name); });
+}
+
 std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOptions& o) {
   std::vector<std::string> names;
   if (list == "all") {
@@ -287,14 +292,12 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
   double sim_ms = 0;
   const std::vector<ObstacleFootprint> obstacles = source.obstacles();
   MarkerHistory history;
-  const bool truth_used = std::any_of(specs.begin(), specs.end(), [](const DetectorSpec& s) {
-    return !s.exec && !s.recorded && detector::uses_truth(s.name);
-  });
-  if (truth_used && !res.has_truth)
+  const bool with_truth_2d = truth_used(specs);
+  if (with_truth_2d && !res.has_truth)
     throw InputError("--detector storm-oracle needs ground truth: a simulated scenario or a recording with truth");
   for (uint64_t k = 0; k < res.frames; ++k) {
     SourceFrame sf = source.get(k);
-    if (truth_used) sf.frame.truth_2d = truth_2d(sf.truth);
+    if (with_truth_2d) sf.frame.truth_2d = truth_2d(sf.truth);
     sim_ms += sf.sim_ms;
     if (k == 0) t_first = sf.frame.t_start;
     const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;

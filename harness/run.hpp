@@ -50,6 +50,9 @@ std::vector<DetectorSpec> detector_specs(const std::string& list, const SpecOpti
 /// Whether a --detector list ("all" included) names a detector that uses the camera (lvdot).
 bool camera_used(const std::string& list);
 bool camera_used(const std::vector<DetectorSpec>& specs);
+/// Whether a built-in detector of `specs` reads the ground truth (storm-oracle): its frames then
+/// carry truth_2d (harness::truth_2d).
+bool truth_used(const std::vector<DetectorSpec>& specs);
 
 /// What one frame gave, for per-scan lines.
 struct FrameReport {

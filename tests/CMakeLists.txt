@@ -17,6 +17,7 @@ add_executable(storm_tests
   test_dynablox.cpp
   test_external.cpp
   test_gridnet.cpp
+  test_bev_blobs.cpp
   test_hardening.cpp
   test_harness.cpp
   test_lab_worlds.cpp
