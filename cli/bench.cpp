@@ -347,7 +347,7 @@ int bench_gridnet(int argc, char** argv) {
     for (size_t k = 2; k < 10; ++k) {
       pil.emplace_back();
       vel.emplace_back();
-      models::make_sample(c.bev, in, k, c.history, pil.back(), vel.back());
+      models::make_sample(c.bev, in, k, c.history, pil.back(), vel.back(), c.aligned == 1, c.stride);
     }
     models::Batch b = models::make_batch(c.bev, pil, vel);
     b.target.assign(8 * static_cast<size_t>(c.bev.cells * c.bev.cells), 0.f);

@@ -29,13 +29,18 @@ struct EvalCounts {
   size_t blobs = 0, false_blobs = 0;         // blobs: components of >= min_cells cells
   size_t far_blobs = 0;                      // false and more than 1 m from every actor, moving or not
   size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
+  size_t few_missed = 0, few_recovered = 0;  // of the misses, movers with fewer than kFewReturns returns
   EvalCounts& operator+=(const EvalCounts& o) {
     scans += o.scans, tp += o.tp, fp += o.fp, fn += o.fn, blobs += o.blobs, false_blobs += o.false_blobs;
     far_blobs += o.far_blobs, visible += o.visible, ng_missed += o.ng_missed, recovered += o.recovered;
-    ng_hit += o.ng_hit;
+    ng_hit += o.ng_hit, few_missed += o.few_missed, few_recovered += o.few_recovered;
     return *this;
   }
 };
+
+// A mover seen by fewer returns than this is a "few" miss: under the occupancy grid's clusters,
+// and one or two cells in GridNet's grid.
+constexpr int kFewReturns = 10;
 
 double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
 
@@ -91,6 +96,7 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
       bool rec = false;
       for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
       n.recovered += rec;
+      if (t->returns < kFewReturns) ++n.few_missed, n.few_recovered += rec;
     }
   }
 }
@@ -107,7 +113,9 @@ static VerbOptions evaluate_verb_options() {
       "IoU against the targets, blobs and false blobs per scan (a blob: a component of --min-cells\n"
       "cells at --threshold; false: no moving actor's centre within --gate), and of the visible\n"
       "movers storm-ng misses (no track within --gate), the share a GridNet blob within --gate\n"
-      "would recover. far/s: false blobs more than 1 m from every actor, moving or not. Choose thresholds on val; report test.\n\n"
+      "would recover. far/s: false blobs more than 1 m from every actor, moving or not. The last two\n"
+      "columns: the misses seen by fewer than 10 returns, and how many of them a blob recovers.\n"
+      "Choose thresholds on val; report test.\n\n"
       "example:\n  storm evaluate data/gridnet --model models/gridnet.pt --splits val,test\n");
   auto add = opts.add();
   add("model", "model file", cxxopts::value<std::string>()->default_value("models/gridnet.pt"));
@@ -142,13 +150,14 @@ int cmd_evaluate(int argc, char** argv) {
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
   const bool per_sequence = r.count("per-sequence") > 0;
   const auto row = [](const std::string& what, const EvalCounts& n) {
-    fmt::print("{:<24} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>6.2f} {:>8} {:>8} {:>5} {:>4.0f}%\n",
-               what.substr(0, 24), n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp),
-               ratio(n.tp, n.tp + n.fn), ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans),
-               ratio(n.far_blobs, n.scans), n.visible, n.ng_missed, n.recovered, 100 * ratio(n.recovered, n.ng_missed));
+    fmt::print(
+        "{:<24} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>6.2f} {:>8} {:>8} {:>5} {:>4.0f}% {:>6} {:>5}\n",
+        what.substr(0, 24), n.scans, ratio(n.tp, n.tp + n.fp + n.fn), ratio(n.tp, n.tp + n.fp),
+        ratio(n.tp, n.tp + n.fn), ratio(n.blobs, n.scans), ratio(n.false_blobs, n.scans), ratio(n.far_blobs, n.scans),
+        n.visible, n.ng_missed, n.recovered, 100 * ratio(n.recovered, n.ng_missed), n.few_missed, n.few_recovered);
   };
-  fmt::print("{:<24} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>6} {:>8} {:>8} {:>10}\n", "split", "scans", "IoU", "P",
-             "R", "blobs/s", "false/s", "far/s", "visible", "ng miss", "recovered");
+  fmt::print("{:<24} {:>6} {:>6} {:>6} {:>6} {:>8} {:>8} {:>6} {:>8} {:>8} {:>10} {:>12}\n", "split", "scans", "IoU",
+             "P", "R", "blobs/s", "false/s", "far/s", "visible", "ng miss", "recovered", "<10 returns");
   for (const auto& split : splits) {
     const auto seqs = models::list_sequences(dataset / split);
     if (seqs.empty()) throw InputError(fmt::format("{}: no complete sequences", (dataset / split).string()));

@@ -48,18 +48,21 @@ static VerbOptions train_verb_options() {
   add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("2"));
   add("max-minutes", "stop after the epoch that passes this wall time", cxxopts::value<double>());
   add("resume", "continue from <out>.ckpt");
+  add("small-movers", "weigh the target cells of movers seen in fewer than N cells by N / cells (0: the paper's loss)",
+      cxxopts::value<int>()->default_value("0"));
+  add("small-weight", "the largest such weight", cxxopts::value<double>()->default_value("4"));
+  add("unaligned", "each scan of the history in the grid of its own sensor position, not the current one's "
+      "(the comparison for the ego-aligned input; a model file says which it takes)");
+  add("stride", "scans between two of GridNet's T = 3 (1: the last three; 3: 0.6 s of history at 10 Hz)",
+      cxxopts::value<int>()->default_value("1"));
   add("quiet", "no progress bar");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dataset", "DATASET");
   return opts;
 }
 
-int cmd_train(int argc, char** argv) {
-  VerbOptions opts = train_verb_options();
-  const auto parsed = opts.parse(argc, argv);
-  if (!parsed) return 0;
-  const auto& r = *parsed;
-  const std::string dataset = one_positional(r, "dataset", "name one dataset folder (storm dataset writes one)");
+// The flags of storm train as training options and the new network's configuration (checked).
+static models::TrainOptions train_options(const cxxopts::ParseResult& r, models::GridNetConfig& config) {
   models::TrainOptions o;
   o.epochs = r["epochs"].as<int>();
   o.batch = r["batch"].as<int>();
@@ -68,6 +71,16 @@ int cmd_train(int argc, char** argv) {
   o.threads = r["threads"].as<int>();
   o.resume = r.count("resume") > 0;
   if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
+  if (r.count("unaligned")) config.aligned = 0;
+  config.stride = r["stride"].as<int>();
+  if (config.stride < 1 || config.stride > 10)
+    throw UsageError(fmt::format("--stride {}: allowed 1 .. 10 scans", config.stride));
+  o.small_cells = r["small-movers"].as<int>();
+  o.small_weight = r["small-weight"].as<double>();
+  if (o.small_cells < 0 || o.small_cells > 1000)
+    throw UsageError(fmt::format("--small-movers {}: allowed 0 (off) .. 1000 cells", o.small_cells));
+  if (!(o.small_weight >= 1 && o.small_weight <= 100))
+    throw UsageError(fmt::format("--small-weight {}: allowed 1 .. 100", o.small_weight));
   if (o.epochs < 1 || o.epochs > 1000)
     throw UsageError(fmt::format("--epochs {}: allowed 1 .. 1000", o.epochs));
   if (o.batch < 1 || o.batch > 256) throw UsageError(fmt::format("--batch {}: allowed 1 .. 256", o.batch));
@@ -75,6 +88,17 @@ int cmd_train(int argc, char** argv) {
     throw UsageError(fmt::format("--lr {}: allowed (0, 1)", o.learning_rate));
   if (o.threads < 1 || o.threads > 256)
     throw UsageError(fmt::format("--threads {}: allowed 1 .. 256", o.threads));
+  return o;
+}
+
+int cmd_train(int argc, char** argv) {
+  VerbOptions opts = train_verb_options();
+  const auto parsed = opts.parse(argc, argv);
+  if (!parsed) return 0;
+  const auto& r = *parsed;
+  const std::string dataset = one_positional(r, "dataset", "name one dataset folder (storm dataset writes one)");
+  models::GridNetConfig config;
+  models::TrainOptions o = train_options(r, config);
   const std::string out = r["out"].as<std::string>();
   if (!fs::is_directory(fs::path(dataset) / "train"))
     throw InputError(fmt::format("{}: no train/ folder: not a dataset of storm dataset", dataset));
@@ -118,7 +142,7 @@ int cmd_train(int argc, char** argv) {
     bar->set_label(fmt::format("epoch {} loss {:.4f}", epoch, loss));
     bar->advance();
   };
-  const auto rep = models::train_gridnet(dataset, out, o);
+  const auto rep = models::train_gridnet(dataset, out, o, config);
   fmt::print(
       "trained {} parameters, {} epochs in {:.1f} min ({:.1f} samples/s); best epoch {}: val IoU {:.3f} "
       "precision {:.3f} recall {:.3f}; written {}\n",

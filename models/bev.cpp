@@ -173,6 +173,26 @@ std::vector<Eigen::Vector2d> dynamic_cells_to_detections(const BevConfig& c, con
   return out;
 }
 
+std::vector<float> small_mover_weights(const BevConfig& c, const std::vector<uint8_t>& target, int full_cells,
+                                       double max_weight) {
+  std::vector<float> w(target.size(), 1.f);
+  if (full_cells <= 1 || max_weight <= 1) return w;
+  const std::vector<float> prob(target.begin(), target.end());
+  std::vector<int> component;
+  dynamic_cells_to_detections(c, Eigen::Vector2d::Zero(), prob, 0.5f, 1, &component);
+  std::vector<int> size;
+  for (const int k : component)
+    if (k >= 0) {
+      if (static_cast<size_t>(k) >= size.size()) size.resize(static_cast<size_t>(k) + 1, 0);
+      ++size[static_cast<size_t>(k)];
+    }
+  for (size_t q = 0; q < w.size(); ++q)
+    if (component[q] >= 0)
+      w[q] = static_cast<float>(
+          std::clamp(static_cast<double>(full_cells) / size[static_cast<size_t>(component[q])], 1.0, max_weight));
+  return w;
+}
+
 std::vector<Eigen::Vector2d> split_at_peaks(const BevConfig& c, const Eigen::Vector2d& center,
                                             const std::vector<float>& prob, double radius,
                                             std::vector<int>& component) {

@@ -72,6 +72,13 @@ std::vector<uint8_t> visible_target_grid(const BevConfig& c, const Eigen::Vector
                                          const Eigen::Vector3d& sensor_position,
                                          const std::vector<Eigen::Vector3d>& returns);
 
+/// Per-cell loss weights of a target grid: a target cell in a component (8-neighbours) of n cells
+/// weighs clamp(full_cells / n, 1, max_weight), every other cell 1. A mover seen by a few beams (a
+/// person behind a table or another person) is what the occupancy grid loses; with these weights
+/// its one or two cells count about as much as a fully seen mover's five or six.
+std::vector<float> small_mover_weights(const BevConfig& c, const std::vector<uint8_t>& target, int full_cells,
+                                       double max_weight);
+
 /// 1 inside the radius (cells the loss and the output use).
 std::vector<uint8_t> radius_mask(const BevConfig& c);
 

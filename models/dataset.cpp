@@ -93,13 +93,16 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c, bool points) {
 }
 
 void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
-                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities) {
+                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities, bool aligned,
+                 int stride) {
   pillars.clear();
   velocities.clear();
   const Eigen::Vector2d center = grid_center(c, scans[k].T_world_sensor.translation());
   for (int t = history - 1; t >= 0; --t) {
-    const size_t j = k >= static_cast<size_t>(t) ? k - static_cast<size_t>(t) : 0;
-    pillars.push_back(pillarize(c, scans[j], center));
+    const size_t back = static_cast<size_t>(t) * static_cast<size_t>(stride);
+    const size_t j = k >= back ? k - back : 0;
+    pillars.push_back(
+        pillarize(c, scans[j], aligned ? center : grid_center(c, scans[j].T_world_sensor.translation())));
     velocities.push_back(scans[j].v_body);
   }
 }

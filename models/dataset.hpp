@@ -34,10 +34,12 @@ std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k);
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
 std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
 
-/// Sample k of a scan sequence: scans k-T+1 .. k (repeating scan 0 before the start) pillarised
-/// into scan k's grid.
+/// Sample k of a scan sequence: scans k-(T-1)s .. k-s, k (stride s; scan 0 repeated before the
+/// start) pillarised into scan k's grid (`aligned`), or each into the grid centred on its own
+/// sensor position.
 void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
-                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities);
+                 std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities, bool aligned = true,
+                 int stride = 1);
 
 /// Encodes / decodes a target grid file.
 std::string encode_target(const std::vector<uint8_t>& grid);

@@ -107,7 +107,13 @@ struct GridNet::Impl {
         from(b.target, {static_cast<int64_t>(b.batch), static_cast<int64_t>(cfg.bev.cells) * cfg.bev.cells});
     const Tensor m = radius_mask.unsqueeze(0).expand_as(z);
     const Tensor pw = torch::full({1}, kPosWeight);
-    const Tensor bce_map = torch::binary_cross_entropy_with_logits(z, y, {}, pw, at::Reduction::None);
+    Tensor bce_map = torch::binary_cross_entropy_with_logits(z, y, {}, pw, at::Reduction::None);
+    if (!b.weight.empty()) {
+      if (b.weight.size() != b.target.size())
+        throw std::invalid_argument(fmt::format("gridnet: {} cell weights for {} target cells", b.weight.size(),
+                                                b.target.size()));
+      bce_map = bce_map * from(b.weight, {z.size(0), z.size(1)});
+    }
     const Tensor bce = (bce_map * m).sum() / m.sum();
     const Tensor p = torch::sigmoid(z) * m;
     const Tensor inter = (p * y).sum(1), denom = p.sum(1) + (y * m).sum(1);
@@ -265,25 +271,27 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   Impl& m = *impl_;
   const auto& c = m.cfg.bev;
   center = grid_center(c, scan.T_world_sensor.translation());
+  const bool aligned = m.cfg.aligned == 1;
   auto encode_one = [&](const ScanInput& s) {
-    const Pillars p = pillarize(c, s, center);
+    const Pillars p = pillarize(c, s, aligned ? center : grid_center(c, s.T_world_sensor.translation()));
     const Batch b = make_batch(c, {{p}}, {{s.v_body}});
     const auto in = m.inputs(b);
     return m.net->encode(in.feats, in.mask, in.cells);
   };
-  if (!(center == m.cache_center)) {  // the grid moved a cell: the kept scans are re-encoded in it
+  if (aligned && !(center == m.cache_center)) {  // the grid moved a cell: the kept scans are re-encoded in it
     m.enc.clear();
     for (const auto& s : m.raw) m.enc.push_back(encode_one(s));
     m.cache_center = center;
   }
   m.raw.push_back(scan);
   m.enc.push_back(encode_one(scan));
-  while (static_cast<int>(m.raw.size()) > m.cfg.history) m.raw.pop_front(), m.enc.pop_front();
-  if (static_cast<int>(m.raw.size()) < m.cfg.history) return {};
+  const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);  // scans kept
+  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front();
+  if (m.raw.size() < span) return {};
   net::Enc e;
   std::vector<Tensor> cv, a, b2, z;
   std::vector<float> vel;
-  for (size_t t = 0; t < m.enc.size(); ++t) {
+  for (size_t t = 0; t < m.enc.size(); t += static_cast<size_t>(m.cfg.stride)) {
     cv.push_back(m.enc[t].canvas);
     a.push_back(m.enc[t].a);
     b2.push_back(m.enc[t].b);

@@ -22,11 +22,16 @@ struct GridNetConfig {
   BevConfig bev;
   int temporal = 1;       // 1: convolutional LSTM (the default); 0: the flat LSTM of the first model
   int history = 3;        // T scans
+  int stride = 1;         // scans between two of the T (1: the last T scans; 3: k, k-3, k-6, 0.6 s)
   int pfn_channels = 16;  // C
   int latent_channels = 16;    // temporal 0 only: the flat latent's channels at 1/8 resolution
   int velocity_features = 16;
   int lstm_hidden = 32;   // temporal 1: the state's channels at 1/4 resolution; 0: the LSTM's width
   int width = 32;  // encoder/decoder channels: W, 2W at 1/2 and 1/4 resolution, W and W/2 back up
+  // 1: every scan of the history is pillarised into the current scan's grid (ego-aligned, the
+  // default); 0: each into a grid centred on its own sensor position, axes still world-aligned
+  // (the sensor's translation is left to the velocity MLP, as the paper's input leaves it).
+  int aligned = 1;
   void validate() const;
 };
 
@@ -44,6 +49,7 @@ struct Batch {
   std::vector<int64_t> cells;                               // [B*T][P], cells^2 for padding
   std::vector<float> velocity;                              // [B*T][3]
   std::vector<float> target;                                // [B][cells^2] (training only)
+  std::vector<float> weight;  // [B][cells^2] per-cell BCE weights (training only; empty: all 1)
 };
 /// Packs samples (each a list of T Pillars and T velocities) into a batch.
 Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& samples,
@@ -81,7 +87,8 @@ class GridNet {
   /// Dynamic probability per cell for each sample of the batch: [B][cells^2].
   std::vector<std::vector<float>> predict(const Batch& batch);
   /// Loss (paper: 0.7 BCE with positive weight + 0.3 (1 - Dice), cells outside the radius
-  /// ignored) on a batch with targets.
+  /// ignored; the BCE of each cell times the batch's `weight` where it has one) on a batch with
+  /// targets.
   TrainStats loss(const Batch& batch);
   /// One Adam step on the batch.
   TrainStats train_step(const Batch& batch, double learning_rate);

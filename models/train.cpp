@@ -33,26 +33,32 @@ Loaded load_split(const fs::path& dir, const GridNetConfig& c) {
   return l;
 }
 
-Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::pair<size_t, size_t>>& which) {
+Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::pair<size_t, size_t>>& which,
+               const TrainOptions* weights = nullptr) {
   std::vector<std::vector<Pillars>> pil(which.size());
   std::vector<std::vector<Eigen::Vector3d>> vel(which.size());
   for (size_t i = 0; i < which.size(); ++i) {
-    // The sample's window of T scans with their points, read from disk (scan 0 repeated before
-    // the start, as make_sample does).
+    // The sample's window of T scans (stride apart) with their points, read from disk (scan 0
+    // repeated before the start, as make_sample does).
     const auto& [s, k] = which[i];
     std::vector<ScanInput> window;
     for (int t = c.history - 1; t >= 0; --t) {
-      const size_t j = k >= static_cast<size_t>(t) ? k - static_cast<size_t>(t) : 0;
+      const size_t back = static_cast<size_t>(t) * static_cast<size_t>(c.stride);
+      const size_t j = k >= back ? k - back : 0;
       window.push_back(l.seqs[s].scans[j]);
       window.back().points = read_points(l.seqs[s], j);
     }
-    make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i]);
+    make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i], c.aligned == 1);
   }
   Batch b = make_batch(c.bev, pil, vel);
   b.target.clear();
   for (const auto& [s, k] : which) {
     const auto& t = l.seqs[s].targets[k];
     b.target.insert(b.target.end(), t.begin(), t.end());
+    if (weights && weights->small_cells > 1) {
+      const auto w = small_mover_weights(c.bev, t, weights->small_cells, weights->small_weight);
+      b.weight.insert(b.weight.end(), w.begin(), w.end());
+    }
   }
   return b;
 }
@@ -129,7 +135,7 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
       for (int i = 0; i < o.batch; ++i)
         which.push_back(train.samples[order[static_cast<size_t>(st * o.batch + i)]]);
       const double lr = o.learning_rate * (epoch + 1 == o.epochs ? 0.3 : 1.0);  // a cooler last epoch
-      const TrainStats ts = model.train_step(batch_of(config, train, which), lr);
+      const TrainStats ts = model.train_step(batch_of(config, train, which, &o), lr);
       sum += ts.loss;
       seen += which.size();
       if (o.progress) o.progress(st + 1, steps, sum / (st + 1));
@@ -141,8 +147,11 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
       best_iou = v.iou;
       rep.best_epoch = epoch + 1;
       rep.best_val = v;
-      model.save(out, fmt::format("epoch {} of {}; val IoU {:.4f} precision {:.4f} recall {:.4f}", epoch + 1,
-                                  o.epochs, v.iou, v.precision, v.recall));
+      model.save(out, fmt::format("epoch {} of {}; val IoU {:.4f} precision {:.4f} recall {:.4f}{}", epoch + 1,
+                                  o.epochs, v.iou, v.precision, v.recall,
+                                  o.small_cells > 1 ? fmt::format("; small movers {} cells, weight <= {}",
+                                                                  o.small_cells, o.small_weight)
+                                                    : ""));
     }
     model.save(ckpt, fmt::format("{} {}", epoch + 1, best_iou), true);
     if (o.log)

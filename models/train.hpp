@@ -18,6 +18,10 @@ struct TrainOptions {
   int threads = 2;
   bool resume = false;                             // continue from <out>.ckpt
   double max_minutes = 0;                          // > 0: stop after the epoch that passes it
+  // Movers with few returns weigh more (models::small_mover_weights): a target cell of a component
+  // of n cells weighs clamp(small_cells / n, 1, small_weight). small_cells 0: the paper's loss.
+  int small_cells = 0;
+  double small_weight = 1;
   std::function<void(const std::string&)> log;     // one line per epoch
   std::function<void(int, int, double)> progress;  // step, steps of the epoch, loss
 };

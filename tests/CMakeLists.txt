@@ -18,6 +18,7 @@ add_executable(storm_tests
   test_external.cpp
   test_gridnet.cpp
   test_bev_blobs.cpp
+  test_gridnet_input.cpp
   test_hardening.cpp
   test_harness.cpp
   test_lab_worlds.cpp

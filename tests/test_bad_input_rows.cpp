@@ -78,6 +78,9 @@ TEST_CASE("bad input rows: CLI flags", "[bad-input]") {
   const auto m = (out / "m.pt").string();
   expect("train " + out.string() + " --out " + m + " --epochs 0", 2, "--epochs 0: allowed 1 .. 1000");
   expect("train " + out.string() + " --out " + m + " --epochs 1001", 2, "--epochs 1001: allowed 1 .. 1000");
+  expect("train " + out.string() + " --out " + m + " --stride 0", 2, "--stride 0: allowed 1 .. 10 scans");
+  expect("train " + out.string() + " --out " + m + " --small-movers -1", 2, "--small-movers -1: allowed 0 (off)");
+  expect("train " + out.string() + " --out " + m + " --small-weight 0.5", 2, "--small-weight 0.5: allowed 1 .. 100");
   CHECK_FALSE(fs::exists(m));
 }
 

@@ -1,4 +1,5 @@
-// GridNet's dynamic cells as 2D detections (models/bev.hpp): components and the split at peaks.
+// GridNet's dynamic cells as 2D detections (models/bev.hpp): components and the split at peaks; the
+// small-mover weights of the loss, which use the same components.
 #include <catch2/catch.hpp>
 
 #include <vector>
@@ -41,4 +42,23 @@ TEST_CASE("2D detections: components, their cells, and the split at probability 
   const auto one = models::split_at_peaks(c, center, prob, 0.7, whole);
   REQUIRE(one.size() == 1);
   CHECK(one[0].isApprox(blobs[0], 1e-6));
+}
+
+TEST_CASE("small-mover weights: the cells of a mover seen in few cells weigh full / n", "[gridnet]") {
+  models::BevConfig c;
+  const Vector2d center(0, 0);
+  std::vector<uint8_t> t(static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells), 0);
+  auto cell = [&](double x, double y) { return static_cast<size_t>(models::cell_of(c, center, Vector2d(x, y))); };
+  for (const double x : {0.1, 0.3, 0.5})  // a fully seen walker: 3 x 2 = 6 cells
+    for (const double y : {0.1, 0.3}) t[cell(x, y)] = 1;
+  t[cell(-2.1, 1.1)] = 1;  // one seen in 2 diagonal cells (one 8-connected component)
+  t[cell(-1.9, 1.3)] = 1;
+  t[cell(3.1, -3.1)] = 1;  // one seen in a single cell
+  const auto w = models::small_mover_weights(c, t, 6, 4.0);
+  CHECK(w[cell(0.3, 0.1)] == 1.f);             // 6 / 6
+  CHECK(w[cell(-2.1, 1.1)] == 3.f);            // 6 / 2
+  CHECK(w[cell(-1.9, 1.3)] == 3.f);
+  CHECK(w[cell(3.1, -3.1)] == 4.f);            // 6 / 1, capped at 4
+  CHECK(w[cell(1.1, 1.1)] == 1.f);             // not a target
+  CHECK(models::small_mover_weights(c, t, 0, 4.0) == std::vector<float>(t.size(), 1.f));  // off
 }

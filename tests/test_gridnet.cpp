@@ -138,7 +138,11 @@ TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical out
   }
   models::Batch b = models::make_batch(c.bev, pil, vel);
   b.target = target;
-  const double first = net.loss(b).loss;
+  const auto stats0 = net.loss(b);
+  const double first = stats0.loss;
+  b.weight.assign(b.target.size(), 2.f);  // per-cell weights scale each cell's BCE (small movers)
+  CHECK(net.loss(b).bce == Approx(2 * stats0.bce).epsilon(1e-5));
+  b.weight.clear();
   for (int step = 0; step < 300; ++step) net.train_step(b, 3e-3);
   const double last = net.loss(b).loss;
   INFO("loss " << first << " -> " << last);
