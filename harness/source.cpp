@@ -1,6 +1,7 @@
 // Simulated frame sources: a scenario file or the built-in demo room (recordings: recording.cpp).
 #include "harness/source.hpp"
 
+#include <cstdlib>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -176,8 +177,14 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
 
 std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth) {
   auto out = std::make_shared<std::vector<Eigen::Vector2d>>();
+  // Experiment (issue 17): STORM_ORACLE_MIN_RETURNS=N keeps only the movers seen by >= N returns,
+  // the ceiling of a GridNet that sees what a point-based network can see.
+  static const int min_returns = [] {
+    const char* e = std::getenv("STORM_ORACLE_MIN_RETURNS");
+    return e ? std::max(1, std::atoi(e)) : 1;
+  }();
   for (const auto& t : truth)
-    if (t.returns > 0 && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
+    if (t.returns >= min_returns && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
   return out;
 }
 
