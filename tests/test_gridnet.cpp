@@ -15,6 +15,7 @@
 #include "models/gridnet.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
+#include "gridnet_helpers.hpp"
 #include "sim_helpers.hpp"
 
 using namespace storm;
@@ -22,20 +23,6 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 namespace {
-
-// A small network for fast tests: 16 x 16 cells of 0.5 m.
-models::GridNetConfig tiny() {
-  models::GridNetConfig c;
-  c.bev.cells = 16;
-  c.bev.resolution = 0.5;
-  c.bev.radius = 4.0;
-  c.bev.max_points = 4;
-  c.pfn_channels = 8;
-  c.latent_channels = 4;
-  c.velocity_features = 4;
-  c.lstm_hidden = 16;
-  return c;
-}
 
 const std::string kModel = std::string(STORM_SOURCE_DIR) + "/models/gridnet.pt";
 
@@ -112,7 +99,7 @@ TEST_CASE("the loss equals a hand computation on 2 x 2 cells", "[gridnet]") {
 
 TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical outputs", "[gridnet]") {
   models::set_torch_threads(1);
-  auto c = tiny();
+  auto c = test::tiny_gridnet();
   SECTION("the convolutional LSTM (the default)") { c.temporal = 1; }
   SECTION("the flat LSTM of the first model") { c.temporal = 0; }
   models::GridNet net(c, 7);
@@ -168,7 +155,7 @@ TEST_CASE("GridNet overfits one tiny batch, and save -> load gives identical out
 TEST_CASE("model files: missing, truncated or foreign files are clear errors", "[gridnet][errors]") {
   const auto dir = test::temp_dir("gridnet-bad");
   CHECK_THROWS_WITH(models::GridNet::load((dir / "none.pt").string()), Catch::Contains("no such model file"));
-  models::GridNet net(tiny(), 1);
+  models::GridNet net(test::tiny_gridnet(), 1);
   net.save((dir / "m.pt").string());
   const std::string bytes = test::read_file(dir / "m.pt");
   test::write_text(dir / "cut.pt", bytes.substr(0, bytes.size() / 2));
@@ -187,7 +174,7 @@ TEST_CASE("model files: missing, truncated or foreign files are clear errors", "
   CHECK(models::GridNet::load(with_config("same.pt", "storm-gridnet/2 " + good + " temporal=1")).parameters() ==
         net.parameters());
   // A file without the key holds the flat LSTM (the first shipped model's), and loads as one.
-  auto flat_cfg = tiny();
+  auto flat_cfg = test::tiny_gridnet();
   flat_cfg.temporal = 0;
   models::GridNet flat(flat_cfg, 1);
   test::write_text(dir / "flat.pt", models::model_file("storm-gridnet/2 " + good, flat.archive()));

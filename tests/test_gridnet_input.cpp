@@ -10,6 +10,7 @@
 #include "models/dataset.hpp"
 #include "models/gridnet.hpp"
 #include "models/model_file.hpp"
+#include "gridnet_helpers.hpp"
 
 using namespace storm;
 using Eigen::Vector2d;
@@ -57,14 +58,7 @@ TEST_CASE("GridNet's input: aligned scans share the current grid, unaligned ones
 }
 
 TEST_CASE("an unaligned GridNet: its model file says so, and cached inference equals a batch", "[gridnet]") {
-  models::GridNetConfig cfg;
-  cfg.bev.cells = 16;
-  cfg.bev.resolution = 0.5;
-  cfg.bev.radius = 4.0;
-  cfg.bev.max_points = 4;
-  cfg.pfn_channels = 8;
-  cfg.velocity_features = 4;
-  cfg.lstm_hidden = 8;
+  models::GridNetConfig cfg = test::tiny_gridnet();
   cfg.width = 8;
   CHECK(models::config_string(cfg).find("aligned") == std::string::npos);  // the default: as before
   cfg.aligned = 0;
