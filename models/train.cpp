@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "models/dataset.hpp"
+#include "models/model_file.hpp"
 
 namespace storm::models {
 
@@ -117,7 +118,17 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
   if (o.resume && fs::exists(ckpt)) {
     model = GridNet::load(ckpt);
     std::istringstream card(model.card());
-    card >> first_epoch >> best_iou;  // the checkpoint's card: "<epochs done> <best IoU>"
+    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight>]".
+    int small_cells = 0;
+    double small_weight = 1;
+    card >> first_epoch >> best_iou >> small_cells >> small_weight;
+    const bool same_loss = (small_cells > 1 ? small_cells : 0) == (o.small_cells > 1 ? o.small_cells : 0) &&
+                           (o.small_cells <= 1 || small_weight == o.small_weight);
+    if (config_string(model.config()) != config_string(config) || !same_loss)
+      throw ModelError(fmt::format(
+          "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}): resume with "
+          "the flags it was started with",
+          ckpt, config_string(model.config()), small_cells, small_weight));
   }
   std::mt19937_64 rng(o.seed);
   size_t seen = 0;
@@ -153,7 +164,7 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
                                                                   o.small_cells, o.small_weight)
                                                     : ""));
     }
-    model.save(ckpt, fmt::format("{} {}", epoch + 1, best_iou), true);
+    model.save(ckpt, fmt::format("{} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight), true);
     if (o.log)
       o.log(fmt::format("epoch {}/{}: train loss {:.4f}; val IoU {:.3f} precision {:.3f} recall {:.3f}{}",
                         epoch + 1, o.epochs, sum / std::max(1, steps), v.iou, v.precision, v.recall,

@@ -308,6 +308,9 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   CHECK(out.find("1 epochs") != std::string::npos);  // stopped after the first
   std::tie(rc, out) = test::shell("train " + data + " --epochs 2 --threads 1 --quiet --resume --out " + b);
   REQUIRE(rc == 0);
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 2 --threads 1 --quiet --resume --stride 2 --out " + b);
+  CHECK(rc == 2);  // another network than the checkpoint's: refused, not trained on the wrong input
+  CHECK(out.find("resume with the flags it was started with") != std::string::npos);
   auto ma = models::GridNet::load(a + ".ckpt"), mb = models::GridNet::load(b + ".ckpt");
   std::vector<models::Pillars> pil;
   std::vector<Vector3d> vel;
