@@ -99,8 +99,7 @@ void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t
   velocities.clear();
   const Eigen::Vector2d center = grid_center(c, scans[k].T_world_sensor.translation());
   for (int t = history - 1; t >= 0; --t) {
-    const size_t back = static_cast<size_t>(t) * static_cast<size_t>(stride);
-    const size_t j = k >= back ? k - back : 0;
+    const size_t j = history_scan(k, t, stride);
     pillars.push_back(
         pillarize(c, scans[j], aligned ? center : grid_center(c, scans[j].T_world_sensor.translation())));
     velocities.push_back(scans[j].v_body);

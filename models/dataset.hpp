@@ -34,6 +34,12 @@ std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k);
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
 std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
 
+/// The scan of a sample's history: t scans of `stride` back from scan k (0 before the start).
+inline size_t history_scan(size_t k, int t, int stride) {
+  const size_t back = static_cast<size_t>(t) * static_cast<size_t>(stride);
+  return k >= back ? k - back : 0;
+}
+
 /// Sample k of a scan sequence: scans k-(T-1)s .. k-s, k (stride s; scan 0 repeated before the
 /// start) pillarised into scan k's grid (`aligned`), or each into the grid centred on its own
 /// sensor position.

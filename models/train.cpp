@@ -44,8 +44,7 @@ Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::p
     const auto& [s, k] = which[i];
     std::vector<ScanInput> window;
     for (int t = c.history - 1; t >= 0; --t) {
-      const size_t back = static_cast<size_t>(t) * static_cast<size_t>(c.stride);
-      const size_t j = k >= back ? k - back : 0;
+      const size_t j = history_scan(k, t, c.stride);
       window.push_back(l.seqs[s].scans[j]);
       window.back().points = read_points(l.seqs[s], j);
     }
