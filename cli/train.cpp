@@ -55,6 +55,8 @@ static VerbOptions train_verb_options() {
       "(the comparison for the ego-aligned input; a model file says which it takes)");
   add("stride", "scans between two of GridNet's T = 3 (1: the last three; 3: 0.6 s of history at 10 Hz)",
       cxxopts::value<int>()->default_value("1"));
+  add("free-space", "one more input channel per scan: the free space its rays cross at body height (a return "
+      "where an earlier scan saw through is a mover's; a model file says whether it takes it)");
   add("quiet", "no progress bar");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dataset", "DATASET");
@@ -72,6 +74,7 @@ static models::TrainOptions train_options(const cxxopts::ParseResult& r, models:
   o.resume = r.count("resume") > 0;
   if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
   if (r.count("unaligned")) config.aligned = 0;
+  if (r.count("free-space")) config.bev.free_space = 1;
   config.stride = r["stride"].as<int>();
   if (config.stride < 1 || config.stride > 10)
     throw UsageError(fmt::format("--stride {}: allowed 1 .. 10 scans", config.stride));

@@ -81,7 +81,51 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
     }
     a = e;
   }
+  if (c.free_space == 1) out.free = free_space_grid(c, scan, center);
   return out;
+}
+
+std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
+  const int g = c.cells;
+  std::vector<float> n(static_cast<size_t>(g) * static_cast<size_t>(g), 0.f);
+  const Eigen::Vector3d o = scan.T_world_sensor.translation();
+  // Grid coordinates (cells, continuous) of the sensor; each ray is walked cell by cell from the
+  // sensor's cell to the return's (Amanatides and Woo), the return's own cell not counted.
+  const double ou = (o.x() - center.x() + c.half()) / c.resolution,
+               ov = (o.y() - center.y() + c.half()) / c.resolution;
+  const int u0 = static_cast<int>(std::floor(ou)), v0 = static_cast<int>(std::floor(ov));
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (const auto& p : scan.points) {
+    const Eigen::Vector3d ps(p[0], p[1], p[2]);
+    const double r = ps.norm();
+    if (!std::isfinite(r) || r < c.min_range) continue;
+    const Eigen::Vector3d w = scan.T_world_sensor * ps;
+    const double du = (w.x() - o.x()) / c.resolution, dv = (w.y() - o.y()) / c.resolution, dz = w.z() - o.z();
+    const int su = du > 0 ? 1 : -1, sv = dv > 0 ? 1 : -1;
+    const double tdu = du != 0 ? std::abs(1.0 / du) : inf, tdv = dv != 0 ? std::abs(1.0 / dv) : inf;
+    double tu = du != 0 ? (su > 0 ? u0 + 1 - ou : ou - u0) * tdu : inf;
+    double tv = dv != 0 ? (sv > 0 ? v0 + 1 - ov : ov - v0) * tdv : inf;
+    int cu = u0, cv = v0;
+    const int steps = std::abs(static_cast<int>(std::floor(ou + du)) - u0) +
+                      std::abs(static_cast<int>(std::floor(ov + dv)) - v0);
+    double t0 = 0;
+    for (int s = 0; s < steps; ++s) {
+      const double t1 = std::min(tu, tv);
+      const double z = o.z() + 0.5 * (t0 + t1) * dz;
+      if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < g && cv < g)
+        n[static_cast<size_t>(cv) * static_cast<size_t>(g) + static_cast<size_t>(cu)] += 1.f;
+      if (tu < tv) {
+        cu += su;
+        tu += tdu;
+      } else {
+        cv += sv;
+        tv += tdv;
+      }
+      t0 = t1;
+    }
+  }
+  for (auto& x : n) x = 1.f - std::exp(-0.5f * x);
+  return n;
 }
 
 std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& center,

@@ -23,6 +23,10 @@ struct BevConfig {
   double z_min = -0.5, z_max = 3.5;  // m, world z of the points kept
   double min_range = 0.3;            // m from the sensor: its own platform
   double radius = 11.0;              // m: cells beyond are outside the loss and the output
+  // 1: each scan also gives one canvas channel of the free space its rays cross at body height
+  // (free_space_grid): a return where an earlier scan saw through is a mover's, however few its
+  // points. 0 (the default, and every model file without the key): points only.
+  int free_space = 0;
   [[nodiscard]] double half() const { return 0.5 * resolution * cells; }
 };
 
@@ -40,6 +44,7 @@ struct Pillars {
   std::vector<float> features;  // 9 * max_points * pillars, zero where a pillar has fewer points
   std::vector<float> mask;      // max_points * pillars: 1 for a real point
   std::vector<int64_t> cells;   // pillars
+  std::vector<float> free;      // cells^2: free_space_grid with the configuration's free_space 1; else empty
 };
 
 inline constexpr int kPointFeatures = 9;
@@ -56,8 +61,18 @@ Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, i
 /// Pillarises `scan` into the grid centred on `center` (world xy). Features per point, as in
 /// PointPillars: x, y, z in the grid frame (x, y scaled by 0.1, z by 0.5), intensity / 255, the
 /// offsets from the pillar's point mean (x5) and from the pillar's centre (x5). Pillars come in
-/// ascending cell order; points in scan order.
+/// ascending cell order; points in scan order. With c.free_space, also the scan's free_space_grid.
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center);
+
+/// World z between which a ray's crossing counts as free space: a person's body, above the floor
+/// returns' own cells and below the ceiling.
+inline constexpr double kFreeZLow = 0.3, kFreeZHigh = 2.0;
+
+/// Free space at body height in the grid centred on `center`: per cell, 1 - exp(-n / 2) for the n
+/// rays of `scan` (sensor to return, by the scan's pose) that cross the cell at a world z (mid-cell
+/// along the ray) within kFreeZLow .. kFreeZHigh, the return's own cell excluded. Returns nearer
+/// than min_range are no rays; cells^2 values, row-major.
+std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center);
 
 /// The target: 1 for every cell whose centre lies in the xy footprint of a moving actor's box
 /// (world frame min/max), grown to at least the cell that holds the box centre.

@@ -52,6 +52,8 @@ Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& sa
   b.mask.assign(n * N * P, 0.f);
   b.cells.assign(n * P, static_cast<int64_t>(c.cells) * c.cells);
   b.velocity.assign(n * 3, 0.f);
+  const size_t g2 = static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells);
+  if (c.free_space == 1) b.free.assign(n * g2, 0.f);
   size_t s_i = 0;
   for (size_t i = 0; i < samples.size(); ++i)
     for (size_t t = 0; t < samples[i].size(); ++t, ++s_i) {
@@ -65,6 +67,11 @@ Batch make_batch(const BevConfig& c, const std::vector<std::vector<Pillars>>& sa
       std::copy(p.cells.begin(), p.cells.end(), b.cells.begin() + static_cast<std::ptrdiff_t>(s_i * P));
       for (int k = 0; k < 3; ++k)
         b.velocity[s_i * 3 + static_cast<size_t>(k)] = static_cast<float>(velocities[i][t][k]);
+      if (c.free_space != 1) continue;
+      if (p.free.size() != g2)
+        throw std::invalid_argument(
+            fmt::format("gridnet: a scan of {} free-space cells, the grid has {}", p.free.size(), g2));
+      std::copy(p.free.begin(), p.free.end(), b.free.begin() + static_cast<std::ptrdiff_t>(s_i * g2));
     }
   return b;
 }
@@ -86,20 +93,26 @@ struct GridNet::Impl {
     radius_mask = from(mf, {static_cast<int64_t>(mf.size())});
   }
   struct In {
-    Tensor feats, mask, cells, vel;
+    Tensor feats, mask, cells, vel, free;
   };
   In inputs(const Batch& b) const {
-    const int64_t n = static_cast<int64_t>(b.batch) * b.history;
+    const int64_t n = static_cast<int64_t>(b.batch) * b.history, g = cfg.bev.cells;
+    if ((cfg.bev.free_space == 1) != !b.free.empty() ||
+        (!b.free.empty() && b.free.size() != static_cast<size_t>(n * g * g)))
+      throw std::invalid_argument(
+          fmt::format("gridnet: a batch with {} free-space values, the model takes {}", b.free.size(),
+                      cfg.bev.free_space == 1 ? n * g * g : 0));
     return {from(b.features, {n, kPointFeatures, b.max_points, b.pillars}),
             from(b.mask, {n, 1, b.max_points, b.pillars}), from(b.cells, {n, b.pillars}),
-            from(b.velocity, {static_cast<int64_t>(b.batch), b.history, 3})};
+            from(b.velocity, {static_cast<int64_t>(b.batch), b.history, 3}),
+            b.free.empty() ? Tensor() : from(b.free, {n, 1, g, g})};
   }
   Tensor logits(const Batch& b) {
     if (b.history != cfg.history)
       throw std::invalid_argument(
           fmt::format("gridnet: a batch of {} scans per sample, the model takes {}", b.history, cfg.history));
     const In in = inputs(b);
-    return net->decode(net->encode(in.feats, in.mask, in.cells), in.vel, b.batch);
+    return net->decode(net->encode(in.feats, in.mask, in.cells, in.free), in.vel, b.batch);
   }
   std::pair<Tensor, TrainStats> loss(const Batch& b) {
     const Tensor z = logits(b);
@@ -276,7 +289,7 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
     const Pillars p = pillarize(c, s, aligned ? center : grid_center(c, s.T_world_sensor.translation()));
     const Batch b = make_batch(c, {{p}}, {{s.v_body}});
     const auto in = m.inputs(b);
-    return m.net->encode(in.feats, in.mask, in.cells);
+    return m.net->encode(in.feats, in.mask, in.cells, in.free);
   };
   if (aligned && !(center == m.cache_center)) {  // the grid moved a cell: the kept scans are re-encoded in it
     m.enc.clear();

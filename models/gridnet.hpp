@@ -7,6 +7,8 @@
 // `temporal` 0 is the first shipped model's flat 256-wide LSTM. Differs from the paper: the
 // decoder also takes skips from every scan's encoder and, at full resolution, every scan's
 // pillar canvas (the scans are ego-aligned, so their differences show motion where it is).
+// With `free_space` 1 (bev.hpp) each scan's canvas has one more channel, the free space its rays
+// cross at body height.
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -48,6 +50,7 @@ struct Batch {
   std::vector<float> mask;                                  // [B*T][N][P]
   std::vector<int64_t> cells;                               // [B*T][P], cells^2 for padding
   std::vector<float> velocity;                              // [B*T][3]
+  std::vector<float> free;  // [B*T][cells^2]: each scan's free_space_grid (free_space 1 only; else empty)
   std::vector<float> target;                                // [B][cells^2] (training only)
   std::vector<float> weight;  // [B][cells^2] per-cell BCE weights (training only; empty: all 1)
 };

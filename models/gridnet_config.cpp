@@ -34,6 +34,9 @@ void GridNetConfig::validate() const {
   if (aligned != 0 && aligned != 1)
     throw std::invalid_argument(fmt::format(
         "gridnet: aligned = {}: allowed 1 (history in the current grid) or 0 (each scan in its own)", aligned));
+  if (bev.free_space != 0 && bev.free_space != 1)
+    throw std::invalid_argument(fmt::format(
+        "gridnet: free_space = {}: allowed 0 (points only) or 1 (and the rays' free space)", bev.free_space));
   if (temporal == 1 && lstm_hidden > 512)
     throw std::invalid_argument(fmt::format(
         "gridnet: a convolutional LSTM of {} state channels: allowed up to 512", lstm_hidden));
@@ -48,11 +51,11 @@ std::string config_string(const GridNetConfig& c) {
   return fmt::format(
       "storm-gridnet/2 resolution={} cells={} max_points={} z_min={} z_max={} min_range={} radius={} "
       "history={} "
-      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={} width={}{}{}{}",
+      "pfn_channels={} latent_channels={} velocity_features={} lstm_hidden={} width={}{}{}{}{}",
       c.bev.resolution, c.bev.cells, c.bev.max_points, c.bev.z_min, c.bev.z_max, c.bev.min_range,
       c.bev.radius, c.history, c.pfn_channels, c.latent_channels, c.velocity_features, c.lstm_hidden, c.width,
       c.temporal == 0 ? "" : fmt::format(" temporal={}", c.temporal), c.aligned == 1 ? "" : " aligned=0",
-      c.stride == 1 ? "" : fmt::format(" stride={}", c.stride));
+      c.stride == 1 ? "" : fmt::format(" stride={}", c.stride), c.bev.free_space == 0 ? "" : " free_space=1");
 }
 
 GridNetConfig parse_config(const std::string& s, const std::string& file) {
@@ -98,6 +101,8 @@ GridNetConfig parse_config(const std::string& s, const std::string& file) {
       c.temporal = static_cast<int>(v);
     else if (k == "stride")  // absent: 1, the only history before it existed
       c.stride = static_cast<int>(v);
+    else if (k == "free_space")  // absent: 0, points only, the only input before it existed
+      c.bev.free_space = static_cast<int>(v);
     else if (k == "aligned")  // absent: 1, the only input before it existed
       c.aligned = static_cast<int>(v);
     else if (k == "width")  // absent in files before it existed: 32, their size

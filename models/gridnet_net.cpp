@@ -12,13 +12,14 @@ namespace {
 // PointPillars' pillar feature net and scatter: a 1x1 convolution over the points' 9 features,
 // ReLU, max over the points of each pillar, each pillar's vector to its cell of the canvas.
 Tensor pillar_canvas(nn::Conv2d& pfn, int channels, int g, const Tensor& feats, const Tensor& mask,
-                     const Tensor& cells) {
+                     const Tensor& cells, const Tensor& free) {
   const int64_t n = feats.size(0), P = feats.size(3);
   Tensor x = torch::relu(pfn->forward(feats)) * mask;  // padded points -> 0, below every real ReLU output
   x = std::get<0>(x.max(2));                           // [n, C, P]
   Tensor canvas = torch::zeros({n, channels, static_cast<int64_t>(g) * g + 1}, x.options());
   canvas = canvas.scatter(2, cells.unsqueeze(1).expand({n, channels, P}), x);
-  return canvas.narrow(2, 0, static_cast<int64_t>(g) * g).view({n, channels, g, g});
+  canvas = canvas.narrow(2, 0, static_cast<int64_t>(g) * g).view({n, channels, g, g});
+  return free.defined() ? torch::cat({canvas, free}, 1) : canvas;  // free space: one more channel
 }
 
 // temporal 0: the first shipped model's network (models/README.md, "The network", v1).
@@ -31,8 +32,9 @@ struct LstmNet : Base {
   nn::ConvTranspose2d d3{nullptr}, d2{nullptr}, d1{nullptr};
 
   explicit LstmNet(const GridNetConfig& cfg) : c(cfg), g(cfg.bev.cells), g8(cfg.bev.cells / 8) {
-    const int C = c.pfn_channels, L = c.latent_channels, T = c.history, W = c.width;
-    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, C, 1)));
+    const int P = c.pfn_channels, C = P + c.bev.free_space, L = c.latent_channels, T = c.history, W = c.width;
+    // C: the canvas's channels, the pillar features' P and the free space's one when there
+    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, P, 1)));
     e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, W, 3).stride(2).padding(1)));
     e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(W, 2 * W, 3).stride(2).padding(1)));
     e3 = register_module("e3", nn::Conv2d(nn::Conv2dOptions(2 * W, L, 3).stride(2).padding(1)));
@@ -52,9 +54,9 @@ struct LstmNet : Base {
     head = register_module("head", nn::Conv2d(nn::Conv2dOptions(W, 1, 1)));
   }
 
-  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells) override {
+  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells, const Tensor& free) override {
     Enc e;
-    e.canvas = pillar_canvas(pfn, c.pfn_channels, g, feats, mask, cells);
+    e.canvas = pillar_canvas(pfn, c.pfn_channels, g, feats, mask, cells, free);
     e.a = torch::relu(e1->forward(e.canvas));
     e.b = torch::relu(e2->forward(e.a));
     e.z = torch::relu(e3->forward(e.b));
@@ -70,7 +72,7 @@ struct LstmNet : Base {
     x = torch::relu(d3->forward(torch::cat({x, e.z.reshape({B, T * L, g8, g8})}, 1)));
     x = torch::relu(d2->forward(torch::cat({x, e.b.reshape({B, T * 2 * W, 2 * g8, 2 * g8})}, 1)));
     x = torch::relu(d1->forward(torch::cat({x, e.a.reshape({B, T * W, 4 * g8, 4 * g8})}, 1)));
-    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, T * c.pfn_channels, g, g})}, 1)));
+    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, -1, g, g})}, 1)));
     return head->forward(x).view({B, static_cast<int64_t>(g) * g});
   }
 };
@@ -89,8 +91,9 @@ struct ConvLstmNet : Base {
   nn::ConvTranspose2d up2{nullptr}, up1{nullptr};
 
   explicit ConvLstmNet(const GridNetConfig& cfg) : c(cfg), g(cfg.bev.cells), H(cfg.lstm_hidden) {
-    const int C = c.pfn_channels, T = c.history, W = c.width;
-    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, C, 1)));
+    const int P = c.pfn_channels, C = P + c.bev.free_space, T = c.history, W = c.width;
+    // C: the canvas's channels, the pillar features' P and the free space's one when there
+    pfn = register_module("pfn", nn::Conv2d(nn::Conv2dOptions(kPointFeatures, P, 1)));
     e1 = register_module("e1", nn::Conv2d(nn::Conv2dOptions(C, W, 3).stride(2).padding(1)));
     e2 = register_module("e2", nn::Conv2d(nn::Conv2dOptions(W, 2 * W, 3).stride(2).padding(1)));
     gx = register_module("gx", nn::Conv2d(nn::Conv2dOptions(2 * W, 4 * H, 3).padding(1)));
@@ -107,9 +110,9 @@ struct ConvLstmNet : Base {
     gx->bias.narrow(0, H, H).fill_(1.0);
   }
 
-  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells) override {
+  Enc encode(const Tensor& feats, const Tensor& mask, const Tensor& cells, const Tensor& free) override {
     Enc e;
-    e.canvas = pillar_canvas(pfn, c.pfn_channels, g, feats, mask, cells);
+    e.canvas = pillar_canvas(pfn, c.pfn_channels, g, feats, mask, cells, free);
     e.a = torch::relu(e1->forward(e.canvas));
     e.b = torch::relu(e2->forward(e.a));
     e.z = gx->forward(e.b);
@@ -130,7 +133,7 @@ struct ConvLstmNet : Base {
     Tensor x = torch::relu(up2->forward(h));
     x = torch::relu(mix->forward(torch::cat({x, e.a.reshape({B, T * W, g2, g2})}, 1)));
     x = torch::relu(up1->forward(x));
-    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, T * c.pfn_channels, g, g})}, 1)));
+    x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, -1, g, g})}, 1)));
     return head->forward(x).view({B, static_cast<int64_t>(g) * g});
   }
 };

@@ -16,15 +16,17 @@ namespace storm::models::net {
 
 /// One scan's (or a batch of scans') encodings, what the inference cache keeps per scan.
 struct Enc {
-  torch::Tensor canvas;  // [n, C, g, g]: the pillar canvas
+  torch::Tensor canvas;  // [n, C (+1 with free_space), g, g]: the pillar canvas (and the free space)
   torch::Tensor a;       // [n, W, g/2, g/2]
   torch::Tensor b;       // [n, 2W, g/4, g/4]
   torch::Tensor z;       // lstm: [n, L, g/8, g/8]; convlstm: the input half of the gates [n, 4H, g/4, g/4]
 };
 
 struct Base : torch::nn::Module {
-  /// feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding).
-  virtual Enc encode(const torch::Tensor& feats, const torch::Tensor& mask, const torch::Tensor& cells) = 0;
+  /// feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding), free [n, 1, g, g] (free_space
+  /// 1; else undefined): one more canvas channel.
+  virtual Enc encode(const torch::Tensor& feats, const torch::Tensor& mask, const torch::Tensor& cells,
+                     const torch::Tensor& free) = 0;
   /// Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] ->
   /// logits [B, g*g].
   virtual torch::Tensor decode(const Enc& e, const torch::Tensor& vel, int64_t B) = 0;

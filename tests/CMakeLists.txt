@@ -19,6 +19,7 @@ add_executable(storm_tests
   test_gridnet.cpp
   test_bev_blobs.cpp
   test_gridnet_input.cpp
+  test_gridnet_free_space.cpp
   test_hardening.cpp
   test_harness.cpp
   test_lab_worlds.cpp

@@ -1,0 +1,128 @@
+// GridNet's free-space channel (models/bev.hpp free_space_grid, BevConfig::free_space): the cells a
+// scan's rays cross at body height, exact on single rays, and the network that takes them as one
+// more canvas channel (model file key, batch packing, cached inference equal to a batch).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "models/bev.hpp"
+#include "models/dataset.hpp"
+#include "models/gridnet.hpp"
+#include "models/model_file.hpp"
+#include "gridnet_helpers.hpp"
+
+using namespace storm;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+// A scan from a sensor at (0.05, 0.05, z) with the given sensor-frame points.
+models::ScanInput scan_at(double z, std::vector<std::array<float, 4>> points) {
+  models::ScanInput s;
+  s.T_world_sensor.translation() = Vector3d(0.05, 0.05, z);
+  s.points = std::move(points);
+  return s;
+}
+
+// The cells (row 56 of the default grid centred on the origin) with a value, by column.
+std::vector<int> free_columns(const std::vector<float>& f, int row = 56) {
+  std::vector<int> cols;
+  for (int col = 0; col < 112; ++col)
+    if (f[static_cast<size_t>(row * 112 + col)] > 0) cols.push_back(col);
+  return cols;
+}
+
+std::vector<int> range(int a, int b) {
+  std::vector<int> v;
+  for (int i = a; i <= b; ++i) v.push_back(i);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("free space: a ray at body height frees the cells from the sensor's to the one before its return",
+          "[gridnet]") {
+  const models::BevConfig c;  // 0.2 m cells, 112 x 112, centred on (0, 0): the sensor in cell (56, 56)
+  const Vector2d center(0, 0);
+  const float one = static_cast<float>(1 - std::exp(-0.5));
+  // Horizontal at z = 1 m, 2 m in +x: the return in column 66, columns 56 .. 65 crossed once.
+  auto f = models::free_space_grid(c, scan_at(1.0, {{2.f, 0.f, 0.f, 50.f}}), center);
+  CHECK(free_columns(f) == range(56, 65));
+  CHECK(f[56 * 112 + 60] == Approx(one));
+  double total = 0;
+  for (float x : f) total += x;
+  CHECK(total == Approx(10 * one));  // nothing off the ray's row
+  // Two rays through the same cells: 1 - exp(-1).
+  f = models::free_space_grid(c, scan_at(1.0, {{2.f, 0.f, 0.f, 50.f}, {1.f, 0.f, 0.f, 50.f}}), center);
+  CHECK(f[56 * 112 + 58] == Approx(1 - std::exp(-1.0)));
+  CHECK(f[56 * 112 + 62] == Approx(one));
+  // Down to the floor (z 1 -> 0 over 10 cells): mid-cell height 1 - (col + 0.5 - 56.25) / 10, so
+  // columns 63 .. 65 lie below 0.3 m, a floor return's own neighbourhood, not body height.
+  f = models::free_space_grid(c, scan_at(1.0, {{2.f, 0.f, -1.f, 50.f}}), center);
+  CHECK(free_columns(f) == range(56, 62));
+  // Above body height (z 2.5 m), nearer than min_range, or not finite: no free space.
+  f = models::free_space_grid(c, scan_at(2.5, {{2.f, 0.f, 0.f, 50.f}}), center);
+  CHECK(free_columns(f).empty());
+  f = models::free_space_grid(c, scan_at(1.0, {{0.2f, 0.f, 0.f, 50.f}, {NAN, 0.f, 0.f, 50.f}}), center);
+  CHECK(free_columns(f).empty());
+  // In -y (rows 55 down to 47, column 56), through another grid centre: the cells shift with it.
+  f = models::free_space_grid(c, scan_at(1.0, {{0.f, -2.f, 0.f, 50.f}}), Vector2d(0.2, 0));
+  std::vector<int> rows;
+  for (int row = 0; row < 112; ++row)
+    if (f[static_cast<size_t>(row * 112 + 55)] > 0) rows.push_back(row);
+  CHECK(rows == range(47, 56));
+  // pillarize carries it only when the configuration asks.
+  CHECK(models::pillarize(c, scan_at(1.0, {{2.f, 0.f, 0.f, 50.f}}), center).free.empty());
+  models::BevConfig cf = c;
+  cf.free_space = 1;
+  CHECK(models::pillarize(cf, scan_at(1.0, {{2.f, 0.f, 0.f, 50.f}}), center).free ==
+        models::free_space_grid(cf, scan_at(1.0, {{2.f, 0.f, 0.f, 50.f}}), center));
+}
+
+TEST_CASE("a free-space GridNet: its model file says so, and cached inference equals a batch", "[gridnet]") {
+  models::GridNetConfig cfg = test::tiny_gridnet();
+  cfg.width = 8;
+  CHECK(models::config_string(cfg).find("free_space") == std::string::npos);  // the default: as before
+  cfg.bev.free_space = 1;
+  const std::string line = models::config_string(cfg);
+  CHECK(line.find(" free_space=1") != std::string::npos);
+  CHECK(models::parse_config(line, "m.pt").bev.free_space == 1);
+  CHECK_THROWS_WITH(models::parse_config(line + " free_space=2", "m.pt"),
+                    Catch::Contains("free_space = 2: allowed 0"));
+  models::set_torch_threads(1);
+  // A sensor moving 0.5 m (one cell) per scan past a wall of returns 3 m to its side.
+  std::vector<models::ScanInput> scans(6);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    scans[k].T_world_sensor.translation() = Vector3d(0.5 * static_cast<double>(k), 0, 1);
+    scans[k].v_body = Vector3d(5, 0, 0);
+    for (int i = -4; i <= 4; ++i) scans[k].points.push_back({0.4f * static_cast<float>(i), 3.f, 0.f, 80.f});
+  }
+  for (const int aligned : {1, 0}) {
+    cfg.aligned = aligned;
+    models::GridNet net(cfg, 5);
+    Vector2d center;
+    std::vector<float> cached;
+    for (const auto& s : scans) cached = net.infer(s, center);
+    std::vector<models::Pillars> pil;
+    std::vector<Vector3d> vel;
+    models::make_sample(cfg.bev, scans, 5, 3, pil, vel, aligned == 1);
+    REQUIRE(pil[2].free.size() == 256);
+    models::Batch b = models::make_batch(cfg.bev, {pil}, {vel});
+    CHECK(b.free.size() == 3 * 256);
+    const auto batch = net.predict(b);
+    REQUIRE(cached.size() == batch[0].size());
+    for (size_t k = 0; k < cached.size(); ++k) CHECK(cached[k] == Approx(batch[0][k]).margin(1e-5));
+    // The channel matters: the same batch without free space gives other probabilities.
+    models::Batch blind = b;
+    std::fill(blind.free.begin(), blind.free.end(), 0.f);
+    const auto other = net.predict(blind);
+    double diff = 0;
+    for (size_t k = 0; k < other[0].size(); ++k) diff += std::abs(other[0][k] - batch[0][k]);
+    CHECK(diff > 1e-4);
+    // A batch without the channel is refused by name, not read past its end.
+    blind.free.clear();
+    CHECK_THROWS_WITH(net.predict(blind), Catch::Contains("free-space values, the model takes 768"));
+  }
+}
