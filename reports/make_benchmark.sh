@@ -25,7 +25,7 @@ $STORM suite scenarios/suites/ci.yaml --jobs 2 --quiet --out "$WORK/ci" | tee "$
 echo "== single-thread benchmarks"
 $STORM bench detector --cpu 1 | tee "$WORK/bench_detector.txt"
 $STORM bench detector --detector dynablox --cpu 1 | tee "$WORK/bench_dynablox.txt"
-$STORM bench gridnet --threads 1 --cpu 1 | tee "$WORK/bench_gridnet.txt"
+$STORM bench gridnet --model models/gridnet.pt --threads 1 --cpu 1 | tee "$WORK/bench_gridnet.txt"  # the shipped model, not a fresh default network
 
 for suite in paper ci; do
   cat > "$WORK/preamble-$suite.md" <<MD
@@ -63,7 +63,7 @@ mv "$WORK/report-ci" "$stage/ci"
   echo "\$ storm bench detector --detector dynablox --cpu 1"
   cat "$WORK/bench_dynablox.txt"
   echo
-  echo "\$ storm bench gridnet --threads 1 --cpu 1"
+  echo "\$ storm bench gridnet --model models/gridnet.pt --threads 1 --cpu 1"
   cat "$WORK/bench_gridnet.txt"
   echo '```'
   echo
