@@ -85,7 +85,7 @@ struct GridNet::Impl {
   // inference cache
   std::deque<ScanInput> raw;
   std::deque<net::Enc> enc;
-  Eigen::Vector2d cache_center = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::deque<Eigen::Vector2d> enc_center;  // each kept encoding's grid (aligned: redone when used elsewhere)
 
   explicit Impl(const GridNetConfig& c) : cfg(c), net(net::make(c)) {
     const auto m = models::radius_mask(c.bev);
@@ -276,7 +276,7 @@ TrainStats GridNet::train_step(const Batch& b, double lr) {
 void GridNet::reset_cache() {
   impl_->raw.clear();
   impl_->enc.clear();
-  impl_->cache_center = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  impl_->enc_center.clear();
 }
 
 std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center) {
@@ -291,20 +291,22 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
     const auto in = m.inputs(b);
     return m.net->encode(in.feats, in.mask, in.cells, in.free);
   };
-  if (aligned && !(center == m.cache_center)) {  // the grid moved a cell: the kept scans are re-encoded in it
-    m.enc.clear();
-    for (const auto& s : m.raw) m.enc.push_back(encode_one(s));
-    m.cache_center = center;
-  }
   m.raw.push_back(scan);
   m.enc.push_back(encode_one(scan));
+  m.enc_center.push_back(center);
   const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);  // scans kept
-  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front();
+  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front();
   if (m.raw.size() < span) return {};
   net::Enc e;
   std::vector<Tensor> cv, a, b2, z;
   std::vector<float> vel;
   for (size_t t = 0; t < m.enc.size(); t += static_cast<size_t>(m.cfg.stride)) {
+    // The grid moved a cell since this scan was encoded: re-encoded in the current one, only the T
+    // scans used (with a stride, the kept scans in between wait until they are used).
+    if (aligned && !(m.enc_center[t] == center)) {
+      m.enc[t] = encode_one(m.raw[t]);
+      m.enc_center[t] = center;
+    }
     cv.push_back(m.enc[t].canvas);
     a.push_back(m.enc[t].a);
     b2.push_back(m.enc[t].b);

@@ -96,10 +96,11 @@ class GridNet {
   /// One Adam step on the batch.
   TrainStats train_step(const Batch& batch, double learning_rate);
 
-  /// Inference with a cache: the encodings of the last T scans are kept while the grid centre
+  /// Inference with a cache: the encodings of the kept scans are reused while the grid centre
   /// (the sensor position snapped to the cell lattice) stays put, so a new scan costs one encoder
-  /// pass and T LSTM steps. Returns the probabilities for the newest scan's grid (empty until T
-  /// scans were seen) and its centre.
+  /// pass and T LSTM steps; when it moved, only the T scans used are re-encoded in the new grid.
+  /// Returns the probabilities for the newest scan's grid (empty until the history is full) and
+  /// its centre.
   std::vector<float> infer(const ScanInput& scan, Eigen::Vector2d& center);
   void reset_cache();
 
