@@ -11,6 +11,7 @@
 
 #include "detector/detector.hpp"
 #include "detector/storm_ng.hpp"
+#include "harness/detector_config.hpp"
 #include "cli/cli.hpp"
 #include "cli/options.hpp"
 #include "harness/frame_from_scan.hpp"
@@ -27,6 +28,7 @@
 #include "sim/person_detector.hpp"
 #include "sim/camera.hpp"
 #include "cli/bench.hpp"
+#include "harness/detector_config.hpp"
 
 namespace storm::cli {
 
@@ -184,6 +186,8 @@ static VerbOptions bench_mos_verb_options() {
       cxxopts::value<std::string>());
   add("scans", "scans to time (after 10 warm-up scans)", cxxopts::value<int>()->default_value("100"));
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
+  add("detector-config", "YAML overrides of the detector's configuration (detector/README.md)",
+      cxxopts::value<std::string>());
   return opts;
 }
 
@@ -218,7 +222,9 @@ int bench_mos(int argc, char** argv) {
   // The detector on the scans; Table III's rows per scan.
   std::unique_ptr<detector::Detector> det;
   try {
-    det = detector::make_detector(name);
+    det = r.count("detector-config")
+              ? detector::make_detector(name, load_detector_config(r["detector-config"].as<std::string>(), name))
+              : detector::make_detector(name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--detector {}", e.what()));
   }
@@ -252,12 +258,18 @@ int bench_mos(int argc, char** argv) {
         "    preprocessing, point map        {:.3f}\n    ever-free pass + TSDF           {:.3f}\n"
         "    clustering                      {:.3f}\n    tracking                        {:.3f}\n",
         mean(pre), mean(mos), mean(clustering), mean(fusion));
+  else if (name.rfind("lvdot", 0) == 0)
+    fmt::print(
+        "    cloud (crop, thinning, voxels)  {:.3f}\n    depth branch (DBSCAN, UV)       {:.3f}\n"
+        "    LiDAR DBSCAN                    {:.3f}\n    fusion, tracking, classifying   {:.3f}\n",
+        mean(pre), mean(mos), mean(clustering), mean(fusion));
   else
     fmt::print(
         "    pre-processing                  {:.3f}\n    MOS (de-skew, occupancy grid)   {:.3f}\n"
         "    clustering + filters            {:.3f}\n    tracking (Algorithm 1, EKF)     {:.3f}\n",
         mean(pre), mean(mos), mean(clustering), mean(fusion));
   fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
+  if (const std::string a = detector.activity(); !a.empty()) fmt::print("  stages               {}\n", a);
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "detector/detector.hpp"
+#include "detector/lvdot/lvdot.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -53,19 +55,28 @@ class DynabloxDetector final : public Detector {
   dynablox::Dynablox impl_;
 };
 
-// LV-DOT without its camera (detector/lvdot_nc.hpp): DBSCAN first, then motion against the
-// cluster five frames earlier, a planar Kalman filter and a person-size gate.
-// With its camera (lvdot): the same, plus the depth image's clusters and the person boxes.
-class LvdotNcDetector final : public Detector {
+// The original LV-DOT (detector/lvdot/lvdot.hpp): lvdot-nc with the depth image's branch (the
+// paper's LV-DOT NC: no colour image), lvdot with YOLO's person boxes too, lvdot-lidar the LiDAR
+// path alone.
+class LvdotDetector final : public Detector {
  public:
-  explicit LvdotNcDetector(const DetectorConfig& c) : impl_(c.lvdot) {}
+  LvdotDetector(std::string name, const DetectorConfig& c, lvdot::Use use) : name_(std::move(name)), impl_(c.lvdot, use) {}
   std::vector<Track> process(const Frame& f) override { return impl_.process(f); }
-  [[nodiscard]] std::string name() const override { return impl_.uses_camera() ? "lvdot" : "lvdot-nc"; }
+  [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] const StageTimes& last_times() const override { return impl_.last_times(); }
   [[nodiscard]] const InputWarnings& warnings() const override { return impl_.warnings(); }
+  [[nodiscard]] std::string activity() const override {
+    const auto& a = impl_.depth_activity();
+    const double n = static_cast<double>(std::max<size_t>(1, a.ticks));
+    return fmt::format("{} ticks; per tick: {:.2f} LiDAR boxes, {:.2f} depth DBSCAN boxes, {:.2f} UV boxes, {:.2f} visual "
+                       "boxes (both)",
+                       a.ticks, static_cast<double>(a.lidar_bboxes) / n, static_cast<double>(a.dbscan_bboxes) / n,
+                       static_cast<double>(a.uv_bboxes) / n, static_cast<double>(a.visual_bboxes) / n);
+  }
 
  private:
-  LvdotNc impl_;
+  std::string name_;
+  lvdot::Lvdot impl_;
 };
 
 std::string resolve_model(const std::string& path) {
@@ -176,11 +187,11 @@ const std::vector<std::string>& available_detectors() {
   return names;
 }
 
-bool uses_camera(const std::string& name) { return name == "lvdot"; }
+bool uses_camera(const std::string& name) { return name == "lvdot" || name == "lvdot-nc"; }
 bool uses_truth(const std::string& name) { return name == "storm-oracle"; }
 
 const std::vector<std::string>& diagnostic_detectors() {
-  static const std::vector<std::string> names = {"storm-oracle"};
+  static const std::vector<std::string> names = {"storm-oracle", "lvdot-lidar"};
   return names;
 }
 
@@ -188,11 +199,7 @@ DetectorConfig default_config(const std::string& name) {
   DetectorConfig c;
   if (name == "storm-ng") return c;
   if (name == "dynablox") return c;  // its own section, `dynablox` (the original's defaults)
-  if (name == "lvdot-nc") return c;  // its own section, `lvdot`
-  if (name == "lvdot") {             // the same section, with its camera branch on
-    c.lvdot.camera.use = true;
-    return c;
-  }
+  if (name == "lvdot-nc" || name == "lvdot" || name == "lvdot-lidar") return c;  // one section, `lvdot`
   if (name == "storm" || name == "storm-oracle") {  // STORM NG's defaults plus storm's fusion rules
     // Chosen on the validation seeds (models/README.md): without explained_2d a 2D cell beside a
     // person's new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict
@@ -205,8 +212,8 @@ DetectorConfig default_config(const std::string& name) {
     return c;
   }
   throw std::invalid_argument(
-      fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc, lvdot (and storm-oracle, a "
-                  "diagnostic fed with ground truth)",
+      fmt::format("detector '{}': allowed storm, storm-ng, dynablox, lvdot-nc, lvdot (and the diagnostics "
+                  "storm-oracle, fed with ground truth, and lvdot-lidar, LV-DOT's LiDAR path alone)",
                   name));
 }
 
@@ -220,7 +227,9 @@ std::unique_ptr<Detector> make_detector(const std::string& name, const DetectorC
   if (name == "storm") return std::make_unique<StormDetector>(config);
   if (name == "storm-oracle") return std::make_unique<StormOracleDetector>(config);
   if (name == "dynablox") return std::make_unique<DynabloxDetector>(config);
-  return std::make_unique<LvdotNcDetector>(config);
+  if (name == "lvdot-lidar") return std::make_unique<LvdotDetector>(name, config, lvdot::Use{false, false});
+  if (name == "lvdot-nc") return std::make_unique<LvdotDetector>(name, config, lvdot::Use{true, false});
+  return std::make_unique<LvdotDetector>(name, config, lvdot::Use{true, true});
 }
 
 }  // namespace storm::detector

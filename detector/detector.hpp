@@ -1,16 +1,16 @@
 #pragma once
 // The detector variants behind one interface (ARCHITECTURE.md): `storm-ng` (the OGM pipeline with
-// tracking), `dynablox` (the original Dynablox's pipeline on its own TSDF map: detector/dynablox/), `lvdot-nc` (LiDAR-only,
-// LV-DOT-style: DBSCAN clusters first, each called dynamic by its motion against five frames
-// earlier, planar Kalman filter, person-size gate), `storm` (STORM NG plus GridNet's 2D cells in
-// Algorithm 1's second loop, GridNet in its own thread beside the OGM pipeline).
+// tracking), `dynablox` (the original Dynablox's pipeline on its own TSDF map: detector/dynablox/),
+// `lvdot-nc` and `lvdot` (the original LV-DOT's pipeline, without and with YOLO's person boxes:
+// detector/lvdot/), `storm` (STORM NG plus GridNet's 2D cells in Algorithm 1's second loop,
+// GridNet in its own thread beside the OGM pipeline).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "detector/dynablox/config.hpp"
 #include "detector/frame.hpp"
-#include "detector/lvdot_nc.hpp"
+#include "detector/lvdot/config.hpp"
 #include "detector/storm_ng.hpp"
 #include "models/bev.hpp"
 
@@ -35,6 +35,8 @@ class Detector {
   [[nodiscard]] virtual const InputWarnings& warnings() const = 0;
   /// For views; costs a copy, so the harness asks only when it draws.
   [[nodiscard]] virtual FrameInsight insight() const { return {}; }
+  /// What its stages found over the run, one line for benches and logs (empty: nothing to say).
+  [[nodiscard]] virtual std::string activity() const { return {}; }
 };
 
 /// Every variant is configured by the same structs (MOS, clustering, tracking); each name has its
@@ -49,7 +51,7 @@ struct GridNetUse {
 };
 
 struct DetectorConfig : StormNgConfig {
-  LvdotConfig lvdot;         // lvdot-nc only: it has no occupancy grid
+  lvdot::Config lvdot;       // lvdot-nc, lvdot, lvdot-lidar: the original's own keys
   dynablox::Config dynablox; // dynablox only: the original's TSDF map and rules
   GridNetUse gridnet;  // storm only
 };
@@ -68,11 +70,12 @@ std::string model_path(const std::string& path);
 
 /// The names make_detector knows now.
 const std::vector<std::string>& available_detectors();
-/// Whether a built-in detector reads the frames' camera (lvdot): the harness renders it only then.
+/// Whether a built-in detector reads the frames' camera (lvdot, lvdot-nc): the harness renders it only then.
 bool uses_camera(const std::string& name);
 /// Whether a variant reads ground truth (Frame::truth_2d): storm-oracle only.
 bool uses_truth(const std::string& name);
-/// Variants outside `all` and the tables' methods: storm-oracle (storm with a perfect GridNet).
+/// Variants outside `all` and the tables' methods: storm-oracle (storm with a perfect GridNet) and
+/// lvdot-lidar (LV-DOT's LiDAR path alone: what the original's exec: reference ran).
 const std::vector<std::string>& diagnostic_detectors();
 
 }  // namespace storm::detector

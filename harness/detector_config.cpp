@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <type_traits>
 
 #include "scenarios/loader.hpp"
 #include "scenarios/yaml_reader.hpp"
@@ -24,71 +26,76 @@ void validated(const Reader& r, const YAML::Node& at, const Section& section, co
   }
 }
 
-// lvdot-nc: its one section, lvdot.
+// lvdot-nc, lvdot, lvdot-lidar: one section, lvdot, with the original's own keys
+// (detector/lvdot/config.hpp), so the detector keys of a detector_param.yaml carry over.
 void parse_lvdot(const Reader& r, const YAML::Node& sec, const std::string& w, detector::DetectorConfig& c) {
   r.only_keys(sec, {"lvdot"}, w);
-  if (const auto m = Reader::get(sec, "lvdot")) {
-    const std::string p = w + ".lvdot";
-    r.only_keys(m,
-                {"z_floor", "z_ceiling", "max_range", "downsample", "eps", "min_neighbours", "min_points",
-                 "history", "point_speed", "moving_share", "consecutive", "gate", "max_size_change",
-                 "max_extent_xy", "max_height", "min_height", "sigma_meas", "sigma_jerk", "max_coast", "camera"},
-                p);
-    auto& o = c.lvdot;
-    // Numbers and integers of a section `at` named `prefix`: lvdot's, then its camera's.
-    const YAML::Node* at = &m;  // a pointer: assigning a YAML::Node writes into the node it refers to
-    std::string prefix = p;
-    const auto num = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo) {
-      v = r.number(*at, key, prefix + "." + key, v, lo, hi, unit, open_lo);
-    };
-    const auto integer = [&](const char* key, int& v, int64_t lo, int64_t hi) {
-      if (const auto n = Reader::get(*at, key)) v = static_cast<int>(r.integer(n, prefix + "." + key, lo, hi));
-    };
-    num("z_floor", o.z_floor, -100.0, 100.0, "m", false);
-    num("z_ceiling", o.z_ceiling, -100.0, 100.0, "m", false);
-    num("max_range", o.max_range, 0.0, 100.0, "m", true);
-    num("downsample", o.downsample, 0.01, 1.0, "m", false);
-    num("eps", o.eps, 0.0, 2.0, "m", true);
-    integer("min_neighbours", o.min_neighbours, 1, 1000);
-    integer("min_points", o.min_points, 1, 100000);
-    integer("history", o.history, 1, 50);
-    num("point_speed", o.point_speed, 0.0, 100.0, "m/s", true);
-    num("moving_share", o.moving_share, 0.0, 1.0, "", true);
-    integer("consecutive", o.consecutive, 1, 50);
-    num("gate", o.gate, 0.0, 5.0, "m", true);
-    num("max_extent_xy", o.max_extent_xy, 0.0, 100.0, "m", true);
-    num("max_size_change", o.max_size_change, 0.0, 100.0, "m", true);
-    num("max_height", o.max_height, 0.0, 100.0, "m", true);
-    num("min_height", o.min_height, 0.0, 100.0, "m", false);
-    num("sigma_meas", o.sigma_meas, 0.0, 100.0, "m", true);
-    num("sigma_jerk", o.sigma_jerk, 0.0, 1000.0, "m/s^3", true);
-    num("max_coast", o.max_coast, 0.0, 10.0, "s", false);
-    if (const auto cam = Reader::get(m, "camera")) {  // lvdot's camera branch (lvdot-nc ignores it)
-      r.only_keys(cam,
-                  {"skip", "margin", "min_depth", "max_depth", "voxel", "voxel_points", "eps", "min_neighbours",
-                   "min_points", "max_object_xy", "max_object_z", "fuse_iou"},
-                  p + ".camera");
-      auto& k = o.camera;
-      at = &cam;  // from here on, num and integer read the camera section
-      prefix = p + ".camera";
-      integer("skip", k.skip, 1, 64);
-      integer("margin", k.margin, 0, 1000);
-      num("min_depth", k.min_depth, 0.0, 65.0, "m", false);
-      num("max_depth", k.max_depth, 0.0, 65.0, "m", true);
-      num("voxel", k.voxel, 0.01, 1.0, "m", false);
-      integer("voxel_points", k.voxel_points, 1, 100000);
-      num("eps", k.eps, 0.0, 2.0, "m", true);
-      integer("min_neighbours", k.min_neighbours, 1, 1000);
-      integer("min_points", k.min_points, 1, 100000);
-      num("max_object_xy", k.max_object_xy, 0.0, 100.0, "m", true);
-      num("max_object_z", k.max_object_z, 0.0, 100.0, "m", true);
-      num("fuse_iou", k.fuse_iou, 0.0, 0.999, "", false);
-    }
-    try {
-      o.validate();
-    } catch (const std::invalid_argument& e) {
-      r.fail_at(m, e.what());
-    }
+  const auto m = Reader::get(sec, "lvdot");
+  if (!m) return;
+  const std::string p = w + ".lvdot";
+  r.only_keys(m,
+              {"time_step", "body_to_lidar", "depth_scale_factor", "depth_min_value", "depth_max_value",
+               "depth_filter_margin", "depth_skip_pixel", "ground_height", "roof_height", "voxel_occupied_thresh",
+               "dbscan_min_points_cluster", "dbscan_search_range_epsilon", "lidar_DBSCAN_min_points",
+               "lidar_DBSCAN_epsilon", "downsample_threshold", "gaussian_downsample_rate",
+               "filtering_BBox_IOU_threshold", "max_match_range", "max_size_diff_range", "feature_weight",
+               "history_size", "fix_size_history_threshold", "fix_size_dimension_threshold", "kalman_filter_param",
+               "kalman_filter_averaging_frames", "frame_skip", "dynamic_velocity_threshold",
+               "dynamic_voting_threshold", "frames_force_dynamic", "frames_force_dynamic_check_range",
+               "dynamic_consistency_threshold", "target_constrain_size", "target_object_size", "max_object_size",
+               "random_seed", "ticks"},
+              p);
+  auto& o = c.lvdot;
+  const auto num = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo) {
+    v = r.number(m, key, p + "." + key, v, lo, hi, unit, open_lo);
+  };
+  const auto integer = [&](const char* key, auto& v, int64_t lo, int64_t hi) {
+    if (const auto n = Reader::get(m, key))
+      v = static_cast<std::remove_reference_t<decltype(v)>>(r.integer(n, p + "." + key, lo, hi));
+  };
+  const auto list = [&](const char* key, auto& v, double lo, double hi, const char* unit) {
+    if (const auto n = Reader::get(m, key)) v = r.vec<std::tuple_size_v<std::remove_reference_t<decltype(v)>>>(n, p + "." + key, lo, hi, unit);
+  };
+  num("time_step", o.time_step, 0.0, 1.0, "s", true);
+  list("body_to_lidar", o.body_to_lidar, -100.0, 100.0, "a row-major 4 x 4 transform");
+  num("depth_scale_factor", o.depth_scale_factor, 0.0, 1e6, "units per m", true);
+  num("depth_min_value", o.depth_min_value, 0.0, 60.0, "m", false);
+  num("depth_max_value", o.depth_max_value, 0.0, 60.0, "m", true);
+  integer("depth_filter_margin", o.depth_filter_margin, 0, 1000);
+  integer("depth_skip_pixel", o.depth_skip_pixel, 1, 64);
+  num("ground_height", o.ground_height, -100.0, 100.0, "m", false);
+  num("roof_height", o.roof_height, -100.0, 100.0, "m", false);
+  integer("voxel_occupied_thresh", o.voxel_occupied_thresh, 1, 100000);
+  integer("dbscan_min_points_cluster", o.dbscan_min_points_cluster, 1, 100000);
+  num("dbscan_search_range_epsilon", o.dbscan_search_range_epsilon, 0.0, 4.0, "m^2, a squared distance", true);
+  integer("lidar_DBSCAN_min_points", o.lidar_DBSCAN_min_points, 1, 100000);
+  num("lidar_DBSCAN_epsilon", o.lidar_DBSCAN_epsilon, 0.0, 4.0, "m^2, a squared distance", true);
+  integer("downsample_threshold", o.downsample_threshold, 1, 10000000);
+  integer("gaussian_downsample_rate", o.gaussian_downsample_rate, 1, 1000);
+  num("filtering_BBox_IOU_threshold", o.filtering_BBox_IOU_threshold, 0.0, 0.999, "", false);
+  num("max_match_range", o.max_match_range, 0.0, 100.0, "m", true);
+  num("max_size_diff_range", o.max_size_diff_range, 0.0, 100.0, "m", true);
+  list("feature_weight", o.feature_weight, 0.0, 1000.0, "weights of 3 position, 3 size, 3 cloud-centre entries");
+  integer("history_size", o.history_size, 2, 10000);
+  integer("fix_size_history_threshold", o.fix_size_history_threshold, 2, 10000);
+  num("fix_size_dimension_threshold", o.fix_size_dimension_threshold, 0.0, 100.0, "", false);
+  list("kalman_filter_param", o.kalman_filter_param, 1e-12, 1e6, "P0, Q pos / vel / acc, R pos / vel / acc");
+  integer("kalman_filter_averaging_frames", o.kalman_filter_averaging_frames, 1, 10000);
+  integer("frame_skip", o.frame_skip, 1, 10000);
+  num("dynamic_velocity_threshold", o.dynamic_velocity_threshold, 0.0, 100.0, "m/s", false);
+  num("dynamic_voting_threshold", o.dynamic_voting_threshold, 0.0, 1.0, "", false);
+  integer("frames_force_dynamic", o.frames_force_dynamic, 0, 10000);
+  integer("frames_force_dynamic_check_range", o.frames_force_dynamic_check_range, 1, 10000);
+  integer("dynamic_consistency_threshold", o.dynamic_consistency_threshold, 1, 10000);
+  if (const auto n = Reader::get(m, "target_constrain_size")) o.target_constrain_size = r.boolean(n, p + ".target_constrain_size");
+  list("target_object_size", o.target_object_size, 0.0, 100.0, "m: x, y, z widths");
+  list("max_object_size", o.max_object_size, 0.0, 100.0, "m: x, y, z widths");
+  integer("random_seed", o.random_seed, 0, 4294967295);
+  integer("ticks", o.ticks, 0, 100);
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail_at(m, e.what());
   }
 }
 
@@ -278,7 +285,7 @@ detector::DetectorConfig parse_detector_config(const std::string& yaml, const st
   const YAML::Node sec = Reader::get(root, name);
   if (!sec) return c;
   const std::string w = name;
-  if (name == "lvdot-nc" || name == "lvdot") {
+  if (name == "lvdot-nc" || name == "lvdot" || name == "lvdot-lidar") {
     parse_lvdot(r, sec, w, c);
     return c;
   }

@@ -24,6 +24,7 @@ add_executable(storm_tests
   test_harness.cpp
   test_lab_worlds.cpp
   test_lvdot.cpp
+  test_lvdot_uv.cpp
   test_mid360.cpp
   test_replay.cpp
   test_report.cpp

@@ -227,7 +227,8 @@ TEST_CASE("person detector model: detection rates, box noise and false boxes ove
   CHECK(sd == Approx(c.box_sigma * 40).epsilon(0.08));  // the box is 40 px wide
 }
 
-TEST_CASE("lvdot: a person walking out of the camera's view keeps the track on the LiDAR", "[camera][lvdot]") {
+TEST_CASE("lvdot: a person box makes a track dynamic at once; the LiDAR path needs its consistency ticks",
+          "[camera][lvdot]") {
   // The camera looks along +x from the LiDAR; its view ends at y = x tan(39.7 deg) = 2.9 m at x = 3.5 (the centre of the person).
   const auto dir = test::temp_dir("lvdot_handover");
   test::write_text(dir / "walk.yaml", R"(name: walk
@@ -242,9 +243,7 @@ actors:
   harness::SourceInfo info;
   auto src = harness::simulated_source((dir / "walk.yaml").string(), std::nullopt, 0, info, 0, true);
   auto lvdot = detector::make_detector("lvdot"), nc = detector::make_detector("lvdot-nc");
-  int in_view = 0, outside = 0, outside_found = 0, first_lvdot = -1, first_nc = -1;
-  uint32_t id_in_view = 0;
-  bool same_id = true;
+  int in_view = 0, outside = 0, first_lvdot = -1, first_nc = -1;
   for (uint64_t k = 0; k < src->frames(); ++k) {
     const harness::SourceFrame sf = src->get(k);
     REQUIRE(sf.frame.camera);
@@ -260,25 +259,19 @@ actors:
     const detector::Track* da = find(a);
     if (da && first_lvdot < 0) first_lvdot = static_cast<int>(k);
     if (find(b) && first_nc < 0) first_nc = static_cast<int>(k);
-    if (t.in_camera_view == 1) {
-      ++in_view;
-      if (da) id_in_view = da->id;
-    } else if (id_in_view != 0) {  // after leaving the view
-      ++outside;
-      outside_found += da != nullptr;
-      if (da && da->id != id_in_view) same_id = false;
-    }
+    (t.in_camera_view == 1 ? in_view : outside) += 1;
   }
-  INFO("frames in view " << in_view << ", outside " << outside << " (found " << outside_found
-                         << "); first detection lvdot " << first_lvdot << ", lvdot-nc " << first_nc);
+  INFO("frames in view " << in_view << ", outside " << outside << "; first detection lvdot " << first_lvdot
+                         << ", lvdot-nc " << first_nc);
   CHECK(in_view > 25);
   CHECK(outside > 15);
-  CHECK(id_in_view != 0);
-  CHECK(same_id);
-  CHECK(outside_found >= outside * 9 / 10);
-  // With the camera it is reported sooner: a person box makes a track dynamic at once.
-  CHECK(first_lvdot >= 0);
-  CHECK(first_lvdot < first_nc);
+  // A person box makes its 3D box human, so dynamic in the tick it is fused (the first scan's
+  // second tick has the first LiDAR boxes); without it, the vote needs a cluster five ticks back
+  // that moved, then 15 candidate ticks in a row: the fifth scan at the earliest.
+  CHECK(first_lvdot == 0);
+  CHECK(first_nc >= 4);
+  // Outside the view nothing is kept: the original has no coasting, and a track with no box in a
+  // tick is gone (measured: the track is lost near the far wall, lvdot and lvdot-nc alike).
 }
 
 TEST_CASE("bad sensors.camera values: file:line, the key and what is allowed", "[camera][scenarios]") {
@@ -334,18 +327,20 @@ TEST_CASE("lvdot without a camera frame is lvdot-nc, track for track", "[camera]
   CHECK(nc->name() == "lvdot-nc");
 }
 
-TEST_CASE("lvdot's camera keys in a detector configuration", "[camera][lvdot][config]") {
-  const auto c = harness::parse_detector_config(
-      "lvdot:\n  lvdot:\n    eps: 0.25\n    camera: {skip: 3, eps: 0.3, fuse_iou: 0.1}\n", "d.yaml", "lvdot");
-  CHECK(c.lvdot.camera.use);  // lvdot's own default
-  CHECK(c.lvdot.eps == 0.25);
-  CHECK(c.lvdot.camera.skip == 3);
-  CHECK(c.lvdot.camera.eps == 0.3);
-  CHECK(c.lvdot.camera.fuse_iou == 0.1);
-  CHECK(c.lvdot.camera.min_depth == 0.5);  // untouched: LV-DOT's
-  CHECK_FALSE(harness::parse_detector_config("", "d.yaml", "lvdot-nc").lvdot.camera.use);
-  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot:\n  lvdot:\n    camera: {skipp: 3}\n", "d.yaml", "lvdot"),
-                    Catch::Contains("d.yaml:3") && Catch::Contains("unknown key 'skipp' in lvdot.lvdot.camera"));
-  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot:\n  lvdot:\n    camera: {skip: 0}\n", "d.yaml", "lvdot"),
-                    Catch::Contains("lvdot.lvdot.camera.skip"));
+TEST_CASE("lvdot's depth keys in a detector configuration; the old keys are refused", "[camera][lvdot][config]") {
+  for (const char* name : {"lvdot", "lvdot-nc", "lvdot-lidar"}) {
+    const auto c = harness::parse_detector_config(
+        std::string(name) + ":\n  lvdot: {depth_skip_pixel: 3, dbscan_min_points_cluster: 12, depth_max_value: 4}\n",
+        "d.yaml", name);
+    CHECK(c.lvdot.depth_skip_pixel == 3);
+    CHECK(c.lvdot.dbscan_min_points_cluster == 12);
+    CHECK(c.lvdot.depth_max_value == 4.0);
+    CHECK(c.lvdot.depth_min_value == 0.5);  // untouched: LV-DOT's
+  }
+  // The keys of the re-implementation before the faithful one name what is allowed now.
+  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot:\n  lvdot:\n    camera: {skip: 3}\n", "d.yaml", "lvdot"),
+                    Catch::Contains("d.yaml:3") && Catch::Contains("unknown key 'camera' in lvdot.lvdot") &&
+                        Catch::Contains("depth_skip_pixel"));
+  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot:\n  lvdot:\n    depth_skip_pixel: 0\n", "d.yaml", "lvdot"),
+                    Catch::Contains("lvdot.lvdot.depth_skip_pixel = 0"));
 }

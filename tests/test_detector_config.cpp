@@ -49,22 +49,36 @@ TEST_CASE("detector config: defaults per variant, overrides, errors with file:li
         std::string(STORM_SOURCE_DIR) + "/detector/configs/example.yaml", name));
 }
 
-TEST_CASE("detector config: lvdot-nc's own section", "[detector][config]") {
+TEST_CASE("detector config: lvdot's section has the original's keys", "[detector][config][lvdot]") {
   const auto ex = harness::load_detector_config(
       std::string(STORM_SOURCE_DIR) + "/detector/configs/example.yaml", "lvdot-nc");
-  const detector::LvdotConfig def;
-  CHECK(ex.lvdot.eps == def.eps);  // the example lists the defaults
-  CHECK(ex.lvdot.history == def.history);
-  CHECK(ex.lvdot.min_height == def.min_height);
-  const auto c = harness::parse_detector_config("lvdot-nc:\n  lvdot: {history: 8, min_height: 0.0}\n",
-                                                "c.yaml", "lvdot-nc");
-  CHECK(c.lvdot.history == 8);
-  CHECK(c.lvdot.min_height == 0.0);
+  const detector::lvdot::Config def;
+  CHECK(ex.lvdot.lidar_DBSCAN_epsilon == def.lidar_DBSCAN_epsilon);  // the example lists the defaults
+  CHECK(ex.lvdot.feature_weight == def.feature_weight);
+  CHECK(ex.lvdot.kalman_filter_param == def.kalman_filter_param);
+  CHECK(ex.lvdot.body_to_lidar == def.body_to_lidar);
+  CHECK(ex.lvdot.dynamic_consistency_threshold == 15);  // detector_param.yaml's values
+  CHECK(ex.lvdot.gaussian_downsample_rate == 6);
+  const auto c = harness::parse_detector_config(
+      "lvdot:\n  lvdot: {frame_skip: 8, ground_height: 0.1, max_object_size: [2, 2, 2.5], random_seed: 7}\n",
+      "c.yaml", "lvdot");
+  CHECK(c.lvdot.frame_skip == 8);
+  CHECK(c.lvdot.ground_height == 0.1);
+  CHECK(c.lvdot.max_object_size[2] == 2.5);
+  CHECK(c.lvdot.random_seed == 7u);
   CHECK_THROWS_WITH(harness::parse_detector_config("lvdot-nc:\n  mos: {tau_u: 1}\n", "c.yaml", "lvdot-nc"),
                     Catch::Contains("c.yaml:2: unknown key 'mos' in lvdot-nc"));
+  CHECK_THROWS_WITH(harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    frame_skp: 3\n", "c.yaml", "lvdot-nc"),
+                    Catch::Contains("did you mean 'frame_skip'?"));
   CHECK_THROWS_WITH(
-      harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    z_ceiling: 0.1\n", "c.yaml", "lvdot-nc"),
-      Catch::Contains("c.yaml:3: lvdot.z_ceiling = 0.1: allowed above z_floor"));
+      harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    roof_height: 0.1\n", "c.yaml", "lvdot-nc"),
+      Catch::Contains("c.yaml:3: lvdot.roof_height = 0.1: allowed above ground_height"));
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    feature_weight: [1, 2]\n", "c.yaml", "lvdot-nc"),
+      Catch::Contains("c.yaml:3: lvdot-nc.lvdot.feature_weight must be a list of 9 numbers"));
+  CHECK_THROWS_WITH(
+      harness::parse_detector_config("lvdot-nc:\n  lvdot:\n    depth_skip_pixel: 0\n", "c.yaml", "lvdot-nc"),
+      Catch::Contains("c.yaml:3: lvdot-nc.lvdot.depth_skip_pixel = 0: allowed 1 .. 64"));
 }
 
 TEST_CASE("detector config: the moving-platform rules of the MOS", "[detector][config]") {

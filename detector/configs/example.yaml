@@ -68,27 +68,44 @@ dynablox:              # its own sections, Dynablox's names and defaults (detect
   tracking:
     min_track_duration: 0       # frames
     max_tracking_distance: 1.0  # m
-lvdot-nc:              # its own section: it has no occupancy grid (defaults shown)
-  lvdot:
-    z_floor: 0.15        # m, world: points at or below are the floor
-    z_ceiling: 2.8       # m, world: points above are the ceiling
-    max_range: 11.0      # m
-    downsample: 0.1      # m voxel, one mean point each
-    eps: 0.3             # m, DBSCAN neighbourhood
-    min_neighbours: 4    # DBSCAN core point
-    min_points: 6        # downsampled points per cluster
-    history: 5           # frames back for the motion test
-    point_speed: 0.4     # m/s: a point moved when nothing of the old cluster is this close per second
-    moving_share: 0.5    # share of moved points for a dynamic-looking cluster
-    consecutive: 3       # motion tests in a row to switch a track's status
-    gate: 1.0            # m, association distance
-    max_size_change: 0.5 # m per box side between frames
-    max_extent_xy: 1.2   # m, person-size gate
-    max_height: 2.2      # m
-    min_height: 0.6      # m
-    sigma_meas: 0.1      # m, Kalman measurement noise
-    sigma_jerk: 10.0     # m/s^3, process noise
-    max_coast: 0.3       # s
+lvdot-nc:              # lvdot and lvdot-lidar read the same section: the original LV-DOT's own keys
+  lvdot:               # (cfg/detector_param.yaml at 449bf2c; defaults shown; detector/lvdot/config.hpp)
+    time_step: 0.033                  # s, its four timers' period (3 ticks per 10 Hz scan)
+    body_to_lidar: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0.15,  0, 0, 0, 1]
+    depth_scale_factor: 1000          # depth units per metre
+    depth_min_value: 0.5              # m
+    depth_max_value: 5.0              # m
+    depth_filter_margin: 10           # px
+    depth_skip_pixel: 2               # px
+    ground_height: 0.2                # m, world
+    roof_height: 2.0                  # m, world
+    voxel_occupied_thresh: 5          # depth points per 0.1 m voxel
+    dbscan_min_points_cluster: 20     # depth DBSCAN
+    dbscan_search_range_epsilon: 0.05 # m^2: a squared distance, as the original compares it
+    lidar_DBSCAN_min_points: 10
+    lidar_DBSCAN_epsilon: 0.05        # m^2 (0.224 m)
+    downsample_threshold: 3500        # points above which the voxel grid runs
+    gaussian_downsample_rate: 6       # m, sigma of the random thinning (an integer)
+    filtering_BBox_IOU_threshold: 0.2
+    max_match_range: 0.5              # m
+    max_size_diff_range: 0.5          # m
+    feature_weight: [3.0, 3.0, 0.1, 0.5, 0.5, 0.05, 0, 0, 0]
+    history_size: 100
+    fix_size_history_threshold: 10
+    fix_size_dimension_threshold: 0.4
+    kalman_filter_param: [0.25, 0.01, 0.05, 0.05, 0.04, 0.3, 0.6]
+    kalman_filter_averaging_frames: 10
+    frame_skip: 5
+    dynamic_velocity_threshold: 0.2   # m/s
+    dynamic_voting_threshold: 0.8
+    frames_force_dynamic: 10
+    frames_force_dynamic_check_range: 30
+    dynamic_consistency_threshold: 15
+    target_constrain_size: true
+    target_object_size: [0.5, 0.5, 1.5]
+    max_object_size: [3.0, 3.0, 2.0]
+    random_seed: 1                    # ours: the thinning's generator (1: an unseeded rand())
+    ticks: 0                          # ours: timer ticks per scan (0: from the stamps)
 storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
   gridnet:
     model: models/gridnet.pt   # relative: from the working folder, then the source tree

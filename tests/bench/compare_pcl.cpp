@@ -7,7 +7,7 @@
 //   dynamic points, against pcl::EuclideanClusterExtraction with a k-d tree at the distance of
 //   two touching voxels' centres (0.2 m x sqrt(3)), on the points of the moving actors and on the
 //   whole scan.
-// - dbscan (detector/lvdot_nc.hpp): LV-DOT's DBSCAN on its 0.1 m downsampled cloud, against
+// - dbscan (detector/lvdot/dbscan.hpp): LV-DOT's DBSCAN on its 0.1 m downsampled cloud, against
 //   pcl::EuclideanClusterExtraction at eps (which is DBSCAN with one neighbour: the cheaper job).
 // - walk_voxels (detector/voxel_walk.hpp): the free-space rays of MOS, every point's ray through
 //   the 0.2 m grid, against pcl::VoxelGridOcclusionEstimation::occlusionEstimation (its ray
@@ -28,7 +28,8 @@
 #include <vector>
 
 #include "detector/clustering.hpp"
-#include "detector/lvdot_nc.hpp"
+#include "detector/lvdot/config.hpp"
+#include "detector/lvdot/dbscan.hpp"
 #include "detector/occupancy_grid.hpp"
 #include "detector/voxel_walk.hpp"
 #include "scenarios/builder.hpp"
@@ -119,16 +120,18 @@ int main(int argc, char** argv) {
     pcl_dyn += time_ms(5, [&] { pcl_euclidean(c_dyn, 0.2 * std::sqrt(3.0)); });
     ours_all += time_ms(3, [&] { detector::cluster_indices(all, 0.2); });
     pcl_all += time_ms(3, [&] { pcl_euclidean(c_all, 0.2 * std::sqrt(3.0)); });
-    // LV-DOT: floor and ceiling off, 0.1 m means, DBSCAN at its defaults.
-    const detector::LvdotConfig lv;
+    // LV-DOT: its height band, 0.1 m means, its LiDAR DBSCAN (radius sqrt(0.05) m, 10 points).
+    const detector::lvdot::Config lv;
     std::vector<Eigen::Vector3d> band;
     for (const auto& p : all)
-      if (p.z() > lv.z_floor && p.z() <= lv.z_ceiling) band.push_back(p);
-    const auto pts = downsampled(band, lv.downsample);
+      if (p.z() >= lv.ground_height && p.z() <= lv.roof_height) band.push_back(p);
+    const auto pts = downsampled(band, 0.1);
+    std::vector<Eigen::Vector3f> fpts;
+    for (const auto& p : pts) fpts.push_back(p.cast<float>());
     n_db += pts.size();
     const auto c_db = cloud_of(pts);
-    ours_db += time_ms(3, [&] { detector::dbscan(pts, lv.eps, lv.min_neighbours); });
-    pcl_db += time_ms(3, [&] { pcl_euclidean(c_db, lv.eps); });
+    ours_db += time_ms(3, [&] { detector::lvdot::dbscan(fpts, static_cast<float>(lv.lidar_DBSCAN_epsilon), lv.lidar_DBSCAN_min_points); });
+    pcl_db += time_ms(3, [&] { pcl_euclidean(c_db, std::sqrt(lv.lidar_DBSCAN_epsilon)); });
     // Free-space rays: the sensor to every point, through the 0.2 m grid of MOS.
     const Eigen::Vector3d origin = s.T_world_sensor.translation();
     const detector::OccupancyGrid grid(detector::GridConfig{}, origin);
