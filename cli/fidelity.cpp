@@ -1,6 +1,7 @@
 // storm fidelity: how close our tables come to the paper's (the paper suite, every cell beside the
-// paper's value, the calibration's bounds), and with --reference how close our dynablox comes to
-// the original Dynablox's recorded detections on the worlds they were recorded in.
+// paper's value, the calibration's bounds), and with --reference how close our dynablox (or, with
+// --original lvdot, our LV-DOT's LiDAR path) comes to the original's recorded detections on the
+// worlds they were recorded in.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -29,11 +30,43 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kOriginal = "dynablox-original";
+// An original whose detections were recorded on the paper suite, and ours that must give them.
+struct Original {
+  std::string name;      // --original
+  std::string label;     // the recorded detections' method name
+  std::string ours;      // our detector compared with it
+  std::string worlds;    // scenarios/reference/...: the worlds it was run on
+  std::string commit;    // ... as this project's commit made them
+  bool per_job = false;  // bounds per job (else per scenario, seeds summed)
+  double max_err = 0;    // bound on the position error's difference (0: none)
+  double min_near = 0;   // share of frames whose detections lie within 0.1 m of the original's
+};
 
-// Share of frames where two detectors reported the same positions (to 1 cm), over the frames
-// where either reported something.
-std::pair<size_t, size_t> same_frames(const fs::path& a, const fs::path& b) {
+const std::vector<Original>& originals() {
+  static const std::vector<Original> o = {
+      {"dynablox", "dynablox-original", "dynablox", "scenarios/reference", "e41f8a8", false, 0.02, 0},
+      {"lvdot", "lvdot-original", "lvdot-lidar", "scenarios/reference/19269b7", "19269b7", true, 0, 0.90}};
+  return o;
+}
+
+const Original& original(const std::string& name) {
+  for (const auto& o : originals())
+    if (o.name == name) return o;
+  throw UsageError(fmt::format("--original '{}': allowed dynablox, lvdot", name));
+}
+
+struct FrameAgreement {
+  size_t same = 0, near = 0, frames = 0;  // same positions to 1 cm; within 0.1 m; either reported
+  FrameAgreement& operator+=(const FrameAgreement& o) {
+    same += o.same, near += o.near, frames += o.frames;
+    return *this;
+  }
+};
+
+// Frames where two detectors reported the same positions (to 1 cm, and within 0.1 m in the
+// ground plane, each detection of either with one of the other's), over the frames where either
+// reported something.
+FrameAgreement same_frames(const fs::path& a, const fs::path& b) {
   const auto x = read_detections_csv(a.string()), y = read_detections_csv(b.string());
   std::map<long, std::vector<Eigen::Vector3d>> fa, fb;
   for (const auto& [stamp, tracks] : x->frames)
@@ -45,7 +78,16 @@ std::pair<size_t, size_t> same_frames(const fs::path& a, const fs::path& b) {
   for (const auto& [k, v] : fb) keys.push_back(k);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  size_t same = 0;
+  FrameAgreement out;
+  out.frames = keys.size();
+  const auto covered = [](const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+    for (const auto& u : from) {
+      bool any = false;
+      for (const auto& v : to) any = any || (u - v).head<2>().norm() <= 0.1;
+      if (!any) return false;
+    }
+    return true;
+  };
   for (const long k : keys) {
     auto p = fa[k], q = fb[k];
     const auto order = [](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
@@ -55,66 +97,73 @@ std::pair<size_t, size_t> same_frames(const fs::path& a, const fs::path& b) {
     std::sort(q.begin(), q.end(), order);
     bool eq = p.size() == q.size();
     for (size_t i = 0; eq && i < p.size(); ++i) eq = (p[i] - q[i]).norm() < 0.01;
-    same += eq;
+    out.same += eq;
+    out.near += p.size() == q.size() && covered(p, q) && covered(q, p);
   }
-  return {same, keys.size()};
+  return out;
 }
 
-// --reference: ours against the original, per scenario (seeds summed), both scorings.
-int reference_report(const SuiteOutcome& s, const fs::path& out) {
+// --reference: ours against the original, per scenario (seeds summed) or per job, both scorings.
+int reference_report(const SuiteOutcome& s, const fs::path& out, const Original& orig) {
   struct Sum {
     std::map<std::string, std::array<Counts, kCurvePoints>> paper, strict;
-    size_t same = 0, frames = 0;
-    std::string scenario;
+    FrameAgreement agree;
   };
   std::vector<std::string> order;
   std::map<std::string, Sum> by;
   for (const auto& jo : s.jobs) {
-    const std::string name = jo.result.source.name;
+    const std::string name = orig.per_job ? jo.job.id : jo.result.source.name;
     if (!by.count(name)) order.push_back(name);
     Sum& sum = by[name];
-    sum.scenario = jo.job.scenario_file;
     for (const auto& d : jo.result.detectors)
       for (int k = 0; k < kCurvePoints; ++k) {
         sum.paper[d.name][static_cast<size_t>(k)] += d.curve[static_cast<size_t>(k)];
         sum.strict[d.name][static_cast<size_t>(k)] += d.strict_curve[static_cast<size_t>(k)];
       }
     const fs::path dir = out / "jobs" / jo.job.id / "detections";
-    const auto [same, frames] = same_frames(dir / "dynablox.csv", dir / (file_name(kOriginal) + ".csv"));
-    sum.same += same;
-    sum.frames += frames;
+    sum.agree += same_frames(dir / (orig.ours + ".csv"), dir / (file_name(orig.label) + ".csv"));
   }
   bool pass = true;
   std::string md =
-      "| job | scoring | original P / R / err | ours P / R / err | difference | same frames |\n"
-      "|---|---|---|---|---|---|\n";
-  fmt::print("\nOur dynablox against the original Dynablox's detections (scenarios/reference/, the worlds of\n"
-             "e41f8a8), DistThresh 0.5 m, seeds summed. Bounds: precision and recall within +-0.05, position\n"
-             "error within +-0.02 m.\n\n");
-  fmt::print("{:<12} {:<7} {:>20} {:>20} {:>22} {:>12}\n", "job", "scoring", "original P/R/err", "ours P/R/err",
-             "diff P/R/err", "same frames");
+      "| job | scoring | original P / R / err | ours P / R / err | difference | same frames (1 cm) | frames within 0.1 m |\n"
+      "|---|---|---|---|---|---|---|\n";
+  std::string bounds = "precision and recall within +-0.05";
+  if (orig.max_err > 0) bounds += fmt::format(", position error within +-{:.2f} m", orig.max_err);
+  if (orig.min_near > 0) bounds += fmt::format(", detections within 0.1 m in >= {:.0f} % of the frames", 100 * orig.min_near);
+  fmt::print("\nOur {} against the original's detections ({}/, the worlds of {}), DistThresh 0.5 m, {}.\n"
+             "Bounds: {}.\n\n",
+             orig.ours, orig.worlds, orig.commit, orig.per_job ? "per job" : "seeds summed", bounds);
+  fmt::print("{:<14} {:<7} {:>20} {:>20} {:>22} {:>12} {:>12}\n", "job", "scoring", "original P/R/err", "ours P/R/err",
+             "diff P/R/err", "same frames", "within 0.1 m");
   for (const auto& name : order) {
     const Sum& sum = by.at(name);
+    const auto share = [&](size_t n) {
+      return sum.agree.frames ? 100.0 * static_cast<double>(n) / static_cast<double>(sum.agree.frames) : 100.0;
+    };
     for (const char* sc : {"strict", "paper"}) {
       const auto& c = std::string(sc) == "paper" ? sum.paper : sum.strict;
-      if (!c.count(kOriginal) || !c.count("dynablox")) continue;
-      const Metrics o = metrics(c.at(kOriginal)[static_cast<size_t>(kTableIdx[1])]);
-      const Metrics m = metrics(c.at("dynablox")[static_cast<size_t>(kTableIdx[1])]);
+      if (!c.count(orig.label) || !c.count(orig.ours)) continue;
+      const Metrics o = metrics(c.at(orig.label)[static_cast<size_t>(kTableIdx[1])]);
+      const Metrics m = metrics(c.at(orig.ours)[static_cast<size_t>(kTableIdx[1])]);
       const double dp = m.precision - o.precision, dr = m.recall - o.recall, de = m.pos_err - o.pos_err;
-      const bool ok = std::abs(dp) <= 0.05 + 1e-9 && std::abs(dr) <= 0.05 + 1e-9 && std::abs(de) <= 0.02 + 1e-9;
+      bool ok = std::abs(dp) <= 0.05 + 1e-9 && std::abs(dr) <= 0.05 + 1e-9;
+      if (orig.max_err > 0) ok = ok && std::abs(de) <= orig.max_err + 1e-9;
+      if (orig.min_near > 0) ok = ok && share(sum.agree.near) >= 100 * orig.min_near - 1e-9;
       pass = pass && ok;
-      const std::string share = fmt::format("{:.1f} %", sum.frames ? 100.0 * static_cast<double>(sum.same) / static_cast<double>(sum.frames) : 0.0);
-      fmt::print("{:<12} {:<7} {:>20} {:>20} {:>22} {:>12}{}\n", name, sc,
+      fmt::print("{:<14} {:<7} {:>20} {:>20} {:>22} {:>12} {:>12}{}\n", name, sc,
                  fmt::format("{:.2f}/{:.2f}/{:.2f}", o.precision, o.recall, o.pos_err),
                  fmt::format("{:.2f}/{:.2f}/{:.2f}", m.precision, m.recall, m.pos_err),
-                 fmt::format("{:+.2f}/{:+.2f}/{:+.3f}", dp, dr, de), share, ok ? "" : "  OUT OF BOUNDS");
-      md += fmt::format("| {} | {} | {:.2f} / {:.2f} / {:.2f} | {:.2f} / {:.2f} / {:.2f} | {:+.2f} / {:+.2f} / {:+.3f} | {} |\n",
-                        name, sc, o.precision, o.recall, o.pos_err, m.precision, m.recall, m.pos_err, dp, dr, de,
-                        share);
+                 fmt::format("{:+.2f}/{:+.2f}/{:+.3f}", dp, dr, de), fmt::format("{:.1f} %", share(sum.agree.same)),
+                 fmt::format("{:.1f} %", share(sum.agree.near)), ok ? "" : "  OUT OF BOUNDS");
+      md += fmt::format(
+          "| {} | {} | {:.2f} / {:.2f} / {:.2f} | {:.2f} / {:.2f} / {:.2f} | {:+.2f} / {:+.2f} / {:+.3f} | {:.1f} % | {:.1f} % |\n",
+          name, sc, o.precision, o.recall, o.pos_err, m.precision, m.recall, m.pos_err, dp, dr, de, share(sum.agree.same),
+          share(sum.agree.near));
     }
   }
   fmt::print("\nBounds: {}\n", pass ? "every job within them" : "NOT met (rows marked)");
-  common::write_file_atomic(out / "reference.md", "# Our dynablox against the original\n\n" + md + "\n");
+  common::write_file_atomic(out / "reference.md",
+                            fmt::format("# Our {} against the original\n\nBounds: {}.\n\n", orig.ours, bounds) + md + "\n");
   fmt::print("written: {}\n", (out / "reference.md").string());
   return pass ? 0 : 1;
 }
@@ -132,15 +181,20 @@ static VerbOptions fidelity_verb_options() {
       "Dynablox, mean |difference| <= 0.05, precision >= 0.95). Writes fidelity.md and fidelity.json\n"
       "(every cell of the paper's tables beside ours) into --out. Exit 1 when the bounds do not hold.\n\n"
       "--reference instead runs our dynablox on the worlds the original Dynablox's detections were\n"
-      "recorded in (scenarios/reference/) and compares with them frame by frame.\n\n"
+      "recorded in (scenarios/reference/) and compares with them frame by frame; with --original\n"
+      "lvdot, our LV-DOT's LiDAR path (lvdot-lidar) against the original LV-DOT's (scenarios/\n"
+      "reference/19269b7/), job by job: precision and recall within 0.05, and the same detections\n"
+      "(within 0.1 m) in at least 90 % of the frames.\n\n"
       "examples:\n  storm fidelity --jobs 2 --out out/fidelity\n"
-      "  storm fidelity --reference --jobs 2 --out out/fidelity-reference\n");
+      "  storm fidelity --reference --jobs 2 --out out/fidelity-reference\n"
+      "  storm fidelity --reference --original lvdot --jobs 2 --out out/fidelity-lvdot\n");
   auto add = opts.add();
   add_suite_flags(add);
   add("seeds", "comma-separated seeds (default 1,2,3)", cxxopts::value<std::string>()->default_value("1,2,3"));
   add("detector", "detectors, comma separated (default dynablox,storm-ng)",
       cxxopts::value<std::string>()->default_value("dynablox,storm-ng"));
   add("reference", "our dynablox against the original's recorded detections (scenarios/reference/)");
+  add("original", "with --reference: dynablox or lvdot", cxxopts::value<std::string>()->default_value("dynablox"));
   return opts;
 }
 
@@ -151,27 +205,30 @@ int cmd_fidelity(int argc, char** argv) {
   const auto& r = *parsed;
   SuiteOptions o = suite_options(r);
   const bool reference = r.count("reference") > 0;
+  if (r.count("original") && !reference) throw UsageError("--original: only with --reference");
+  const Original& orig = original(r["original"].as<std::string>());
   if (o.out.empty()) o.out = reference ? "out/fidelity-reference" : "out/fidelity";
   scenarios::SuiteSpec suite;
   if (reference) {
     suite.name = "reference";
-    suite.file = common::data_path("scenarios/reference/README.md");
-    suite.detectors = {"dynablox"};
+    suite.file = common::data_path(orig.worlds + "/README.md");
+    suite.detectors = {orig.ours};
     for (const char* n : {"humans_04", "humans_16", "humans_21", "humans_31", "quad_00", "quad_11", "quad_26"}) {
       scenarios::SuiteJob j;
       j.scenario = std::string(n) + ".yaml";
-      j.scenario_path = common::data_path(std::string("scenarios/reference/") + n + ".yaml");
+      j.scenario_path = common::data_path(orig.worlds + "/" + n + ".yaml");
       suite.jobs.push_back(j);
     }
-    const std::string dir = common::data_path("scenarios/reference/dynablox-original");
-    o.job_detectors = [dir](const SuiteJobSpec& job) {
+    const std::string dir = common::data_path(orig.worlds + "/" + orig.label);
+    const std::string label = orig.label;
+    o.job_detectors = [dir, label](const SuiteJobSpec& job) {
       const fs::path file = fs::path(dir) / (job.id + ".csv");
       if (!fs::exists(file))
         throw InputError(fmt::format("{}: no recorded detections of the original for job {} (they exist for seeds "
                                      "1, 2 and 3)",
                                      file.string(), job.id));
       DetectorSpec s;
-      s.name = kOriginal;
+      s.name = label;
       s.recorded = read_detections_csv(file.string());
       s.config_source = "recorded: " + file.string();
       return std::vector<DetectorSpec>{s};
@@ -194,13 +251,13 @@ int cmd_fidelity(int argc, char** argv) {
   const ReportData data = collect_report(runs);
   const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
   FidelityBounds b;
-  if (reference) b.method = kOriginal;
+  if (reference) b.method = orig.label;
   fmt::print("\n");
   print_fidelity(stdout, f, b);
   common::write_file_atomic(o.out / "fidelity.md", "# Fidelity\n\n" + fidelity_markdown(f, b));
   common::write_file_atomic(o.out / "fidelity.json", fidelity_json(f, b).dump(2) + "\n");
   fmt::print("written: {}, {}\n", (o.out / "fidelity.md").string(), (o.out / "fidelity.json").string());
-  if (reference) return reference_report(s, o.out);
+  if (reference) return reference_report(s, o.out, orig);
   return check_bounds(f, b).pass() ? 0 : 1;
 }
 

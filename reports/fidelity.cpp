@@ -79,6 +79,8 @@ std::string paper_method(const std::string& name) {
   for (const char* m : {"storm", "storm-ng", "dynablox", "lvdot", "lvdot-nc"})
     if (name == m) return name;
   if (name == "dynablox-original") return "dynablox";
+  // LV-DOT's LiDAR path (ours and the original's recorded one) beside the paper's LV-DOT NC.
+  if (name == "lvdot-original" || name == "lvdot-lidar") return "lvdot-nc";
   return "";
 }
 

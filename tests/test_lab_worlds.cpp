@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -186,4 +188,36 @@ TEST_CASE("storm fidelity --reference: our dynablox gives the original's detecti
   CHECK(out.find("Bounds: every job within them") != std::string::npos);
   CHECK(std::filesystem::exists(dir / "reference.md"));
   CHECK(std::filesystem::exists(dir / "fidelity.json"));
+}
+
+TEST_CASE("storm fidelity --reference --original lvdot: our LV-DOT's LiDAR path gives the original's detections",
+          "[fidelity][lvdot]") {
+  // The original LV-DOT's recorded detections (scenarios/reference/19269b7/lvdot-original/): ours
+  // reproduces them to the bit (the same thinning sequence, the same stages), so every frame of
+  // every job agrees to 1 cm, far inside the issue's bounds (P and R within 0.05, 90 % of the
+  // frames within 0.1 m).
+  const auto dir = test::temp_dir("fidelity-lvdot");
+  const auto [rc, out] = test::shell(
+      fmt::format("fidelity --reference --original lvdot --seeds 1 --seconds 20 --jobs 2 --quiet --out {}", dir.string()));
+  INFO(out);
+  CHECK(rc == 0);
+  CHECK(out.find("Bounds: every job within them") != std::string::npos);
+  size_t rows = 0, identical = 0;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("humans_", 0) != 0 && line.rfind("quad_", 0) != 0) continue;
+    ++rows;
+    identical += line.find("+0.00/+0.00/+0.000      100.0 %      100.0 %") != std::string::npos;
+  }
+  CHECK(rows == 14);  // 7 jobs, both scorings
+  CHECK(identical == rows);
+  CHECK(std::filesystem::exists(dir / "reference.md"));
+  // Bad flags name what is allowed.
+  auto [rc2, out2] = test::shell("fidelity --reference --original yolo --seeds 1 --seconds 1 --quiet --out " +
+                                 test::temp_dir("fidelity-bad").string());
+  CHECK(rc2 == 2);
+  CHECK(out2.find("--original 'yolo': allowed dynablox, lvdot") != std::string::npos);
+  std::tie(rc2, out2) = test::shell("fidelity --original lvdot --seeds 1 --seconds 1 --quiet");
+  CHECK(rc2 == 2);
+  CHECK(out2.find("--original: only with --reference") != std::string::npos);
 }

@@ -1,0 +1,24 @@
+name: quad_00
+description: >-
+  A quadcopter flies fast (up to 5 m/s) through the empty room (Table II, 0 obstacles; Fig. 5).
+seed: 100
+duration: 60.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  # The lab's way (scenarios/README.md, "The worlds"): obstacles added one after another,
+  # half of them set against one already standing, the others around the sensor.
+  random: {count: 0, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 1.0}   # 1 m: room for the flying quadcopter to pass the sensor's
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}   # on a quadcopter resting at the room centre
+  motion: {type: static}
+actors:
+  - kind: quadcopter
+    max_speed: 5.0
+    max_accel: 8.0
+    altitude: [1.0, 2.2]   # a pilot's band: above the tables, below the ceiling's 0.8 m
+    wall_margin: 0.2
+    path: {type: roam}
