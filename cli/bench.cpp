@@ -2,6 +2,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <numeric>
 #include <optional>
@@ -171,6 +172,24 @@ int bench_sim(int argc, char** argv) {
 }
 
 // storm bench mos's options and help.
+// storm bench detector's report: the per-scan time and each stage's mean, in the detector's words.
+static void print_stage_times(const std::string& name, int scans, const std::string& what,
+                              const std::vector<std::vector<double>>& t, size_t tracks) {
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); };
+  fmt::print("storm bench detector: {} on {} scans of {}, one thread on core {}\n", name, scans, what, sched_getcpu());
+  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(t[0]), percentile(t[0], 0.5),
+             percentile(t[0], 0.95));
+  using Labels = std::array<const char*, 4>;
+  const Labels labels = name == "dynablox" ? Labels{"preprocessing, point map", "ever-free pass + TSDF", "clustering", "tracking"}
+                        : name.rfind("lvdot", 0) == 0
+                            ? Labels{"cloud (crop, thinning, voxels)", "depth branch (DBSCAN, UV)", "LiDAR DBSCAN",
+                                     "fusion, tracking, classifying"}
+                            : Labels{"pre-processing", "MOS (de-skew, occupancy grid)", "clustering + filters",
+                                     "tracking (Algorithm 1, EKF)"};
+  for (size_t k = 0; k < 4; ++k) fmt::print("    {:<32}{:.3f}\n", labels[k], mean(t[k + 1]));
+  fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
+}
+
 static VerbOptions bench_mos_verb_options() {
   VerbOptions opts(
       "storm bench detector",
@@ -246,29 +265,7 @@ int bench_mos(int argc, char** argv) {
     clustering.push_back(detector.last_times().clustering);
     fusion.push_back(detector.last_times().fusion);
   }
-  auto mean = [](const std::vector<double>& v) {
-    return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-  };
-  fmt::print("storm bench detector: {} on {} scans of {}, one thread on core {}\n", name, scans, what,
-             sched_getcpu());
-  fmt::print("  ms per scan          mean {:.3f}  median {:.3f}  p95 {:.3f}\n", mean(total),
-             percentile(total, 0.5), percentile(total, 0.95));
-  if (name == "dynablox")
-    fmt::print(
-        "    preprocessing, point map        {:.3f}\n    ever-free pass + TSDF           {:.3f}\n"
-        "    clustering                      {:.3f}\n    tracking                        {:.3f}\n",
-        mean(pre), mean(mos), mean(clustering), mean(fusion));
-  else if (name.rfind("lvdot", 0) == 0)
-    fmt::print(
-        "    cloud (crop, thinning, voxels)  {:.3f}\n    depth branch (DBSCAN, UV)       {:.3f}\n"
-        "    LiDAR DBSCAN                    {:.3f}\n    fusion, tracking, classifying   {:.3f}\n",
-        mean(pre), mean(mos), mean(clustering), mean(fusion));
-  else
-    fmt::print(
-        "    pre-processing                  {:.3f}\n    MOS (de-skew, occupancy grid)   {:.3f}\n"
-        "    clustering + filters            {:.3f}\n    tracking (Algorithm 1, EKF)     {:.3f}\n",
-        mean(pre), mean(mos), mean(clustering), mean(fusion));
-  fmt::print("  tracks reported      {:.2f} per scan\n", static_cast<double>(tracks) / scans);
+  print_stage_times(name, scans, what, {total, pre, mos, clustering, fusion}, tracks);
   if (const std::string a = detector.activity(); !a.empty()) fmt::print("  stages               {}\n", a);
   return 0;
 }

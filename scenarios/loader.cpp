@@ -22,7 +22,8 @@ void fail(const Origin& at, const std::string& message) {
 }
 
 const std::vector<std::string>& known_detectors() {
-  static const std::vector<std::string> names = {"storm", "storm-ng", "dynablox", "lvdot-nc", "lvdot"};
+  // and lvdot-lidar, a diagnostic a suite may hold beside lvdot-nc (scenarios/suites/camera.yaml)
+  static const std::vector<std::string> names = {"storm", "storm-ng", "dynablox", "lvdot-nc", "lvdot", "lvdot-lidar"};
   return names;
 }
 

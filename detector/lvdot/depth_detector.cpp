@@ -72,12 +72,10 @@ Detections dbscan_boxes(const Points& pts, const Config& config) {
 
 }  // namespace
 
-void DepthDetector::detect(const DepthImage& img, const SensorPose& camera, const Eigen::Vector3d& robot,
-                           const Config& config) {
-  DepthOutput& out = out_;
+// projectDepthImage: the sampled pixels in the world, with their depths.
+void DepthDetector::project(const DepthImage& img, const SensorPose& camera, const Config& config) {
   const double raycast = config.depth_max_value;
   const int margin = config.depth_filter_margin, skip = config.depth_skip_pixel;
-  // projectDepthImage
   Points& proj = proj_;
   std::vector<double>& depths = depths_;
   proj.clear();
@@ -105,7 +103,13 @@ void DepthDetector::detect(const DepthImage& img, const SensorPose& camera, cons
       }
     }
   }
-  // voxelFilter, then filterPoints
+}
+
+// voxelFilter, then filterPoints: a voxel's voxel_occupied_thresh-th point in the height band.
+Points DepthDetector::voxel_filter(const Eigen::Vector3d& robot, const Config& config) {
+  const double raycast = config.depth_max_value;
+  const Points& proj = proj_;
+  const std::vector<double>& depths = depths_;
   const int nx = static_cast<int>(std::ceil(2 * kSensorRange(0) / kVoxel)),
             ny = static_cast<int>(std::ceil(2 * kSensorRange(1) / kVoxel)),
             nz = static_cast<int>(std::ceil(2 * kSensorRange(2) / kVoxel));
@@ -135,7 +139,15 @@ void DepthDetector::detect(const DepthImage& img, const SensorPose& camera, cons
     for (const int64_t a : touched_) count_[static_cast<size_t>(a)] = 0;
     touched_.clear();
   }
-  out.db = dbscan_boxes(points, config);
+  return points;
+}
+
+void DepthDetector::detect(const DepthImage& img, const SensorPose& camera, const Eigen::Vector3d& robot,
+                           const Config& config) {
+  DepthOutput& out = out_;
+  const double raycast = config.depth_max_value;
+  project(img, camera, config);
+  out.db = dbscan_boxes(voxel_filter(robot, config), config);
   // uvDetect, then transformUVBBoxes
   if (!img.empty()) {
     const cv::Mat depth(img.height, img.width, CV_16UC1, const_cast<uint16_t*>(img.data.data()));

@@ -36,6 +36,8 @@ class DepthDetector {
   [[nodiscard]] const DepthOutput& output() const { return out_; }
 
  private:
+  void project(const DepthImage& image, const SensorPose& camera, const Config& config);
+  Points voxel_filter(const Eigen::Vector3d& robot, const Config& config);
   DepthOutput out_;
   std::vector<int> count_;       // points per voxel of the +-5 m window, zero between calls
   std::vector<int64_t> touched_;  // the voxels counted in this call

@@ -76,8 +76,8 @@ Pixel project(const ColorCamera& cam, const Eigen::Vector3d& p) {
   return {to_int((cam.fx * p(0) + cam.cx * p(2)) / p(2)), to_int((cam.fy * p(1) + cam.cy * p(2)) / p(2))};
 }
 
-// Step 5: YOLO's boxes on the 3D boxes.
-Detections apply_yolo(Detections in, const std::vector<YoloBox>& yolo, const ColorCamera& cam) {
+// Step 5's matching: the 3D box each YOLO box overlaps best in the image (-1: none).
+std::vector<int> best_boxes(const Detections& in, const std::vector<YoloBox>& yolo, const ColorCamera& cam) {
   const Eigen::Matrix3d r_inv = cam.pose.orientation.inverse();
   struct Rect {
     int tl_x, tl_y, br_x, br_y;
@@ -116,6 +116,66 @@ Detections apply_yolo(Detections in, const std::vector<YoloBox>& yolo, const Col
     }
     if (best > 0.0) best_3d[i] = at;
   }
+  return best_3d;
+}
+
+// Step 5's split: a 3D box with several YOLO boxes, one box per YOLO box from the points that
+// project nearest inside it (horizontally).
+void split_box(const Points& cloud, const std::vector<int>& ids, const std::vector<YoloBox>& yolo,
+               const ColorCamera& cam, Detections& out) {
+  const Eigen::Matrix3d r_inv = cam.pose.orientation.inverse();
+  std::vector<int> assignment(cloud.size(), -1);
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d pc = r_inv * (cloud[i] - cam.pose.position);
+    const Pixel px = project(cam, pc);
+    int closest = std::numeric_limits<int>::max();
+    for (const int y : ids) {
+      const int x_min = to_int(yolo[static_cast<size_t>(y)].x), y_min = to_int(yolo[static_cast<size_t>(y)].y);
+      const int x_max = wrap(int64_t{x_min} + to_int(yolo[static_cast<size_t>(y)].size_x));
+      const int y_max = wrap(int64_t{y_min} + to_int(yolo[static_cast<size_t>(y)].size_y));
+      if (px.x >= x_min && px.x <= x_max && px.y >= y_min && px.y <= y_max) {
+        const int d = std::max(wrap(int64_t{x_min} - px.x), wrap(int64_t{px.x} - x_max));
+        if (d < closest) {
+          assignment[i] = y;
+          closest = d;
+        }
+      }
+    }
+  }
+  std::vector<bool> taken(cloud.size(), false);
+  for (const int y : ids) {
+    auto sub = std::make_shared<Points>();
+    for (size_t i = 0; i < cloud.size(); ++i)
+      if (!taken[i] && assignment[i] == y) {
+        sub->push_back(cloud[i]);
+        taken[i] = true;
+      }
+    if (sub->empty()) continue;
+    Eigen::Vector3d center(0, 0, 0);  // computeCenter: the sum, then divided
+    for (const auto& p : *sub) center += p;
+    center /= static_cast<double>(sub->size());
+    double x0 = std::numeric_limits<double>::max(), x1 = std::numeric_limits<double>::lowest();
+    double y0 = x0, y1 = x1, z0 = x0, z1 = x1;
+    for (const auto& p : *sub) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+      z0 = std::min(z0, p.z());
+      z1 = std::max(z1, p.z());
+    }
+    Box b = merged(x0, x1, y0, y1, z0, z1);
+    if (b.x_width <= 0) continue;
+    b.is_dynamic = b.is_human = true;
+    out.boxes.push_back(b);
+    out.clusters.push_back(std::move(sub));
+    out.centers.push_back(center);
+  }
+}
+
+// Step 5: YOLO's boxes on the 3D boxes.
+Detections apply_yolo(Detections in, const std::vector<YoloBox>& yolo, const ColorCamera& cam) {
+  const std::vector<int> best_3d = best_boxes(in, yolo, cam);
   std::map<int, std::vector<int>> yolo_of;
   for (size_t i = 0; i < best_3d.size(); ++i)
     if (best_3d[i] >= 0 && best_3d[i] < static_cast<int>(in.boxes.size())) yolo_of[best_3d[i]].push_back(static_cast<int>(i));
@@ -129,55 +189,7 @@ Detections apply_yolo(Detections in, const std::vector<YoloBox>& yolo, const Col
       out.centers.push_back(in.centers[k]);
       continue;
     }
-    const std::vector<int>& ids = it->second;
-    const Points& cloud = *in.clusters[k];
-    std::vector<int> assignment(cloud.size(), -1);
-    for (size_t i = 0; i < cloud.size(); ++i) {
-      const Eigen::Vector3d pc = r_inv * (cloud[i] - cam.pose.position);
-      const Pixel px = project(cam, pc);
-      int closest = std::numeric_limits<int>::max();
-      for (const int y : ids) {
-        const int x_min = to_int(yolo[static_cast<size_t>(y)].x), y_min = to_int(yolo[static_cast<size_t>(y)].y);
-        const int x_max = wrap(int64_t{x_min} + to_int(yolo[static_cast<size_t>(y)].size_x));
-        const int y_max = wrap(int64_t{y_min} + to_int(yolo[static_cast<size_t>(y)].size_y));
-        if (px.x >= x_min && px.x <= x_max && px.y >= y_min && px.y <= y_max) {
-          const int d = std::max(wrap(int64_t{x_min} - px.x), wrap(int64_t{px.x} - x_max));
-          if (d < closest) {
-            assignment[i] = y;
-            closest = d;
-          }
-        }
-      }
-    }
-    std::vector<bool> taken(cloud.size(), false);
-    for (const int y : ids) {
-      auto sub = std::make_shared<Points>();
-      for (size_t i = 0; i < cloud.size(); ++i)
-        if (!taken[i] && assignment[i] == y) {
-          sub->push_back(cloud[i]);
-          taken[i] = true;
-        }
-      if (sub->empty()) continue;
-      Eigen::Vector3d center(0, 0, 0);  // computeCenter: the sum, then divided
-      for (const auto& p : *sub) center += p;
-      center /= static_cast<double>(sub->size());
-      double x0 = std::numeric_limits<double>::max(), x1 = std::numeric_limits<double>::lowest();
-      double y0 = x0, y1 = x1, z0 = x0, z1 = x1;
-      for (const auto& p : *sub) {
-        x0 = std::min(x0, p.x());
-        x1 = std::max(x1, p.x());
-        y0 = std::min(y0, p.y());
-        y1 = std::max(y1, p.y());
-        z0 = std::min(z0, p.z());
-        z1 = std::max(z1, p.z());
-      }
-      Box b = merged(x0, x1, y0, y1, z0, z1);
-      if (b.x_width <= 0) continue;
-      b.is_dynamic = b.is_human = true;
-      out.boxes.push_back(b);
-      out.clusters.push_back(std::move(sub));
-      out.centers.push_back(center);
-    }
+    split_box(*in.clusters[k], it->second, yolo, cam, out);
   }
   return out;
 }

@@ -104,8 +104,43 @@ std::vector<detector::Track> Lvdot::process(const Frame& frame) {
   }
   last_stamp_ = frame.stamp;
   const auto t0 = Clock::now();
-  // The scan in the LiDAR frame at its stamp: finite points in the driver's order, de-skewed
-  // through the frame's poses when the sensor moves (a driver's or odometry's undistortion).
+  take_scan(frame);
+  if (frame.camera) take_camera(*frame.camera);
+  const auto t1 = Clock::now();
+  // The timers: every tick of the time_step clock in (previous stamp, stamp]; the first scan
+  // gets the ticks of one 10 Hz period.
+  int n = config_.ticks;
+  if (n <= 0) {
+    if (std::isnan(next_tick_)) next_tick_ = (frame.stamp - 0.1) + config_.time_step;
+    n = 0;
+    while (next_tick_ <= frame.stamp + 1e-9) {
+      ++n;
+      next_tick_ += config_.time_step;
+    }
+  }
+  for (int k = 0; k < n; ++k) tick(k == 0);
+  std::vector<detector::Track> out;
+  for (const auto& d : dynamic_) {
+    const Box& b = d.box;
+    const double v[] = {b.x, b.y, b.z, b.Vx, b.Vy, b.x_width, b.y_width, b.z_width};
+    if (!std::all_of(std::begin(v), std::end(v), [](double x) { return std::isfinite(x); })) continue;
+    detector::Track t;
+    t.id = d.id;
+    t.position = {b.x, b.y, b.z};
+    t.velocity = {b.Vx, b.Vy, 0.0};
+    t.box_min = {b.x - b.x_width / 2, b.y - b.y_width / 2, b.z - b.z_width / 2};
+    t.box_max = {b.x + b.x_width / 2, b.y + b.y_width / 2, b.z + b.z_width / 2};
+    out.push_back(t);
+  }
+  times_.preprocess = ms(t0, t1);  // the ticks' stages are added up in tick()
+  return out;
+}
+
+// The LiDAR callback with its pose (lidarPoseCB): the scan in the LiDAR frame at its stamp,
+// finite points in the driver's order, de-skewed through the frame's poses when the sensor moves
+// (a driver's or odometry's undistortion); moved with the stored pose; then this scan's pose
+// stored.
+void Lvdot::take_scan(const Frame& frame) {
   const Pose T_sw = frame.T_world_sensor.inverse();
   const auto& track = frame.sensor_poses;
   bool moves = false;
@@ -147,37 +182,6 @@ std::vector<detector::Track> Lvdot::process(const Frame& frame) {
   robot_ = T_wb.block<3, 1>(0, 3);
   lidar_.position = lidar_pose.block<3, 1>(0, 3);
   lidar_.orientation = lidar_pose.block<3, 3>(0, 0);
-  if (frame.camera) take_camera(*frame.camera);
-  const auto t1 = Clock::now();
-  // The timers: every tick of the time_step clock in (previous stamp, stamp]; the first scan
-  // gets the ticks of one 10 Hz period.
-  int n = config_.ticks;
-  if (n <= 0) {
-    if (std::isnan(next_tick_)) next_tick_ = (frame.stamp - 0.1) + config_.time_step;
-    n = 0;
-    while (next_tick_ <= frame.stamp + 1e-9) {
-      ++n;
-      next_tick_ += config_.time_step;
-    }
-  }
-  for (int k = 0; k < n; ++k) tick(k == 0);
-  const auto t2 = Clock::now();
-  std::vector<detector::Track> out;
-  for (const auto& d : dynamic_) {
-    const Box& b = d.box;
-    const double v[] = {b.x, b.y, b.z, b.Vx, b.Vy, b.x_width, b.y_width, b.z_width};
-    if (!std::all_of(std::begin(v), std::end(v), [](double x) { return std::isfinite(x); })) continue;
-    detector::Track t;
-    t.id = d.id;
-    t.position = {b.x, b.y, b.z};
-    t.velocity = {b.Vx, b.Vy, 0.0};
-    t.box_min = {b.x - b.x_width / 2, b.y - b.y_width / 2, b.z - b.z_width / 2};
-    t.box_max = {b.x + b.x_width / 2, b.y + b.y_width / 2, b.z + b.z_width / 2};
-    out.push_back(t);
-  }
-  times_.preprocess = ms(t0, t1);  // the ticks' stages are added up in tick()
-  (void)t2;
-  return out;
 }
 
 }  // namespace storm::detector::lvdot

@@ -54,6 +54,7 @@ class Lvdot {
   [[nodiscard]] const std::vector<Eigen::Vector3f>& cloud() const { return cloud_; }
 
  private:
+  void take_scan(const Frame& frame);
   void take_camera(const CameraObservation& cam);
   void tick(bool first_of_scan);
   Config config_;

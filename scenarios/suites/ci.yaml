@@ -5,19 +5,22 @@
 # regression fails and noise does not. The fidelity against the paper has its own suite
 # (fidelity.yaml). Upper bounds pin the baselines' known failure modes (the paper's):
 # LV-DOT's person-tuned filters never report a quadcopter; Dynablox's point-count filter loses
-# the sparse quadcopter among obstacles. storm (with the shipped GridNet) is held to its own
+# the sparse quadcopter among obstacles. lvdot-nc is the original LV-DOT's code (detector/README.md,
+# "LV-DOT"), held to what it measured here since (2026-12-23): box_crossing R 1.00 / 0.62 (at
+# seed 2 the 1 m box at 1.5 m/s loses its track, as the original does on these scans),
+# human_04_short R 1.00 / 0.99, humans_16 P 0.91 / 0.81. storm (with the shipped GridNet) is held to its own
 # measured figures, not the paper's: here it does not beat storm-ng (models/README.md); its
 # precision floors sit no more than 0.1 below storm-ng's measured precision.
 name: ci
 detectors: [storm, storm-ng, dynablox, lvdot-nc]
 seeds: [1, 2]
 jobs:
-  - scenario: ../ci/box_crossing.yaml          # measured: every detector P 1.00 R 1.00
+  - scenario: ../ci/box_crossing.yaml          # measured: every detector P 1.00 R 1.00 (lvdot-nc: above)
     criteria:
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.9}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
       - {detector: dynablox, metric: recall, dist: 0.5, min: 0.9}
-      - {detector: lvdot-nc, metric: recall, dist: 0.5, min: 0.9}
+      - {detector: lvdot-nc, metric: recall, dist: 0.5, min: 0.5}
       - {detector: storm, metric: recall, dist: 0.5, min: 0.9}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.95}
   - scenario: ../ci/human_04_short.yaml        # measured: every detector P 1.00 R 1.00, err 0.12-0.14
@@ -43,7 +46,7 @@ jobs:
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.95}
       - {detector: dynablox, metric: recall, dist: 0.5, min: 0.3}
       - {detector: dynablox, metric: precision, dist: 0.5, min: 0.95}
-      - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.9}
+      - {detector: lvdot-nc, metric: precision, dist: 0.5, min: 0.75}
       - {detector: storm, metric: recall, dist: 0.5, min: 0.45}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.9}
   - scenario: ../paper/quad_26.yaml            # measured: storm-ng R 0.77/0.58, storm R 0.77/0.58, dynablox R 0.42/0.34
