@@ -191,8 +191,8 @@ static VerbOptions fidelity_verb_options() {
   auto add = opts.add();
   add_suite_flags(add);
   add("seeds", "comma-separated seeds (default 1,2,3)", cxxopts::value<std::string>()->default_value("1,2,3"));
-  add("detector", "detectors, comma separated (default dynablox,storm-ng)",
-      cxxopts::value<std::string>()->default_value("dynablox,storm-ng"));
+  add("detector", "detectors, comma separated (default dynablox,storm-ng,lvdot-nc,lvdot)",
+      cxxopts::value<std::string>()->default_value("dynablox,storm-ng,lvdot-nc,lvdot"));
   add("reference", "our dynablox against the original's recorded detections (scenarios/reference/)");
   add("original", "with --reference: dynablox or lvdot", cxxopts::value<std::string>()->default_value("dynablox"));
   return opts;

@@ -12,7 +12,7 @@ RunResult run_scenario(const std::string& file, double seconds, const std::strin
   return run_job(*src, info, detector_specs(detectors));
 }
 
-void check_same_counts(const RunResult& a, const RunResult& b) {
+void check_same_counts(const RunResult& a, const RunResult& b, bool obstacles_known_in_both) {
   REQUIRE(a.detectors.size() == b.detectors.size());
   CHECK(a.scored_frames == b.scored_frames);
   for (size_t d = 0; d < a.detectors.size(); ++d) {
@@ -28,7 +28,16 @@ void check_same_counts(const RunResult& a, const RunResult& b) {
         CHECK(x.err_sum == Approx(y.err_sum).margin(1e-4 * static_cast<double>(x.tp + 1)));
       }
     CHECK(a.detectors[d].fn_causes == b.detectors[d].fn_causes);
-    CHECK(a.detectors[d].fp_causes == b.detectors[d].fp_causes);
+    if (obstacles_known_in_both) {
+      CHECK(a.detectors[d].fp_causes == b.detectors[d].fp_causes);
+    } else {  // a false positive near an obstacle is "static" only where the source knows them
+      auto x = a.detectors[d].fp_causes, y = b.detectors[d].fp_causes;
+      for (auto* m : {&x, &y}) {
+        (*m)["other"] += (*m)["static"];
+        m->erase("static");
+      }
+      CHECK(x == y);
+    }
   }
 }
 

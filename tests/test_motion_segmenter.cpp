@@ -224,10 +224,25 @@ TEST_CASE("bad input: NaN points, empty scans, stale stamps, bent poses are surv
     detector::Frame far = harness::frame_from_scan(simulator.scan(33));
     far.points[0] = {500.f, 0.f, 0.f, 10.f, 0.f};  // beyond range: ignored
     CHECK_NOTHROW(det->process(far));
-    // The state stayed valid: the box is still found in the next frames.
+    // The state stayed valid: the box is still found in the next frames (LV-DOT: as often as
+    // without the faults, but for the empty scan, which clears its tracks by its own rule, so the
+    // box needs its 15 consistent ticks again).
     size_t found = 0;
     for (uint64_t k = 34; k < 45; ++k)
       found += !det->process(harness::frame_from_scan(simulator.scan(k))).empty();
-    CHECK(found >= 9);
+    if (name != "lvdot-nc") {
+      CHECK(found >= 9);
+    } else {
+      auto clean = detector::make_detector(name);
+      size_t clean_found = 0;
+      for (uint64_t k = 0; k < 45; ++k) {
+        detector::Frame f = harness::frame_from_scan(simulator.scan(k));
+        if (k == 32) f.points.clear();
+        const bool any = !clean->process(f).empty();
+        if (k >= 34) clean_found += any;
+      }
+      INFO("lvdot-nc found the box in " << found << " frames, without the other faults " << clean_found);
+      CHECK(found + 1 >= clean_found);
+    }
   }
 }

@@ -25,7 +25,8 @@ const std::string kSrc = STORM_SOURCE_DIR;
 TEST_CASE("replay: a recorded sequence scores as the live run did (KITTI and PCD layouts)",
           "[harness][replay]") {
   const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml";
-  const RunResult live = run_scenario(scenario, 4.0, "storm-ng,lvdot-nc");
+  // LV-DOT's LiDAR path: recordings carry no camera frames, and lvdot-nc reads the live run's.
+  const RunResult live = run_scenario(scenario, 4.0, "storm-ng,lvdot-lidar");
   for (const char* format : {"kitti", "pcd", "pcd-compressed"}) {
     const auto dir = test::temp_dir(std::string("replay-") + format);
     const auto [rc, out] = test::shell("simulate " + scenario + " --seconds 4 --quiet --format " + format +
@@ -35,9 +36,9 @@ TEST_CASE("replay: a recorded sequence scores as the live run did (KITTI and PCD
     auto src = recorded_source(dir, info);
     CHECK(src->frames() == 40);
     CHECK(src->has_truth());
-    const RunResult replayed = run_job(*src, info, detector_specs("storm-ng,lvdot-nc"));
+    const RunResult replayed = run_job(*src, info, detector_specs("storm-ng,lvdot-lidar"));
     INFO(format);
-    check_same_counts(live, replayed);
+    check_same_counts(live, replayed, false);
   }
 }
 

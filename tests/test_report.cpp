@@ -121,7 +121,7 @@ TEST_CASE("storm report writes every file and its tables equal results.json", "[
     ++images;
     rest = m.suffix();
   }
-  CHECK(images == 6);
+  CHECK(images == 7);  // curves, the five breakdowns, the causes (lvdot-nc has false positives to show)
   // Runtime table and provenance.
   CHECK(md.find("## Table III: runtime, ms per scan") != std::string::npos);
   CHECK(md.find("storm-sil version ") != std::string::npos);

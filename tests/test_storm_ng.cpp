@@ -52,13 +52,22 @@ TEST_CASE("STORM NG: a person walking among 4 obstacles", "[storm-ng]") {
   CHECK(m.pos_err < 0.2);
 }
 
-TEST_CASE("the baselines: Dynablox-style and LV-DOT-style find the demo's box too", "[storm-ng][baselines]") {
+TEST_CASE("the baselines: Dynablox and LV-DOT find the demo's box too", "[storm-ng][baselines]") {
   for (const char* name : {"dynablox", "lvdot-nc"}) {
     auto scene = sim::make_demo_scene(8.0);
     const auto m = run(scene.world, scene.rig, sim::SimulatorConfig{}, 75, 2.0, 0.5, name);
     INFO(name << ": precision " << m.precision << " recall " << m.recall);
-    CHECK(m.recall > 0.9);
-    CHECK(m.precision > 0.9);
+    if (std::string(name) == "dynablox") {
+      CHECK(m.recall > 0.9);
+      CHECK(m.precision > 0.9);
+    } else {
+      // The original LV-DOT (its LiDAR path here: these frames carry no camera) loses the box
+      // while it passes the table and keeps wall fragments its random thinning makes jitter
+      // (measured: recall 0.51, precision 0.74; lvdot-lidar is the original's detections bit for
+      // bit, tests/test_lab_worlds.cpp).
+      CHECK(m.recall > 0.4);
+      CHECK(m.precision > 0.6);
+    }
   }
   detector::DetectorConfig no_model = detector::default_config("storm");
   no_model.gridnet.model = "/nonexistent/gridnet.pt";
