@@ -43,7 +43,7 @@ void parse_lvdot(const Reader& r, const YAML::Node& sec, const std::string& w, d
                "kalman_filter_averaging_frames", "frame_skip", "dynamic_velocity_threshold",
                "dynamic_voting_threshold", "frames_force_dynamic", "frames_force_dynamic_check_range",
                "dynamic_consistency_threshold", "target_constrain_size", "target_object_size", "max_object_size",
-               "random_seed", "ticks"},
+               "random_seed", "ticks", "visualisation_reseeds_rand"},
               p);
   auto& o = c.lvdot;
   const auto num = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo) {
@@ -92,6 +92,8 @@ void parse_lvdot(const Reader& r, const YAML::Node& sec, const std::string& w, d
   list("max_object_size", o.max_object_size, 0.0, 100.0, "m: x, y, z widths");
   integer("random_seed", o.random_seed, 0, 4294967295);
   integer("ticks", o.ticks, 0, 100);
+  if (const auto n = Reader::get(m, "visualisation_reseeds_rand"))
+    o.visualisation_reseeds_rand = r.boolean(n, p + ".visualisation_reseeds_rand");
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {

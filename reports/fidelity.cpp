@@ -75,6 +75,11 @@ std::vector<PaperCell> read_paper_tables(const std::filesystem::path& file) {
   return out;
 }
 
+const char* calibration_note() {
+  return "The worlds were calibrated on Dynablox alone (scenarios/README.md): every other method's rows, "
+         "lvdot-nc and lvdot (the original LV-DOT's code) among them, are predictions, not fits.";
+}
+
 std::string paper_method(const std::string& name) {
   for (const char* m : {"storm", "storm-ng", "dynablox", "lvdot", "lvdot-nc"})
     if (name == m) return name;
@@ -141,11 +146,6 @@ BoundsCheck check_bounds(const Fidelity& f, const FidelityBounds& b) {
 
 namespace {
 
-// What the worlds were fitted to, said beside every fidelity table: the rest is predicted.
-constexpr const char* kCalibrated =
-    "The worlds were calibrated on Dynablox alone (scenarios/README.md): every other method's rows, "
-    "lvdot-nc and lvdot (the original LV-DOT's code) among them, are predictions, not fits.";
-
 std::string row_label(const FidelityRow& r) { return fmt::format("{}, {} obstacles", kind_label(r.kind), r.obstacles); }
 
 std::string verdict(const Fidelity& f, const FidelityBounds& b) {
@@ -163,7 +163,7 @@ std::string verdict(const Fidelity& f, const FidelityBounds& b) {
 
 void print_fidelity(std::FILE* out, const Fidelity& f, const FidelityBounds& b) {
   fmt::print(out, "Fidelity: recall at DistThresh 0.5 m (the paper's scoring) beside the paper's Tables I and II\n{}\n\n",
-             kCalibrated);
+             calibration_note());
   fmt::print(out, "{:<26}", "row");
   std::vector<std::string> shown;
   for (const auto& m : f.methods) {
@@ -213,7 +213,7 @@ void print_fidelity(std::FILE* out, const Fidelity& f, const FidelityBounds& b) 
 std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b) {
   std::string s;
   s += "Recall at DistThresh 0.5 m (the paper's scoring) beside the paper's Tables I and II "
-       "(`reports/paper_tables.csv`); diff = ours - paper. " + std::string(kCalibrated) + "\n\n| row |";
+       "(`reports/paper_tables.csv`); diff = ours - paper. " + std::string(calibration_note()) + "\n\n| row |";
   std::string rule = "|---|";
   for (const auto& m : f.methods) {
     if (f.merit.count(m)) {

@@ -34,6 +34,8 @@ std::vector<PaperCell> read_paper_tables(const std::filesystem::path& file);
 
 /// The paper's name for one of ours ("dynablox-original" -> "dynablox"), or empty.
 std::string paper_method(const std::string& name);
+/// What the worlds were fitted to (Dynablox), said beside every fidelity table: the rest is predicted.
+const char* calibration_note();
 
 struct FidelityRow {
   const LevelResult* level = nullptr;

@@ -30,7 +30,8 @@ void fidelity_section(const ReportData& d, std::vector<Block>& doc, const Figure
   doc.push_back(Block::make(
       Block::text, "Recall at DistThresh 0.5 m (the paper's scoring) beside the paper's Tables I and II "
                    "(`reports/paper_tables.csv`, with the table and line of each value); diff = ours - paper. "
-                   "The figure of merit per method is the mean |diff| over the paper's rows."));
+                   "The figure of merit per method is the mean |diff| over the paper's rows. " +
+                       std::string(calibration_note())));
   std::vector<std::string> header = {"row"};
   for (const auto& m : f.methods)
     if (f.merit.count(m)) header.insert(header.end(), {m, "paper", "diff"});

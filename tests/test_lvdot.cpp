@@ -17,6 +17,7 @@
 #include "detector/lvdot/lvdot.hpp"
 #include "detector/lvdot/preprocess.hpp"
 #include "detector/lvdot/rand.hpp"
+#include "harness/detector_config.hpp"
 
 using namespace storm;
 using namespace storm::detector::lvdot;
@@ -290,4 +291,30 @@ TEST_CASE("lvdot: lvdot-nc, lvdot and lvdot-lidar by name; which use the camera"
   CHECK(detector::uses_camera("lvdot-nc"));
   CHECK(detector::uses_camera("lvdot"));
   CHECK_FALSE(detector::uses_camera("lvdot-lidar"));
+}
+
+TEST_CASE("lvdot: the ROS node's rand() sequence, reseeded by its visualisation", "[lvdot]") {
+  // With visualisation_reseeds_rand, the scan after a tick with LiDAR clusters is thinned with
+  // glibc's sequence from srand(last cluster's id), three colour draws in: publishLidarClusters'.
+  const MovingBox plate{{2, 1, 0.9}, {0, 0, 0}, {0.5, 0.5, 1.4}};
+  Config c;
+  c.visualisation_reseeds_rand = true;
+  Lvdot lv(c, Use{false, false});
+  lv.process(frame_at(1, {plate}));
+  const detector::Frame second = frame_at(2, {plate});
+  lv.process(second);
+  std::vector<Vector3f> scan;
+  for (const auto& p : second.points) scan.emplace_back(p.x, p.y, p.z);
+  SensorPose pose;
+  pose.position = Vector3d(0, 0, 0.5);
+  GlibcRand ros(1);  // one cluster: id 1
+  for (int d = 0; d < 3; ++d) (void)ros.next();
+  CHECK(lv.cloud() == preprocess_cloud(scan, pose, c, ros));
+  // Without it the sequence runs on from the first scan's draws.
+  Lvdot plain(Config{}, Use{false, false});
+  plain.process(frame_at(1, {plate}));
+  plain.process(second);
+  CHECK(plain.cloud() != lv.cloud());
+  const auto parsed = harness::parse_detector_config("lvdot-nc:\n  lvdot: {visualisation_reseeds_rand: true}\n", "c.yaml", "lvdot-nc");
+  CHECK(parsed.lvdot.visualisation_reseeds_rand);
 }

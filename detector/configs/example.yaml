@@ -106,6 +106,7 @@ lvdot-nc:              # lvdot and lvdot-lidar read the same section: the origin
     max_object_size: [3.0, 3.0, 2.0]
     random_seed: 1                    # ours: the thinning's generator (1: an unseeded rand())
     ticks: 0                          # ours: timer ticks per scan (0: from the stamps)
+    visualisation_reseeds_rand: false # ours: true gives the ROS node's rand() (RViz reseeds it)
 storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
   gridnet:
     model: models/gridnet.pt   # relative: from the working folder, then the source tree

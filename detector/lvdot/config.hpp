@@ -61,6 +61,10 @@ struct Config {
   // Ours
   uint32_t random_seed = 1;  // the thinning's generator (glibc rand()'s sequence from this seed; 1: an unseeded rand())
   int ticks = 0;             // timer ticks per scan; 0: every tick of the time_step clock in the scan's period
+  // The ROS node's visualisation (visCB's publishLidarClusters) reseeds rand() with each LiDAR
+  // cluster's id and draws its colour on every tick, so the node's thinning runs on another
+  // sequence than the exec: reference's; true reproduces the node's.
+  bool visualisation_reseeds_rand = false;
   /// Throws std::invalid_argument naming the key and what is allowed.
   void validate() const;
 };

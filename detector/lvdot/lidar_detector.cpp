@@ -21,7 +21,9 @@ void LidarDetector::detect(const std::vector<Eigen::Vector3f>& cloud, const Conf
   for (size_t i = 0; i < cloud.size(); ++i)
     if (label[i] > 0) members[static_cast<size_t>(label[i] - 1)].push_back(cloud[i]);
   out_ = {};
-  for (const auto& m : members) {
+  last_id_ = 0;
+  for (size_t c = 0; c < members.size(); ++c) {
+    const auto& m = members[c];
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
     Eigen::Vector3f hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
@@ -47,6 +49,7 @@ void LidarDetector::detect(const std::vector<Eigen::Vector3f>& cloud, const Conf
     out_.boxes.push_back(b);
     out_.clusters.push_back(std::move(pts));
     out_.centers.push_back(centroid.cast<double>());
+    last_id_ = static_cast<int>(c) + 1;
   }
 }
 

@@ -17,9 +17,12 @@ class LidarDetector {
   /// clusters as they were (the original returns before touching them).
   void detect(const std::vector<Eigen::Vector3f>& cloud, const Config& config);
   [[nodiscard]] const Detections& detections() const { return out_; }
+  /// DBSCAN's id of the last cluster kept (the original's Cluster::cluster_id), 0 for none.
+  [[nodiscard]] int last_cluster_id() const { return last_id_; }
 
  private:
   Detections out_;
+  int last_id_ = 0;
 };
 
 }  // namespace storm::detector::lvdot

@@ -119,6 +119,12 @@ std::vector<detector::Track> Lvdot::process(const Frame& frame) {
     }
   }
   for (int k = 0; k < n; ++k) tick(k == 0);
+  // visCB's publishLidarClusters: srand(cluster_id) and three draws per cluster on every tick;
+  // the last tick's last cluster leaves the generator where the next scan's thinning finds it.
+  if (config_.visualisation_reseeds_rand && n > 0 && lidar_detector_.last_cluster_id() > 0) {
+    rng_.reseed(static_cast<uint32_t>(lidar_detector_.last_cluster_id()));
+    for (int d = 0; d < 3; ++d) (void)rng_.next();
+  }
   std::vector<detector::Track> out;
   for (const auto& d : dynamic_) {
     const Box& b = d.box;
