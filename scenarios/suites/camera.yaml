@@ -5,7 +5,7 @@
 # lvdot,lvdot-nc,lvdot-lidar, seeds 1-3), recall at 0.5 m of lvdot over lvdot-nc: +0.007 / +0.000
 # / +0.034 among 16 obstacles (precision 0.91 / 0.58 / 0.76: a person box on a table beside a
 # person makes it human and force dynamic latches it), +0.000 / +0.000 / +0.075 among 31; the depth
-# branch moves lvdot-nc's P and R by at most 0.02 from lvdot-lidar's (the original's ROS node:
+# branch moves lvdot-nc's P and R by at most 0.014 from lvdot-lidar's (the original's ROS node:
 # 0.01); a closed-set detector never finds the quadcopter. The person boxes adding no recall, the
 # depth branch moving LV-DOT far from its LiDAR path, or a person model that reports a quadcopter
 # fails here.
