@@ -15,21 +15,28 @@ bool rigid(const Pose& T) {
 }
 }  // namespace
 
+bool track_moves(const PoseTrack& track) {
+  bool moves = false;
+  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  return moves;
+}
+
+const Pose& pose_at_point(const Frame& frame, const FramePoint& p) {
+  const auto& track = frame.sensor_poses;
+  const double u = std::round((frame.t_start + p.t - track.t0) / track.dt);
+  return track.poses[std::min(track.poses.size() - 1, static_cast<size_t>(std::max(0.0, u)))];
+}
+
 void deskew(const Frame& frame, std::vector<Vec3>& world, std::vector<Vec3>* origin) {
   const size_t n = frame.points.size();
   world.resize(n);
   if (origin) origin->resize(n);
   const auto& track = frame.sensor_poses;
-  bool moves = false;
-  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  const bool moves = track_moves(track) && track.dt > 0;
   for (size_t i = 0; i < n; ++i) {
     const FramePoint& p = frame.points[i];
-    const Pose& T =
-        !moves || track.dt <= 0
-            ? (track.poses.empty() ? frame.T_world_sensor : track.poses.front())
-            : track.poses[std::min(track.poses.size() - 1,
-                                   static_cast<size_t>(std::max(
-                                       0.0, std::round((frame.t_start + p.t - track.t0) / track.dt))))];
+    const Pose& T = !moves ? (track.poses.empty() ? frame.T_world_sensor : track.poses.front())
+                           : pose_at_point(frame, p);
     world[i] = T * Vec3(p.x, p.y, p.z);
     if (origin) (*origin)[i] = T.translation();
   }

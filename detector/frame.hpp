@@ -64,6 +64,11 @@ struct InputWarnings {
   std::string last;           // the latest reason, for the log
 };
 
+/// Whether a frame's pose track moves (its samples differ by more than 1e-12).
+bool track_moves(const PoseTrack& track);
+/// The pose track's sample nearest a point's firing time; needs a non-empty track with dt > 0.
+const Pose& pose_at_point(const Frame& frame, const FramePoint& p);
+
 /// De-skews a frame: each point into the world frame through the sensor pose at its own firing
 /// time (the nearest sample of the track, which is a millisecond apart; a still sensor or an empty
 /// track uses T_world_sensor throughout). `origin` (optional) gets the sensor position per point.

@@ -24,11 +24,6 @@ namespace storm::detector::lvdot {
 
 namespace {
 
-// A double converted to int the way x86's cvttsd2si does it (out of range or NaN: INT_MIN).
-int to_int(double v) {
-  if (!(v > -2147483649.0 && v < 2147483648.0)) return std::numeric_limits<int>::min();
-  return static_cast<int>(v);
-}
 // int arithmetic that wraps on overflow, as the compiled original's does.
 int wrap(int64_t v) { return static_cast<int>(static_cast<uint32_t>(static_cast<uint64_t>(v))); }
 
@@ -73,7 +68,7 @@ struct Pixel {
   int x, y;
 };
 Pixel project(const ColorCamera& cam, const Eigen::Vector3d& p) {
-  return {to_int((cam.fx * p(0) + cam.cx * p(2)) / p(2)), to_int((cam.fy * p(1) + cam.cy * p(2)) / p(2))};
+  return {x86_int((cam.fx * p(0) + cam.cx * p(2)) / p(2)), x86_int((cam.fy * p(1) + cam.cy * p(2)) / p(2))};
 }
 
 // Step 5's matching: the 3D box each YOLO box overlaps best in the image (-1: none).
@@ -94,8 +89,8 @@ std::vector<int> best_boxes(const Detections& in, const std::vector<YoloBox>& yo
   }
   std::vector<int> best_3d(yolo.size(), -1);
   for (size_t i = 0; i < yolo.size(); ++i) {
-    const int tx = to_int(yolo[i].x), ty = to_int(yolo[i].y);
-    const int bx = wrap(int64_t{tx} + to_int(yolo[i].size_x)), by = wrap(int64_t{ty} + to_int(yolo[i].size_y));
+    const int tx = x86_int(yolo[i].x), ty = x86_int(yolo[i].y);
+    const int bx = wrap(int64_t{tx} + x86_int(yolo[i].size_x)), by = wrap(int64_t{ty} + x86_int(yolo[i].size_y));
     double best = 0;
     int at = -1;
     for (size_t j = 0; j < projected.size(); ++j) {
@@ -130,9 +125,9 @@ void split_box(const Points& cloud, const std::vector<int>& ids, const std::vect
     const Pixel px = project(cam, pc);
     int closest = std::numeric_limits<int>::max();
     for (const int y : ids) {
-      const int x_min = to_int(yolo[static_cast<size_t>(y)].x), y_min = to_int(yolo[static_cast<size_t>(y)].y);
-      const int x_max = wrap(int64_t{x_min} + to_int(yolo[static_cast<size_t>(y)].size_x));
-      const int y_max = wrap(int64_t{y_min} + to_int(yolo[static_cast<size_t>(y)].size_y));
+      const int x_min = x86_int(yolo[static_cast<size_t>(y)].x), y_min = x86_int(yolo[static_cast<size_t>(y)].y);
+      const int x_max = wrap(int64_t{x_min} + x86_int(yolo[static_cast<size_t>(y)].size_x));
+      const int y_max = wrap(int64_t{y_min} + x86_int(yolo[static_cast<size_t>(y)].size_y));
       if (px.x >= x_min && px.x <= x_max && px.y >= y_min && px.y <= y_max) {
         const int d = std::max(wrap(int64_t{x_min} - px.x), wrap(int64_t{px.x} - x_max));
         if (d < closest) {

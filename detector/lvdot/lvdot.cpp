@@ -88,7 +88,6 @@ void Lvdot::tick(bool first_of_scan) {
   new_detect_ = false;
   // classificationCB
   dynamic_ = classifier_.classify(tracker_.tracks(), config_);
-  ++ticks_;
   const auto t4 = Clock::now();
   times_.mos += ms(t0, t1);
   times_.clustering += ms(t2, t3);
@@ -148,9 +147,7 @@ std::vector<detector::Track> Lvdot::process(const Frame& frame) {
 // stored.
 void Lvdot::take_scan(const Frame& frame) {
   const Pose T_sw = frame.T_world_sensor.inverse();
-  const auto& track = frame.sensor_poses;
-  bool moves = false;
-  for (const auto& P : track.poses) moves |= !P.isApprox(track.poses.front(), 1e-12);
+  const bool moves = track_moves(frame.sensor_poses) && frame.sensor_poses.dt > 0;
   std::vector<Eigen::Vector3f> scan;
   scan.reserve(frame.points.size());
   for (const FramePoint& p : frame.points) {
@@ -158,10 +155,8 @@ void Lvdot::take_scan(const Frame& frame) {
       ++warnings_.dropped_points;
       continue;
     }
-    if (moves && track.dt > 0) {
-      const double u = std::round((frame.t_start + p.t - track.t0) / track.dt);
-      const size_t j = std::min(track.poses.size() - 1, static_cast<size_t>(std::max(0.0, u)));
-      const Vec3 v = T_sw * (track.poses[j] * Vec3(p.x, p.y, p.z));
+    if (moves) {  // as deskew() does it, then back into the sensor frame at the stamp
+      const Vec3 v = T_sw * (pose_at_point(frame, p) * Vec3(p.x, p.y, p.z));
       scan.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
     } else {
       scan.emplace_back(p.x, p.y, p.z);
@@ -170,11 +165,10 @@ void Lvdot::take_scan(const Frame& frame) {
   // The pose message: the body, T_world_lidar * body_to_lidar^-1, as a position and a quaternion.
   const Eigen::Matrix4d T_wb = frame.T_world_sensor.matrix() * body_to_lidar_.inverse();
   const Eigen::Quaterniond q_msg(Eigen::Matrix3d(T_wb.block<3, 3>(0, 0)));
-  if (!seeded_) {  // before the first callback the original's stored pose is unset: this scan's
+  if (!has_cloud_) {  // before the first callback the original's stored pose is unset: this scan's
     const Eigen::Matrix4d T_wl = T_wb * body_to_lidar_;
     lidar_.position = T_wl.block<3, 1>(0, 3);
     lidar_.orientation = T_wl.block<3, 3>(0, 0);
-    seeded_ = true;
   }
   // lidarPoseCB: the cloud with the stored pose, then this scan's pose stored.
   cloud_ = preprocess_cloud(scan, lidar_, config_, rng_);

@@ -49,7 +49,7 @@ class Lvdot {
   /// branch; clustering: the LiDAR DBSCAN; fusion: filterLVBBoxes, tracking and classification.
   [[nodiscard]] const StageTimes& last_times() const { return times_; }
   [[nodiscard]] const InputWarnings& warnings() const { return warnings_; }
-  [[nodiscard]] size_t ticks() const { return ticks_; }
+  [[nodiscard]] size_t ticks() const { return activity_.ticks; }
   [[nodiscard]] const DepthActivity& depth_activity() const { return activity_; }
   [[nodiscard]] const std::vector<Eigen::Vector3f>& cloud() const { return cloud_; }
 
@@ -61,10 +61,9 @@ class Lvdot {
   Use use_;
   GlibcRand rng_;
   Eigen::Matrix4d body_to_lidar_;
-  bool seeded_ = false;
   SensorPose lidar_;             // positionLidar_ / orientationLidar_: used by the NEXT scan
   Eigen::Vector3d robot_ = Eigen::Vector3d::Zero();  // position_ (the body)
-  bool has_cloud_ = false;
+  bool has_cloud_ = false;        // a scan came: the stored pose is set, the cloud exists
   std::vector<Eigen::Vector3f> cloud_;
   DepthImage depth_;
   SensorPose camera_;
@@ -79,7 +78,6 @@ class Lvdot {
   std::vector<DynamicBox> dynamic_;
   double next_tick_ = std::numeric_limits<double>::quiet_NaN();
   double last_stamp_ = -std::numeric_limits<double>::infinity();
-  size_t ticks_ = 0;
   DepthActivity activity_;
   StageTimes times_;
   InputWarnings warnings_;

@@ -1,5 +1,6 @@
 #pragma once
 // What LV-DOT's stages hand each other (the original's box3D, clusters and sensor poses).
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -34,5 +35,12 @@ struct Detections {
   std::vector<SharedPoints> clusters;
   std::vector<Eigen::Vector3d> centers;  // the points' centroid
 };
+
+/// A double converted to int the way the compiled original's x86 instruction (cvttsd2si) does it:
+/// truncated, and INT_MIN where C++ leaves it undefined (out of int's range, or NaN).
+inline int x86_int(double v) {
+  if (!(v > -2147483649.0 && v < 2147483648.0)) return std::numeric_limits<int>::min();
+  return static_cast<int>(v);
+}
 
 }  // namespace storm::detector::lvdot

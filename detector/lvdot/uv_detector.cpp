@@ -12,9 +12,9 @@
 //    zero, takes int(ceil(inf)) and writes into a U map of no rows; here: no boxes.
 //  - a bin index at or past the U map's rows (only for a float-rounded bin width on a huge
 //    max_dist) is written past the U map; here the pixel is skipped.
-//  - int(value / depthScale_ * 1000) out of int's range (a tiny depth scale): here INT_MAX, which
-//    fails the range test as the original's x86 result (INT_MIN) does; depth_scale <= 0 or NaN
-//    gives no pixel in range, hence no boxes, in both.
+//  - int(value / depthScale_ * 1000) out of int's range (a tiny depth scale): INT_MIN, the
+//    original's x86 result (x86_int), which fails the range test; depth_scale <= 0 or NaN gives no
+//    pixel in range, hence no boxes.
 // Defined but odd, kept: a box none of whose rows passes the check keeps y_up = rows, y_down = 0,
 // so its y centre is row rows / 2 and y_down - y_up wraps as size_t: y_width is ~1.8e19 / fy.
 #include "detector/lvdot/uv_detector.hpp"
@@ -29,6 +29,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "detector/lvdot/types.hpp"
+
 namespace storm::detector::lvdot {
 
 namespace {
@@ -42,11 +44,6 @@ constexpr float kThresholdLine = 2;
 constexpr int kMinLengthLine = 6;
 constexpr int kNumCheck = 15;  // extract_3Dbox's rows below a row that must lie in the box's depths
 
-// int(v) where the original's conversion is defined; out of range or NaN fails its range test.
-int to_int(double v) {
-  if (!(v > static_cast<double>(INT_MIN) - 1.0 && v < static_cast<double>(INT_MAX) + 1.0)) return INT_MAX;
-  return static_cast<int>(v);
-}
 
 // (float(raw) / depthScale_) * 1000.0, in double as the original evaluates it, for every 16-bit
 // value at once (the same numbers, looked up instead of divided per pixel).
@@ -70,7 +67,7 @@ cv::Mat u_map(const cv::Mat& rescaled, uint8_t hist, const UvParams& p, const Mm
   cv::Mat u = cv::Mat::zeros(hist, rescaled.cols, CV_8UC1);
   for (int row = 0; row < rescaled.rows; ++row)
     for (int col = 0; col < rescaled.cols; ++col) {
-      const int v = to_int(mm(rescaled.at<uint16_t>(row, col)));
+      const int v = x86_int(mm(rescaled.at<uint16_t>(row, col)));
       if (v > kMinDist && v < p.max_dist) {
         const auto bin = static_cast<uint8_t>((v - kMinDist) / bin_width);  // wraps as the original's uint8_t
         if (bin >= u.rows) continue;
