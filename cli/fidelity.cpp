@@ -50,9 +50,12 @@ const std::vector<Original>& originals() {
 }
 
 const Original& original(const std::string& name) {
-  for (const auto& o : originals())
+  std::string allowed;
+  for (const auto& o : originals()) {
     if (o.name == name) return o;
-  throw UsageError(fmt::format("--original '{}': allowed dynablox, lvdot", name));
+    allowed += (allowed.empty() ? "" : ", ") + o.name;
+  }
+  throw UsageError(fmt::format("--original '{}': allowed {}", name, allowed));
 }
 
 struct FrameAgreement {
