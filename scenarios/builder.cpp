@@ -124,6 +124,8 @@ sim::SimulatorConfig simulator_config(const ScenarioSpec& spec) {
   cfg.sensor.range_sigma = spec.sensor.range_sigma;
   cfg.sensor.angle_sigma_deg = spec.sensor.angle_sigma_deg;
   cfg.sensor.dropout = spec.sensor.dropout;
+  cfg.sensor.beam_divergence_deg = spec.sensor.beam_divergence_deg;
+  cfg.sensor.mix_gap = spec.sensor.mix_gap;
   cfg.velocity_sigma = spec.sensor.velocity_sigma;
   if (spec.sensor.odometry == "estimated") {
     cfg.odometry.estimated = true;

@@ -72,6 +72,8 @@ struct SensorSpec {
   double range_sigma = 0.02;                     // m
   double angle_sigma_deg = 0.15;
   double dropout = 0.0;
+  double beam_divergence_deg = 0.0;              // mixed returns at objects' edges (0: none)
+  double mix_gap = 1.0;                          // m
   double velocity_sigma = 0.0;  // m/s, odometry noise
   Origin origin;
 };
@@ -109,6 +111,11 @@ struct ActorSpec {
   // human
   double height = 1.75;  // m
   double speed = 1.3;    // m/s walking speed (human), travel speed (box)
+  // human: slower in narrow places: within squeeze_within m (its body's gap to the nearest
+  // obstacle or wall) the speed falls in proportion to the gap, to squeeze_speed x speed where
+  // the body touches; 0: always at speed
+  double squeeze_within = 0.0;  // m
+  double squeeze_speed = 1.0;   // share of speed
   // quadcopter
   double max_speed = 3.0;                    // m/s
   double max_accel = 8.0;                    // m/s^2

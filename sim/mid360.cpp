@@ -71,6 +71,9 @@ void Mid360Config::validate() const {
   require(std::isfinite(angle_sigma_deg) && angle_sigma_deg >= 0 && angle_sigma_deg <= 5, "angle_sigma_deg",
           angle_sigma_deg, "0 .. 5 degrees");
   require(std::isfinite(dropout) && dropout >= 0 && dropout < 1, "dropout", dropout, "0 <= dropout < 1");
+  require(std::isfinite(beam_divergence_deg) && beam_divergence_deg >= 0 && beam_divergence_deg <= 2,
+          "beam_divergence_deg", beam_divergence_deg, "0 .. 2 degrees");
+  require(std::isfinite(mix_gap) && mix_gap > 0 && mix_gap <= 10, "mix_gap", mix_gap, "0 < mix_gap <= 10 m");
   require(points_per_frame() >= 1, "point_rate / frame_rate", point_rate / frame_rate,
           ">= 1 firing per frame");
 }

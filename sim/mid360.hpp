@@ -20,6 +20,11 @@ struct Mid360Config {
   double range_sigma = 0.02;      // m, 1 sigma, along the ray
   double angle_sigma_deg = 0.15;  // 1 sigma, on each of the two axes across the ray
   double dropout = 0.0;           // probability that a return is lost
+  // Mixed returns (Livox's "threadlike noise"): the beam's footprint is this wide (full angle);
+  // where it straddles the edges of two objects whose ranges differ by less than mix_gap, the
+  // two echoes merge into one return at a range between them. 0: a thin beam, no mixing.
+  double beam_divergence_deg = 0.0;
+  double mix_gap = 1.0;  // m
 
   /// Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

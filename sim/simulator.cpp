@@ -15,6 +15,7 @@ namespace {
 constexpr double kDiffStep = 1e-4;                // s, for velocities by differences
 constexpr uint64_t kOdometryStream = 1ULL << 40;  // RNG stream offset of the odometry noise
 constexpr uint64_t kEstimateStream = 1ULL << 41;  // ... and of the estimated poses
+constexpr uint64_t kFootprintStream = 1ULL << 42;  // ... and of the beams' footprints
 
 // [a, b] around t within [lo, hi], for a central (or, at the ends, one-sided) difference.
 std::pair<double, double> diff_window(double t, double lo, double hi) {
@@ -194,6 +195,15 @@ void Simulator::prepare_rays(Scan& out, uint64_t frame) {
   const float inv_last = n > 1 ? 1.f / static_cast<float>(n - 1) : 0.f;
   bool sensor_moves = false;
   for (size_t j = 1; j < ns; ++j) sensor_moves |= R[j] != R[0] || p[j] != p[0];
+  // The footprint: a second ray at its rim, in a random direction about the beam, from a random
+  // stream of its own (so that a thin beam's points stay what they were).
+  const bool footprint = sc.beam_divergence_deg > 0;
+  Rng frng(config_.seed, kFootprintStream + frame);
+  const auto rim = static_cast<float>(0.5 * sc.beam_divergence_deg * kDegToRad);
+  if (footprint) {
+    rim_rays_.resize(n);
+    mix_share_.resize(n);
+  }
   for (uint32_t i = 0; i < n; ++i) {
     const Mid360Pattern::Beam& b = pattern_.beam(first + i);
     Eigen::Vector3f d = b.dir;
@@ -207,18 +217,30 @@ void Simulator::prepare_rays(Scan& out, uint64_t frame) {
     if (sc.dropout > 0) dropped[i] = rng.uniform() < sc.dropout;
     if (sc.range_sigma > 0) range_noise[i] = static_cast<float>(rng.normal() * sc.range_sigma);
     Ray& r = rays_[i];
+    Eigen::Matrix3f Ri;
     if (sensor_moves) {
       const float u = static_cast<float>(i) * inv_last * static_cast<float>(ns - 1);
       const size_t j = std::min(static_cast<size_t>(u), ns - 2);
       const float w = u - static_cast<float>(j);
       r.origin = (1 - w) * p[j] + w * p[j + 1];
-      r.dir = ((1 - w) * R[j] + w * R[j + 1]) * d;
+      Ri = (1 - w) * R[j] + w * R[j + 1];
+      r.dir = Ri * d;
     } else {
       r.origin = p[0];
+      Ri = R[0];
       r.dir = R[0] * d;
     }
     r.time = static_cast<float>(i) * inv_last;
     r.t_far = static_cast<float>(sc.max_range);
+    if (footprint) {
+      const double phi = 2 * M_PI * frng.uniform();
+      mix_share_[i] = static_cast<float>(frng.uniform());
+      const Eigen::Vector3f off =
+          rim * (static_cast<float>(std::cos(phi)) * b.e_az + static_cast<float>(std::sin(phi)) * b.e_el);
+      Ray& m = rim_rays_[i];
+      m = r;
+      m.dir = (Ri * (d + off)).normalized();
+    }
   }
 }
 
@@ -244,6 +266,8 @@ Scan Simulator::scan(uint64_t frame) {
   timing_.prepare_ms = ms_since(t_prepare);
   const auto t_cast = Clock::now();
   world_.cast(rays_, hits_);
+  const bool mixing = sc.beam_divergence_deg > 0;
+  if (mixing) world_.cast(rim_rays_, rim_hits_);
   timing_.cast_ms = ms_since(t_cast);
   const auto t_points = Clock::now();
 
@@ -256,7 +280,15 @@ Scan Simulator::scan(uint64_t frame) {
   for (uint32_t i = 0; i < n; ++i) {
     const RayHit& h = hits_[i];
     if (!h.hit() || h.t < min_range || dropped[i]) continue;
-    const float r = h.t + range_noise[i];
+    float t = h.t;
+    if (mixing) {  // the footprint on two objects less than mix_gap apart: one merged echo between
+      const RayHit& m = rim_hits_[i];
+      const float gap = m.t - h.t;
+      const bool other = m.actor != h.actor || (h.actor == 0 && m.index != h.index);  // another object
+      if (m.hit() && other && std::abs(gap) < sc.mix_gap)
+        t = h.t + mix_share_[i] * gap;
+    }
+    const float r = t + range_noise[i];
     if (!(r > 0.f)) continue;
     const Eigen::Vector3f ps = r * pattern_.beam(first + i).dir;
     const float refl = h.actor == 0 ? statics[h.index].reflectivity : world_.body(h.actor).reflectivity;

@@ -85,6 +85,9 @@ class Simulator {
   Mid360Pattern pattern_;
   std::vector<Ray> rays_;  // reused across frames
   std::vector<RayHit> hits_;
+  std::vector<Ray> rim_rays_;  // with beam_divergence: one ray at each footprint's rim
+  std::vector<RayHit> rim_hits_;
+  std::vector<float> mix_share_;  // ... and the far echo's share of a merged return
   std::vector<float> range_noise_;
   std::vector<uint8_t> dropped_;
   SimTiming timing_;

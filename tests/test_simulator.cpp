@@ -335,3 +335,37 @@ TEST_CASE("the world stays consistent after bad input", "[sim][errors]") {
   std::vector<sim::RayHit> hits;
   CHECK_THROWS_AS(scene.world.cast({sim::Ray{}}, hits), std::logic_error);
 }
+
+TEST_CASE("beam footprint: mixed returns between two objects less than mix_gap apart, none otherwise",
+          "[sim]") {
+  // A 0.2 m slab 2 m wide and tall in front of the wall x = 5, seen from the room's centre.
+  auto between = [](double slab_front, double divergence) {
+    auto scene = test::make_room_scene(Vec3(10, 10, 3), Vec3(0, 0, 1.0));
+    sim::Mesh slab;
+    slab.append(sim::make_box(Vec3(0.2, 2.0, 2.0)), sim::make_pose(Vec3(slab_front + 0.1, 0, 1.0)));
+    scene.world.add_static("slab", slab);
+    sim::SimulatorConfig cfg = test::noiseless();
+    cfg.sensor.beam_divergence_deg = divergence;
+    sim::Simulator simulator(scene.world, scene.rig, cfg);
+    int n = 0, on_slab = 0;
+    for (uint64_t k = 0; k < 3; ++k) {
+      const sim::Scan scan = simulator.scan(k);
+      for (const auto& p : scan.points) {
+        const Vec3 w = test::world_point(scan, p);
+        if (std::abs(w.y()) > 1.2 || w.z() < 0.05 || w.z() > 2.2) continue;
+        if (std::abs(w.x() - slab_front) < 0.005) ++on_slab;
+        if (w.x() > slab_front + 0.01 && w.x() < 4.99) ++n;  // neither on the slab's face nor on the wall
+      }
+    }
+    return std::pair<int, int>{n, on_slab};
+  };
+  const auto [thin, thin_slab] = between(4.4, 0.0);
+  CHECK(thin == 0);  // a thin beam: every return on a surface
+  const auto [mixed, slab_returns] = between(4.4, 1.0);
+  CHECK(mixed > 20);                      // the slab's edges, 0.4-0.6 m before the wall
+  CHECK(mixed < slab_returns / 10);       // only where the footprint straddles an edge
+  CHECK(between(2.8, 1.0).first == 0);    // 2 m before the wall: two echoes apart, no mixing
+  sim::Mid360Config bad;
+  bad.beam_divergence_deg = 3;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("beam_divergence_deg") && Catch::Contains("0 .. 2"));
+}
