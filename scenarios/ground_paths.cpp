@@ -124,6 +124,9 @@ void add_people(BuiltScenario& b, const std::vector<Obstacle>& keep_out, double 
     w.route = plan_route(space, points, origins, who);
     w.loop = a.path.type == "waypoints" && a.path.loop;
     w.speed = a.speed;
+    w.half_width = human_half_width(shapes[walkers.size()]);
+    w.squeeze_within = a.squeeze_within;
+    w.squeeze_speed = a.squeeze_speed;
     w.start = a.start;
     walkers.push_back(std::move(w));
   }

@@ -166,7 +166,12 @@ std::vector<WalkPath> simulate_walkers(const std::vector<Walker>& walkers, const
           if (present[j]) r = std::min(r, (q - next[j]).norm());
         return r;
       };
-      const double step = w.speed * kDt;
+      double share = 1.0;  // of the walking speed, by how narrow the way is here
+      if (w.squeeze_within > 0) {
+        const double gap = std::max(0.0, space.clearance_at(a.p) - w.half_width);
+        share = std::min(1.0, w.squeeze_speed + (1 - w.squeeze_speed) * gap / w.squeeze_within);
+      }
+      const double step = w.speed * share * kDt;
       double s_next = a.s + step * slow;
       a.backing = false;
       auto [q, off] = place(s_next, offset);

@@ -32,6 +32,12 @@ struct Walker {
   bool loop = false;        // start over at the first point after the last
   double speed = 1.3;       // m/s preferred
   double start = 0;         // s, stands at route[0] until then
+  // Narrow places: within squeeze_within m (the body's gap to the nearest obstacle or wall, its
+  // centre's clearance less half_width) the speed falls in proportion to the gap, down to
+  // squeeze_speed x speed where the body touches. 0: always at speed.
+  double half_width = 0.3;  // m
+  double squeeze_within = 0;
+  double squeeze_speed = 1;
 };
 
 /// Walks all walkers together from t = 0 to t_end: each walks its route (which lies in `space`)

@@ -105,9 +105,17 @@ ActorSpec parse_actor(const Reader& r, const YAML::Node& n, const std::string& w
   if (!kind) r.fail_at(n, fmt::format("{}.kind is required: human, quadcopter or box", where));
   a.kind = r.choice(kind, where + ".kind", {"human", "quadcopter", "box"});
   if (a.kind == "human") {
-    r.only_keys(n, {"kind", "height", "speed", "path", "start"}, where);
+    r.only_keys(n, {"kind", "height", "speed", "squeeze", "path", "start"}, where);
     a.height = r.number(n, "height", where + ".height", a.height, 1.2, 2.1, "m");
     a.speed = r.number(n, "speed", where + ".speed", a.speed, 0.5, 2.0, "m/s");
+    if (const auto q = Reader::get(n, "squeeze")) {
+      r.require_map(q, where + ".squeeze");
+      r.only_keys(q, {"within", "speed"}, where + ".squeeze");
+      if (!Reader::get(q, "within") || !Reader::get(q, "speed"))
+        r.fail_at(q, fmt::format("{}.squeeze needs within (m) and speed (share of the walking speed)", where));
+      a.squeeze_within = r.number(q, "within", where + ".squeeze.within", 0.0, 0.05, 5.0, "m");
+      a.squeeze_speed = r.number(q, "speed", where + ".squeeze.speed", 1.0, 0.05, 1.0, "(share of speed)");
+    }
   } else if (a.kind == "quadcopter") {
     r.only_keys(n, {"kind", "max_speed", "max_accel", "altitude", "wall_margin", "path", "start"}, where);
     a.wall_margin = r.number(n, "wall_margin", where + ".wall_margin", a.wall_margin, 0.0, 5.0, "m");
@@ -264,11 +272,14 @@ SensorSpec parse_sensor(const Reader& r, const YAML::Node& n) {
   }
   if (const auto m = Reader::get(n, "motion")) parse_sensor_motion(r, m, s);
   if (const auto m = Reader::get(n, "noise")) {
-    r.only_keys(m, {"range_sigma", "angle_sigma", "dropout"}, "sensor.noise");
+    r.only_keys(m, {"range_sigma", "angle_sigma", "dropout", "beam_divergence", "mix_gap"}, "sensor.noise");
     s.range_sigma = r.number(m, "range_sigma", "sensor.noise.range_sigma", s.range_sigma, 0.0, 1.0, "m");
     s.angle_sigma_deg =
         r.number(m, "angle_sigma", "sensor.noise.angle_sigma", s.angle_sigma_deg, 0.0, 5.0, "degrees");
     s.dropout = r.number(m, "dropout", "sensor.noise.dropout", s.dropout, 0.0, 0.99, "(probability)");
+    s.beam_divergence_deg = r.number(m, "beam_divergence", "sensor.noise.beam_divergence", s.beam_divergence_deg,
+                                     0.0, 2.0, "degrees (full angle)");
+    s.mix_gap = r.number(m, "mix_gap", "sensor.noise.mix_gap", s.mix_gap, 0.01, 10.0, "m");
   }
   if (const auto m = Reader::get(n, "odometry_noise")) parse_odometry_noise(r, m, s);
   return s;

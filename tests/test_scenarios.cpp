@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "scenarios/builder.hpp"
+#include "scenarios/free_space.hpp"
+#include "scenarios/human.hpp"
 #include "scenarios/loader.hpp"
 #include "scenarios/quadcopter.hpp"
 #include "sim/simulator.hpp"
@@ -107,7 +109,10 @@ TEST_CASE("people never walk into obstacles, and do walk close to them", "[scena
     }
     INFO(body.name);
     CHECK(closest < 0.3);  // some part of the body passes within 0.3 m of an obstacle
-    CHECK(travelled > 0.8 * 1.1 * (built.spec.duration - 6.0));  // it keeps walking
+    // it keeps walking: at least at the slowest speed squeeze allows it (in the tightest places)
+    const auto& a = built.spec.actors[id - 1];
+    CHECK(travelled > 0.8 * a.speed * a.squeeze_speed * (built.spec.duration - 6.0));
+    CHECK(travelled > 6.0);
   }
 }
 
@@ -344,4 +349,37 @@ TEST_CASE("gait: cadence and stride follow the walking speed", "[scenarios][huma
   CHECK(slow == Approx(0.9 * std::sqrt(0.8 / 1.3)).margin(0.15));
   CHECK(fast == Approx(0.9 * std::sqrt(1.6 / 1.3)).margin(0.15));
   CHECK(fast > slow * 1.2);
+}
+
+TEST_CASE("squeeze: a walker slows in proportion to its body's gap to the nearest wall or obstacle",
+          "[scenarios][human]") {
+  const std::vector<scenarios::Obstacle> none;
+  const scenarios::FreeSpace space(10.0, 3.0, none, 0.38);  // walls at y = +-1.5
+  auto speed_along = [&](double y, double within, double share) {
+    scenarios::Walker w;
+    w.route = {{-4.0, y}, {4.0, y}};
+    w.speed = 1.2;
+    w.half_width = 0.3;
+    w.squeeze_within = within;
+    w.squeeze_speed = share;
+    const auto paths = scenarios::simulate_walkers({w}, space, 6.0);
+    return paths[0].at(4.0).speed;  // steady, mid-route
+  };
+  CHECK(speed_along(0.0, 0.0, 1.0) == Approx(1.2).margin(0.005));                          // off
+  CHECK(speed_along(0.0, 1.5, 0.2) == Approx(1.2 * (0.2 + 0.8 * 1.2 / 1.5)).margin(0.005));  // gap 1.2 m
+  CHECK(speed_along(1.0, 1.5, 0.2) == Approx(1.2 * (0.2 + 0.8 * 0.2 / 1.5)).margin(0.005));  // gap 0.2 m
+  CHECK(speed_along(0.0, 1.0, 0.2) == Approx(1.2).margin(0.005));  // farther than `within`: full speed
+}
+
+TEST_CASE("squeeze: scenario keys, ranges and errors", "[scenarios][human][errors]") {
+  const std::string head = "name: p\nactors:\n  - {kind: human, ";
+  const auto s = parse(head + "squeeze: {within: 1.5, speed: 0.2}}\n");
+  CHECK(s.actors[0].squeeze_within == 1.5);
+  CHECK(s.actors[0].squeeze_speed == 0.2);
+  CHECK(parse(head + "speed: 1.0}\n").actors[0].squeeze_within == 0.0);
+  CHECK_THROWS_WITH(parse(head + "squeeze: {within: 1.5}}\n"), Catch::Contains("test.yaml:3") &&
+                                                                  Catch::Contains("needs within (m) and speed"));
+  CHECK_THROWS_WITH(parse(head + "squeeze: {within: 1.5, speed: 2}}\n"),
+                    Catch::Contains("squeeze.speed") && Catch::Contains("0.05"));
+  CHECK_THROWS_WITH(parse(head + "squeeze: {within: 1.5, speed: 0.5, pace: 1}}\n"), Catch::Contains("pace"));
 }

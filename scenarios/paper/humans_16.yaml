@@ -16,5 +16,5 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}   # on a quadcopter resting at the room centre
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.78, speed: 1.3, path: {type: roam}}
-  - {kind: human, height: 1.65, speed: 1.1, path: {type: roam}, start: 3.0}
+  - {kind: human, height: 1.78, speed: 1.3, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.65, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 3.0}
