@@ -197,6 +197,10 @@ const std::vector<std::string>& diagnostic_detectors() {
 
 DetectorConfig default_config(const std::string& name) {
   DetectorConfig c;
+  // STORM NG's open parameters fitted to the paper's STORM NG rows (issue 34, detector/README.md,
+  // "STORM NG's open parameters"): of them only the cluster floor moves the quadcopter's rows.
+  // The sensitive pipeline of before (3 points) is detector/configs/storm-ng-sensitive.yaml.
+  if (name == "storm-ng" || name == "storm" || name == "storm-oracle") c.cluster.min_points = 20;
   if (name == "storm-ng") return c;
   if (name == "dynablox") return c;  // its own section, `dynablox` (the original's defaults)
   if (name == "lvdot-nc" || name == "lvdot" || name == "lvdot-lidar") return c;  // one section, `lvdot`

@@ -6,10 +6,11 @@ namespace storm::test {
 
 using namespace harness;
 
-RunResult run_scenario(const std::string& file, double seconds, const std::string& detectors) {
+RunResult run_scenario(const std::string& file, double seconds, const std::string& detectors,
+                       const std::string& config) {
   SourceInfo info;
   auto src = simulated_source(file, std::nullopt, seconds, info);
-  return run_job(*src, info, detector_specs(detectors));
+  return run_job(*src, info, detector_specs(detectors, SpecOptions{config, {}, 10}));
 }
 
 void check_same_counts(const RunResult& a, const RunResult& b, bool obstacles_known_in_both) {

@@ -217,7 +217,11 @@ TEST_CASE("a person walking below a sensor mounted at 2 m is truth and found, th
                    "name: high_mount\nseed: 3\nduration: 15\nburn_in: 3\nroom: {size: [16, 16, 3]}\n"
                    "sensor:\n  mount: {at: [0, 0, 2.0]}\n"
                    "actors:\n  - kind: human\n    speed: 1.2\n    path: {type: waypoints, points: [[-6, 6], [6, 6]], loop: true}\n");
-  const RunResult r = run_scenario((dir / "high.yaml").string(), 15.0, "storm-ng");
+  // The sensitive STORM NG (clusters of 3 points): the fitted one's 20-point floor (issue 34) is
+  // above what shoulders and a head give at 6 m, so it finds nobody here.
+  const std::string sensitive = std::string(STORM_SOURCE_DIR) + "/detector/configs/storm-ng-sensitive.yaml";
+  const RunResult r = run_scenario((dir / "high.yaml").string(), 15.0, "storm-ng", sensitive);
+  CHECK(run_scenario((dir / "high.yaml").string(), 15.0, "storm-ng").detectors.front().at(0.5).recall < 0.2);
   const auto& d = r.detectors.front();
   const Metrics m = d.at(0.5);
   INFO("tp " << m.tp << " fp " << m.fp << " fn " << m.fn);

@@ -20,7 +20,7 @@ storm-ng:
     edge_margin: 11.0   # m: ... stop marking free space this far short of their point (11: none)
   cluster:
     voxel: 0.2          # m, 26-neighbour connectivity
-    min_points: 3
+    min_points: 20      # the fitted floor (detector/README.md); storm-ng-sensitive.yaml: 3
     min_density: 30     # points per m^3 of the cluster's box
     nn_radius: 0.2      # m
     max_touching: 0.6   # share of points within nn_radius of a static point
