@@ -253,15 +253,18 @@ int cmd_fidelity(int argc, char** argv) {
   if (code) return code;
   const ReportData data = collect_report(runs);
   const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
-  FidelityBounds b;
-  if (reference) b.method = orig.label;
+  std::vector<FidelityBounds> b = calibration_bounds();
+  if (reference) {
+    b = {FidelityBounds{}};
+    b[0].method = orig.label;
+  }
   fmt::print("\n");
   print_fidelity(stdout, f, b);
   common::write_file_atomic(o.out / "fidelity.md", "# Fidelity\n\n" + fidelity_markdown(f, b));
   common::write_file_atomic(o.out / "fidelity.json", fidelity_json(f, b).dump(2) + "\n");
   fmt::print("written: {}, {}\n", (o.out / "fidelity.md").string(), (o.out / "fidelity.json").string());
   if (reference) return reference_report(s, o.out, orig);
-  return check_bounds(f, b).pass() ? 0 : 1;
+  return bounds_pass(f, b) ? 0 : 1;
 }
 
 }  // namespace storm::cli

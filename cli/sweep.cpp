@@ -143,7 +143,7 @@ int cmd_sweep(int argc, char** argv) {
     const Fidelity f = compute_fidelity(data, read_paper_tables(paper_tables_file()));
     if (!f.merit.empty()) {
       fmt::print("\n");
-      print_fidelity(stdout, f, FidelityBounds{});
+      print_fidelity(stdout, f, calibration_bounds());
     }
   } catch (const InputError& e) {
     fmt::print(stderr, "note: no comparison with the paper: {}\n", e.what());

@@ -91,6 +91,7 @@ void add_scores(ReportData& d, LevelResult& level, const RunResult& r, const Det
     d.episodes.push_back(ref);
   }
   add_counts(level.counts[det.name], det.curve);
+  level.per_input[det.name].push_back(det.curve[static_cast<size_t>(kTableIdx[1])]);
   add_counts(d.curves[det.name], det.curve);
   auto& bd = d.breakdowns[det.name];
   for (const auto& [attr, bins] : det.breakdown) {

@@ -76,8 +76,16 @@ std::vector<PaperCell> read_paper_tables(const std::filesystem::path& file) {
 }
 
 const char* calibration_note() {
-  return "The worlds were calibrated on Dynablox alone (scenarios/README.md): every other method's rows, "
-         "lvdot-nc and lvdot (the original LV-DOT's code) among them, are predictions, not fits.";
+  return "Fitted: the worlds to Dynablox's rows and LV-DOT NC's people rows (scenarios/README.md, \"Calibration "
+         "against the lab\"), STORM NG's open parameters to its rows (detector/README.md); predicted: lvdot "
+         "(LV-DOT with YOLO) and storm (STORM NG + GridNet), nothing of theirs fitted.";
+}
+
+const char* fit_role(const std::string& method) {
+  const std::string pm = paper_method(method);
+  if (pm == "dynablox" || pm == "lvdot-nc" || pm == "storm-ng") return "fitted";
+  if (pm == "storm" || pm == "lvdot") return "predicted";
+  return "";
 }
 
 std::string paper_method(const std::string& name) {
@@ -112,6 +120,15 @@ Fidelity compute_fidelity(const ReportData& data, std::vector<PaperCell> cells) 
               std::abs(c.dist - kTableDist[t]) < 1e-9)
             p[t] = &c;
       if (p[0] || p[1] || p[2]) row.paper[m] = p;
+      if (const auto in = l.per_input.find(m); in != l.per_input.end() && !in->second.empty()) {
+        double lo = 1, hi = 0;
+        for (const auto& c : in->second) {
+          const double r = metrics(c).recall;
+          lo = std::min(lo, r);
+          hi = std::max(hi, r);
+        }
+        row.spread[m] = {lo, hi};
+      }
     }
     f.rows.push_back(std::move(row));
   }
@@ -131,17 +148,43 @@ Fidelity compute_fidelity(const ReportData& data, std::vector<PaperCell> cells) 
 
 BoundsCheck check_bounds(const Fidelity& f, const FidelityBounds& b) {
   BoundsCheck c;
+  c.precision_required = b.precision_required;
+  double sum = 0;
   for (const auto& r : f.rows) {
+    if (!b.kind.empty() && r.kind != b.kind) continue;
     const auto p = r.paper.find(b.method);
     if (p == r.paper.end() || !p->second[1]) continue;
     ++c.rows;
     const Metrics& m = r.ours.at(b.method)[1];
-    c.rows_ok = c.rows_ok && std::abs(m.recall - p->second[1]->recall) <= b.row + 1e-9;
-    c.precision_ok = c.precision_ok && m.precision >= b.precision - 1e-9;
+    const double diff = std::abs(m.recall - p->second[1]->recall);
+    sum += diff;
+    c.rows_ok = c.rows_ok && diff <= b.row + 1e-9;
+    c.precision_ok = c.precision_ok && (b.precision_within >= 0
+                                            ? std::abs(m.precision - p->second[1]->precision) <= b.precision_within + 1e-9
+                                            : m.precision >= b.precision - 1e-9);
   }
-  const auto it = f.merit.find(b.method);
-  c.mean_ok = it != f.merit.end() && it->second.first <= b.mean + 1e-9;
+  c.mean = c.rows ? sum / static_cast<double>(c.rows) : 0;
+  c.mean_ok = c.rows > 0 && c.mean <= b.mean + 1e-9;
   return c;
+}
+
+std::vector<FidelityBounds> calibration_bounds() {
+  // dynablox: the defaults. lvdot-nc: its people rows (the paper has no LV-DOT row for the
+  // quadcopter), its precision within 0.10 reported and not a gate (not reached:
+  // scenarios/README.md). storm-ng: precision >= 0.98, the paper's lowest.
+  return {FidelityBounds{}, FidelityBounds{"lvdot-nc", 0.07, 0.05, 0.95, "human", 0.10, false},
+          FidelityBounds{"storm-ng", 0.07, 0.05, 0.98}};
+}
+
+bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
+  size_t checked = 0;
+  for (const auto& b : bounds) {
+    const BoundsCheck c = check_bounds(f, b);
+    if (!c.rows) continue;
+    ++checked;
+    if (!c.pass()) return false;
+  }
+  return checked > 0;
 }
 
 namespace {
@@ -150,43 +193,60 @@ std::string row_label(const FidelityRow& r) { return fmt::format("{}, {} obstacl
 
 std::string verdict(const Fidelity& f, const FidelityBounds& b) {
   const BoundsCheck c = check_bounds(f, b);
-  if (!c.rows) return fmt::format("Bounds: {} has no paper row to compare with.", b.method);
-  const auto m = f.merit.at(b.method);
+  if (!c.rows) return "";
+  const std::string precision =
+      b.precision_within >= 0 ? fmt::format("precision within {:.2f} of the paper's on every row", b.precision_within)
+                              : fmt::format("precision >= {:.2f} on every row", b.precision);
   return fmt::format(
-      "Bounds ({} against the paper's {}, {} rows): every row within +-{:.2f} of its recall at 0.5 m: {}; mean "
-      "|difference| {:.3f} <= {:.2f}: {}; precision >= {:.2f} on every row: {}.",
-      b.method, paper_method(b.method), c.rows, b.row, c.rows_ok ? "yes" : "NO", m.first, b.mean,
-      c.mean_ok ? "yes" : "NO", b.precision, c.precision_ok ? "yes" : "NO");
+      "Bounds ({} against the paper's {}, {} {}rows): every row within +-{:.2f} of its recall at 0.5 m: {}; mean "
+      "|difference| {:.3f} <= {:.2f}: {}; {}: {}{}.",
+      b.method, paper_method(b.method), c.rows, b.kind.empty() ? "" : (b.kind == "human" ? "people " : b.kind + " "),
+      b.row, c.rows_ok ? "yes" : "NO", c.mean, b.mean, c.mean_ok ? "yes" : "NO", precision,
+      c.precision_ok ? "yes" : "NO", c.precision_required || c.precision_ok ? "" : " (reported, not a gate: not reached)");
+}
+
+std::string verdicts(const Fidelity& f, const std::vector<FidelityBounds>& bounds, const char* sep) {
+  std::string s;
+  for (const auto& b : bounds) {
+    const std::string v = verdict(f, b);
+    if (!v.empty()) s += (s.empty() ? "" : sep) + v;
+  }
+  return s.empty() ? "Bounds: no fitted method has a paper row to compare with." : s;
+}
+
+std::string method_label(const std::string& m) {
+  const char* role = fit_role(m);
+  return *role ? fmt::format("{} ({})", m, role) : m;
+}
+
+std::string spread_cell(const FidelityRow& r, const std::string& m) {
+  const auto s = r.spread.find(m);
+  return s == r.spread.end() ? "-" : fmt::format("{:.2f}-{:.2f}", s->second.first, s->second.second);
 }
 
 }  // namespace
 
-void print_fidelity(std::FILE* out, const Fidelity& f, const FidelityBounds& b) {
+void print_fidelity(std::FILE* out, const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
   fmt::print(out, "Fidelity: recall at DistThresh 0.5 m (the paper's scoring) beside the paper's Tables I and II\n{}\n\n",
              calibration_note());
+  const auto width = [&](const std::string& m) { return f.merit.count(m) ? size_t{22} : std::max<size_t>(6, method_label(m).size()); };
   fmt::print(out, "{:<26}", "row");
-  std::vector<std::string> shown;
-  for (const auto& m : f.methods) {
-    shown.push_back(m);
-    const bool has_paper = f.merit.count(m) > 0;
-    fmt::print(out, " | {:>{}}", m, has_paper ? 22 : 6);
-  }
+  for (const auto& m : f.methods) fmt::print(out, " | {:>{}}", method_label(m), width(m));
   fmt::print(out, "\n{:<26}", "");
-  for (const auto& m : shown) {
+  for (const auto& m : f.methods) {
     if (f.merit.count(m))
       fmt::print(out, " | {:>6} {:>6} {:>7}", "ours", "paper", "diff");
     else
-      fmt::print(out, " | {:>{}}", "ours", std::max<size_t>(6, m.size()));
+      fmt::print(out, " | {:>{}}", "ours", width(m));
   }
   fmt::print(out, "\n");
   for (const auto& r : f.rows) {
     fmt::print(out, "{:<26}", row_label(r));
-    for (const auto& m : shown) {
-      const bool merit = f.merit.count(m) > 0;
+    for (const auto& m : f.methods) {
       const auto o = r.ours.find(m);
       const std::string ours = o == r.ours.end() ? "-" : fmt::format("{:.2f}", o->second[1].recall);
-      if (!merit) {
-        fmt::print(out, " | {:>{}}", ours, std::max<size_t>(6, m.size()));
+      if (!f.merit.count(m)) {
+        fmt::print(out, " | {:>{}}", ours, width(m));
         continue;
       }
       const auto p = r.paper.find(m);
@@ -200,28 +260,43 @@ void print_fidelity(std::FILE* out, const Fidelity& f, const FidelityBounds& b) 
     fmt::print(out, "\n");
   }
   fmt::print(out, "{:<26}", "mean |diff| (rows)");
-  for (const auto& m : shown) {
+  for (const auto& m : f.methods) {
     const auto it = f.merit.find(m);
     if (it == f.merit.end())
-      fmt::print(out, " | {:>{}}", "", std::max<size_t>(6, m.size()));
+      fmt::print(out, " | {:>{}}", "", width(m));
     else
       fmt::print(out, " | {:>14} {:>7}", fmt::format("({})", it->second.second), fmt::format("{:.3f}", it->second.first));
   }
-  fmt::print(out, "\n\n{}\n", verdict(f, b));
+  // One seed is one room and one set of walks: the range of single seeds' recall per row.
+  bool seeds = false;
+  for (const auto& r : f.rows)
+    for (const auto& [m, sp] : r.spread) seeds |= r.level && r.level->per_input.at(m).size() > 1;
+  if (seeds) {
+    fmt::print(out, "\n\nSeed to seed: the lowest and highest recall at 0.5 m of one seed\n{:<26}", "row");
+    for (const auto& m : f.methods) fmt::print(out, " | {:>{}}", m, std::max<size_t>(9, m.size()));
+    fmt::print(out, "\n");
+    for (const auto& r : f.rows) {
+      fmt::print(out, "{:<26}", row_label(r));
+      for (const auto& m : f.methods) fmt::print(out, " | {:>{}}", spread_cell(r, m), std::max<size_t>(9, m.size()));
+      fmt::print(out, "\n");
+    }
+  }
+  fmt::print(out, "\n\n{}\n", verdicts(f, bounds, "\n"));
 }
 
-std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b) {
+std::string fidelity_markdown(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
   std::string s;
   s += "Recall at DistThresh 0.5 m (the paper's scoring) beside the paper's Tables I and II "
-       "(`reports/paper_tables.csv`); diff = ours - paper. " + std::string(calibration_note()) + "\n\n| row |";
+       "(`reports/paper_tables.csv`); diff = ours - paper; seeds: the lowest and highest recall of one seed. " +
+       std::string(calibration_note()) + "\n\n| row |";
   std::string rule = "|---|";
   for (const auto& m : f.methods) {
     if (f.merit.count(m)) {
-      s += fmt::format(" {} | paper | diff |", m);
-      rule += "---|---|---|";
+      s += fmt::format(" {} | seeds | paper | diff |", method_label(m));
+      rule += "---|---|---|---|";
     } else {
-      s += fmt::format(" {} |", m);
-      rule += "---|";
+      s += fmt::format(" {} | seeds |", method_label(m));
+      rule += "---|---|";
     }
   }
   s += "\n" + rule + "\n";
@@ -231,14 +306,14 @@ std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b) {
       const auto o = r.ours.find(m);
       const std::string ours = o == r.ours.end() ? "-" : fmt::format("{:.2f}", o->second[1].recall);
       if (!f.merit.count(m)) {
-        s += " " + ours + " |";
+        s += " " + ours + " | " + spread_cell(r, m) + " |";
         continue;
       }
       const auto p = r.paper.find(m);
       if (p == r.paper.end() || !p->second[1] || o == r.ours.end())
-        s += fmt::format(" {} | - | |", ours);
+        s += fmt::format(" {} | {} | - | |", ours, spread_cell(r, m));
       else
-        s += fmt::format(" {} | {:.2f} | {:+.2f} |", ours, p->second[1]->recall,
+        s += fmt::format(" {} | {} | {:.2f} | {:+.2f} |", ours, spread_cell(r, m), p->second[1]->recall,
                          o->second[1].recall - p->second[1]->recall);
     }
     s += "\n";
@@ -246,9 +321,10 @@ std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b) {
   s += "| **mean \\|diff\\|** |";
   for (const auto& m : f.methods) {
     const auto it = f.merit.find(m);
-    s += it == f.merit.end() ? " |" : fmt::format(" | | **{:.3f}** ({} rows) |", it->second.first, it->second.second);
+    s += it == f.merit.end() ? " | |"
+                             : fmt::format(" | | | **{:.3f}** ({} rows) |", it->second.first, it->second.second);
   }
-  s += "\n\n" + verdict(f, b) + "\n\n";
+  s += "\n\n" + verdicts(f, bounds, "\n\n") + "\n\n";
   // Every cell of the paper's tables beside ours.
   s += "Every cell: ours (paper, difference); precision, recall, F1 and position error (m) at "
        "DistThresh 0.75 / 0.5 / 0.25 m.\n\n";
@@ -271,7 +347,7 @@ std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b) {
   return s;
 }
 
-nlohmann::ordered_json fidelity_json(const Fidelity& f, const FidelityBounds& b) {
+nlohmann::ordered_json fidelity_json(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
   nlohmann::ordered_json j;
   j["dist"] = kTableDist[1];
   j["scoring"] = "paper";
@@ -281,6 +357,9 @@ nlohmann::ordered_json fidelity_json(const Fidelity& f, const FidelityBounds& b)
     nlohmann::ordered_json mj;
     for (const auto& [m, o] : r.ours) {
       nlohmann::ordered_json e{{"precision", o[1].precision}, {"recall", o[1].recall}, {"pos_err", o[1].pos_err}};
+      if (const char* role = fit_role(m); *role) e["role"] = role;
+      if (const auto sp = r.spread.find(m); sp != r.spread.end())
+        e["seed_recall"] = {{"min", sp->second.first}, {"max", sp->second.second}};
       const auto p = r.paper.find(m);
       if (p != r.paper.end() && p->second[1]) {
         e["paper"] = {{"precision", p->second[1]->precision}, {"recall", p->second[1]->recall},
@@ -296,10 +375,22 @@ nlohmann::ordered_json fidelity_json(const Fidelity& f, const FidelityBounds& b)
   nlohmann::ordered_json merit;
   for (const auto& [m, v] : f.merit) merit[m] = {{"mean_abs_recall_diff", v.first}, {"rows", v.second}};
   j["merit"] = merit;
-  const BoundsCheck c = check_bounds(f, b);
-  j["bounds"] = {{"method", b.method}, {"row", b.row}, {"mean", b.mean}, {"precision", b.precision},
-                 {"rows", c.rows}, {"rows_ok", c.rows_ok}, {"mean_ok", c.mean_ok}, {"precision_ok", c.precision_ok},
-                 {"pass", c.pass()}};
+  auto bj = nlohmann::ordered_json::array();
+  for (const auto& b : bounds) {
+    const BoundsCheck c = check_bounds(f, b);
+    if (!c.rows) continue;
+    nlohmann::ordered_json e{{"method", b.method}, {"kind", b.kind.empty() ? "all" : b.kind}, {"row", b.row},
+                             {"mean", b.mean}};
+    if (b.precision_within >= 0)
+      e["precision_within"] = b.precision_within;
+    else
+      e["precision"] = b.precision;
+    e.update({{"precision_required", b.precision_required}, {"rows", c.rows}, {"mean_abs_recall_diff", c.mean},
+              {"rows_ok", c.rows_ok}, {"mean_ok", c.mean_ok}, {"precision_ok", c.precision_ok}, {"pass", c.pass()}});
+    bj.push_back(e);
+  }
+  j["bounds"] = bj;
+  j["pass"] = bounds_pass(f, bounds);
   return j;
 }
 

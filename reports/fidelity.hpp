@@ -34,8 +34,11 @@ std::vector<PaperCell> read_paper_tables(const std::filesystem::path& file);
 
 /// The paper's name for one of ours ("dynablox-original" -> "dynablox"), or empty.
 std::string paper_method(const std::string& name);
-/// What the worlds were fitted to (Dynablox), said beside every fidelity table: the rest is predicted.
+/// What was fitted and what predicted, said beside every fidelity table.
 const char* calibration_note();
+/// "fitted" (the worlds or its open parameters were chosen so that its rows land on the lab's),
+/// "predicted" (nothing was fitted to its rows), or "" (not a method of the paper's).
+const char* fit_role(const std::string& method);
 
 struct FidelityRow {
   const LevelResult* level = nullptr;
@@ -45,6 +48,8 @@ struct FidelityRow {
   std::map<std::string, std::array<Metrics, 3>> ours;
   /// method -> the paper's cells at 0.75 / 0.5 / 0.25 m, where the paper has the method's row
   std::map<std::string, std::array<const PaperCell*, 3>> paper;
+  /// method -> the lowest and highest recall at 0.5 m of one seed (one scored input)
+  std::map<std::string, std::pair<double, double>> spread;
 };
 
 struct Fidelity {
@@ -58,25 +63,39 @@ struct Fidelity {
 /// `cells` is moved into the result (rows point into it).
 Fidelity compute_fidelity(const ReportData& data, std::vector<PaperCell> cells);
 
-/// The bounds of the calibration (scenarios/README.md): our `method`, on every paper row, within
-/// `row` of the paper's recall at 0.5 m, the mean |difference| at most `mean`, precision at least
-/// `precision`.
+/// The bounds of a fit (scenarios/README.md, detector/README.md): our `method`, on every paper row
+/// of `kind` (empty: every kind), within `row` of the paper's recall at 0.5 m, the mean
+/// |difference| over those rows at most `mean`, precision at least `precision` or, where
+/// `precision_within` >= 0, within that of the paper's precision. A precision bound that is not
+/// `precision_required` is checked and reported, and does not decide pass().
 struct FidelityBounds {
   std::string method = "dynablox";
   double row = 0.07, mean = 0.05, precision = 0.95;
+  std::string kind;
+  double precision_within = -1;
+  bool precision_required = true;
 };
 struct BoundsCheck {
   bool rows_ok = true, mean_ok = true, precision_ok = true;
   size_t rows = 0;
-  [[nodiscard]] bool pass() const { return rows > 0 && rows_ok && mean_ok && precision_ok; }
+  double mean = 0;  // mean |difference| over the rows checked
+  bool precision_required = true;
+  [[nodiscard]] bool pass() const {
+    return rows > 0 && rows_ok && mean_ok && (precision_ok || !precision_required);
+  }
 };
 BoundsCheck check_bounds(const Fidelity& f, const FidelityBounds& b);
+/// The calibration's bounds, one per fitted method: dynablox (the worlds), lvdot-nc (the worlds,
+/// its people rows) and storm-ng (its open parameters).
+std::vector<FidelityBounds> calibration_bounds();
+/// Every bound whose method has paper rows in `f` passes, and at least one has.
+bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds);
 
-/// Recall at 0.5 m per row: ours, the paper's, the difference, per method; the figures of merit;
-/// the bounds' verdict.
-void print_fidelity(std::FILE* out, const Fidelity& f, const FidelityBounds& b);
+/// Recall at 0.5 m per row: ours, the paper's, the difference, per method, each marked fitted or
+/// predicted; the figures of merit; the seed-to-seed spread; the bounds' verdicts.
+void print_fidelity(std::FILE* out, const Fidelity& f, const std::vector<FidelityBounds>& bounds);
 /// The same as Markdown tables, plus every cell of the paper's tables beside ours.
-std::string fidelity_markdown(const Fidelity& f, const FidelityBounds& b);
-nlohmann::ordered_json fidelity_json(const Fidelity& f, const FidelityBounds& b);
+std::string fidelity_markdown(const Fidelity& f, const std::vector<FidelityBounds>& bounds);
+nlohmann::ordered_json fidelity_json(const Fidelity& f, const std::vector<FidelityBounds>& bounds);
 
 }  // namespace storm::reports

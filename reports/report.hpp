@@ -46,6 +46,8 @@ struct LevelResult {
   int obstacles = -1;
   std::vector<uint64_t> seeds;
   std::map<std::string, std::array<Counts, kCurvePoints>> counts;  // method -> curve
+  /// method -> each scored input's counts at DistThresh 0.5 m (one per seed), for the spread
+  std::map<std::string, std::vector<Counts>> per_input;
 };
 
 /// A method as it was configured: one entry per distinct (name, config, model) met.

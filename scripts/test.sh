@@ -9,7 +9,8 @@ BUILD_DIR=${STORM_BUILD_DIR:-build}
 # Every criterion of scenarios/suites/ci.yaml must hold (exit 1 names the failing one); JUnit XML
 # and the per-job results land in $BUILD_DIR/ci-suite.
 "$BUILD_DIR/cli/storm" suite scenarios/suites/ci.yaml --jobs 2 --out "$BUILD_DIR/ci-suite"
-# Fidelity against the paper on a short run: dynablox on the paper's rows at seed 1, in bands.
+# Fidelity against the paper on a short run: the fitted methods (dynablox, lvdot-nc, storm-ng) on
+# the paper's rows at seed 1, in bands.
 "$BUILD_DIR/cli/storm" suite scenarios/suites/fidelity.yaml --jobs 2 --out "$BUILD_DIR/fidelity-suite"
 # Moving platforms: the platform room flown six ways, each against the room at rest (seed 1 here;
 # the suite's own three seeds: storm suite scenarios/suites/platform.yaml --jobs 2).

@@ -160,6 +160,58 @@ TEST_CASE("fidelity: the paper's tables as data, rows matched by kind and clutte
   CHECK(reports::paper_method("exec:./mine").empty());
 }
 
+TEST_CASE("fidelity: fitted and predicted methods, each fit's bounds, the seed-to-seed spread", "[fidelity]") {
+  auto cells = reports::read_paper_tables(reports::paper_tables_file());
+  CHECK(std::string(reports::fit_role("dynablox")) == "fitted");
+  CHECK(std::string(reports::fit_role("lvdot-lidar")) == "fitted");  // beside the paper's LV-DOT NC
+  CHECK(std::string(reports::fit_role("storm-ng")) == "fitted");
+  CHECK(std::string(reports::fit_role("storm")) == "predicted");
+  CHECK(std::string(reports::fit_role("lvdot")) == "predicted");
+  CHECK(std::string(reports::fit_role("exec:./mine")).empty());
+  // lvdot-nc among 16 obstacles: two seeds at 0.02 and 0.12 (0.07 summed; the paper 0.05, its
+  // precision 0.95); the quadcopter's room has no LV-DOT row in the paper.
+  reports::ReportData d;
+  d.methods = {"lvdot-nc"};
+  reports::LevelResult l;
+  l.actors = "human";
+  l.obstacles = 16;
+  harness::Counts a, b;
+  a.tp = a.hits = 2, a.fn = 98, a.fp = 1;
+  b.tp = b.hits = 12, b.fn = 88, b.fp = 2;
+  l.per_input["lvdot-nc"] = {a, b};
+  for (auto& c : l.counts["lvdot-nc"]) c = a, c += b;
+  reports::LevelResult q = l;
+  q.actors = "quadcopter";
+  q.obstacles = 0;
+  d.levels = {l, q};
+  const auto f = reports::compute_fidelity(d, std::move(cells));
+  REQUIRE(f.rows.size() == 2);
+  CHECK(f.rows[0].spread.at("lvdot-nc").first == Approx(0.02));
+  CHECK(f.rows[0].spread.at("lvdot-nc").second == Approx(0.12));
+  CHECK(f.rows[1].paper.count("lvdot-nc") == 0);
+  const auto bounds = reports::calibration_bounds();
+  REQUIRE(bounds.size() == 3);
+  const reports::FidelityBounds& lv = bounds[1];
+  CHECK(lv.method == "lvdot-nc");
+  const auto c = reports::check_bounds(f, lv);
+  CHECK(c.rows == 1);                  // people only
+  CHECK(c.mean == Approx(0.02));       // 0.07 against 0.05
+  CHECK(c.rows_ok);
+  CHECK_FALSE(c.precision_ok);         // 14 / 17 = 0.82, not within 0.10 of 0.95
+  CHECK(c.pass());                     // reported, not a gate
+  CHECK(reports::bounds_pass(f, bounds));  // dynablox and storm-ng have no rows here
+  reports::FidelityBounds gate = lv;
+  gate.precision_required = true;
+  CHECK_FALSE(reports::bounds_pass(f, {gate}));
+  const std::string md = reports::fidelity_markdown(f, bounds);
+  CHECK(md.find("lvdot-nc (fitted)") != std::string::npos);
+  CHECK(md.find("0.02-0.12") != std::string::npos);
+  const auto j = reports::fidelity_json(f, bounds);
+  CHECK(j["rows"][0]["methods"]["lvdot-nc"]["role"] == "fitted");
+  CHECK(j["bounds"].size() == 1);
+  CHECK(j["pass"] == true);
+}
+
 TEST_CASE("bad input: the scoring flag and key, a seed the original was not run on", "[fidelity][errors]") {
   auto [rc, out] = test::shell("demo --seconds 3 --scoring 3d --quiet");
   CHECK(rc == 2);
