@@ -179,9 +179,9 @@ std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<T
   auto out = std::make_shared<std::vector<Eigen::Vector2d>>();
   // Experiment (issue 17): STORM_ORACLE_MIN_RETURNS=N keeps only the movers seen by >= N returns,
   // the ceiling of a GridNet that sees what a point-based network can see.
-  static const int min_returns = [] {
+  static const uint32_t min_returns = [] {
     const char* e = std::getenv("STORM_ORACLE_MIN_RETURNS");
-    return e ? std::max(1, std::atoi(e)) : 1;
+    return static_cast<uint32_t>(e ? std::max(1, std::atoi(e)) : 1);
   }();
   for (const auto& t : truth)
     if (t.returns >= min_returns && t.velocity.norm() > 0.2) out->push_back(t.center.head<2>());
