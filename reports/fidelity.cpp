@@ -173,7 +173,7 @@ std::vector<FidelityBounds> calibration_bounds() {
   // quadcopter), its precision within 0.10 reported and not a gate (not reached:
   // scenarios/README.md). storm-ng: precision >= 0.98, the paper's lowest.
   return {FidelityBounds{}, FidelityBounds{"lvdot-nc", 0.07, 0.05, 0.95, "human", 0.10, false},
-          FidelityBounds{"storm-ng", 0.07, 0.05, 0.98}};
+          FidelityBounds{"storm-ng", 0.07, 0.05, 0.98, "", -1, true}};
 }
 
 bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
@@ -187,31 +187,19 @@ bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
   return checked > 0;
 }
 
-namespace {
-
-std::string row_label(const FidelityRow& r) { return fmt::format("{}, {} obstacles", kind_label(r.kind), r.obstacles); }
-
-std::string verdict(const Fidelity& f, const FidelityBounds& b) {
+std::string bounds_verdict(const Fidelity& f, const FidelityBounds& b, const std::string& no) {
   const BoundsCheck c = check_bounds(f, b);
   if (!c.rows) return "";
   const std::string precision =
       b.precision_within >= 0 ? fmt::format("precision within {:.2f} of the paper's on every row", b.precision_within)
                               : fmt::format("precision >= {:.2f} on every row", b.precision);
+  const auto yes = [&](bool ok) { return ok ? std::string("yes") : no; };
   return fmt::format(
       "Bounds ({} against the paper's {}, {} {}rows): every row within +-{:.2f} of its recall at 0.5 m: {}; mean "
       "|difference| {:.3f} <= {:.2f}: {}; {}: {}{}.",
       b.method, paper_method(b.method), c.rows, b.kind.empty() ? "" : (b.kind == "human" ? "people " : b.kind + " "),
-      b.row, c.rows_ok ? "yes" : "NO", c.mean, b.mean, c.mean_ok ? "yes" : "NO", precision,
-      c.precision_ok ? "yes" : "NO", c.precision_required || c.precision_ok ? "" : " (reported, not a gate: not reached)");
-}
-
-std::string verdicts(const Fidelity& f, const std::vector<FidelityBounds>& bounds, const char* sep) {
-  std::string s;
-  for (const auto& b : bounds) {
-    const std::string v = verdict(f, b);
-    if (!v.empty()) s += (s.empty() ? "" : sep) + v;
-  }
-  return s.empty() ? "Bounds: no fitted method has a paper row to compare with." : s;
+      b.row, yes(c.rows_ok), c.mean, b.mean, yes(c.mean_ok), precision, yes(c.precision_ok),
+      c.precision_required || c.precision_ok ? "" : " (reported, not a gate: not reached)");
 }
 
 std::string method_label(const std::string& m) {
@@ -222,6 +210,19 @@ std::string method_label(const std::string& m) {
 std::string spread_cell(const FidelityRow& r, const std::string& m) {
   const auto s = r.spread.find(m);
   return s == r.spread.end() ? "-" : fmt::format("{:.2f}-{:.2f}", s->second.first, s->second.second);
+}
+
+namespace {
+
+std::string row_label(const FidelityRow& r) { return fmt::format("{}, {} obstacles", kind_label(r.kind), r.obstacles); }
+
+std::string verdicts(const Fidelity& f, const std::vector<FidelityBounds>& bounds, const char* sep) {
+  std::string s;
+  for (const auto& b : bounds) {
+    const std::string v = bounds_verdict(f, b);
+    if (!v.empty()) s += (s.empty() ? "" : sep) + v;
+  }
+  return s.empty() ? "Bounds: no fitted method has a paper row to compare with." : s;
 }
 
 }  // namespace

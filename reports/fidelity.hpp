@@ -91,6 +91,14 @@ std::vector<FidelityBounds> calibration_bounds();
 /// Every bound whose method has paper rows in `f` passes, and at least one has.
 bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds);
 
+/// One bound's verdict in a sentence ("" when its method has no paper row in `f`); `no` is how a
+/// failed check is written (the console's "NO", Markdown's "**no**").
+std::string bounds_verdict(const Fidelity& f, const FidelityBounds& b, const std::string& no = "NO");
+/// "storm-ng (fitted)": the method with its fit_role, if any.
+std::string method_label(const std::string& method);
+/// A row's seed-to-seed spread of `method`, "0.39-0.93", or "-".
+std::string spread_cell(const FidelityRow& row, const std::string& method);
+
 /// Recall at 0.5 m per row: ours, the paper's, the difference, per method, each marked fitted or
 /// predicted; the figures of merit; the seed-to-seed spread; the bounds' verdicts.
 void print_fidelity(std::FILE* out, const Fidelity& f, const std::vector<FidelityBounds>& bounds);

@@ -35,7 +35,7 @@ void fidelity_section(const ReportData& d, std::vector<Block>& doc, const Figure
   std::vector<std::string> header = {"row"};
   for (const auto& m : f.methods)
     if (f.merit.count(m))
-      header.insert(header.end(), {*fit_role(m) ? fmt::format("{} ({})", m, fit_role(m)) : m, "seeds", "paper", "diff"});
+      header.insert(header.end(), {method_label(m), "seeds", "paper", "diff"});
   Block t = Block::make_table(header);
   for (const auto& r : f.rows) {
     std::vector<std::string> row = {fmt::format("{}, {} obstacles", r.kind == "human" ? "people" : r.kind, r.obstacles)};
@@ -44,8 +44,7 @@ void fidelity_section(const ReportData& d, std::vector<Block>& doc, const Figure
       const auto o = r.ours.find(m);
       const auto p = r.paper.find(m);
       row.push_back(o == r.ours.end() ? "-" : fmt::format("{:.2f}", o->second[1].recall));
-      const auto sp = r.spread.find(m);
-      row.push_back(sp == r.spread.end() ? "-" : fmt::format("{:.2f}-{:.2f}", sp->second.first, sp->second.second));
+      row.push_back(spread_cell(r, m));
       if (p == r.paper.end() || !p->second[1] || o == r.ours.end()) {
         row.insert(row.end(), {"-", ""});
       } else {
@@ -61,20 +60,8 @@ void fidelity_section(const ReportData& d, std::vector<Block>& doc, const Figure
       merit.insert(merit.end(), {"", "", fmt::format("{} rows", it->second.second), fmt::format("**{:.3f}**", it->second.first)});
   t.rows.push_back(merit);
   doc.push_back(t);
-  for (const auto& b : bounds) {
-    const BoundsCheck c = check_bounds(f, b);
-    if (!c.rows) continue;
-    const std::string precision =
-        b.precision_within >= 0 ? fmt::format("precision within {:.2f} of the paper's", b.precision_within)
-                                : fmt::format("precision >= {:.2f}", b.precision);
-    doc.push_back(Block::make(
-        Block::text,
-        fmt::format("Bounds of the fit ({}, {} rows; scenarios/README.md, detector/README.md): within +-{:.2f} of the "
-                    "paper's {} on every row: {}; mean |diff| {:.3f} <= {:.2f}: {}; {}: {}{}.",
-                    b.method, c.rows, b.row, paper_method(b.method), c.rows_ok ? "yes" : "**no**", c.mean, b.mean,
-                    c.mean_ok ? "yes" : "**no**", precision, c.precision_ok ? "yes" : "**no**",
-                    b.precision_required || c.precision_ok ? "" : " (reported, not reached)")));
-  }
+  for (const auto& b : bounds)
+    if (const std::string v = bounds_verdict(f, b, "**no**"); !v.empty()) doc.push_back(Block::make(Block::text, v));
   if (auto fg = fig("clutter.png")) doc.push_back(*fg);
   doc.push_back(Block::make(Block::heading, "Every cell beside the paper's", 3));
   doc.push_back(Block::make(Block::text, "Ours (paper, difference) at DistThresh 0.75 / 0.5 / 0.25 m."));
