@@ -1,7 +1,8 @@
 # GridNet's training data (storm dataset models/recipe.yaml --out data/gridnet): scenario x seed
 # sequences per split. Training: the 21 worlds of scenarios/training/ (the lab's way of placing
-# obstacles, issue 16; 0 .. 31 obstacles; 1-4 people at 0.5 .. 1.6 m/s; the sensor at rest, hovering,
-# or flying squares at 0.5 .. 1 m/s), 4 seeds each: 84 sequences, 33,600 scans. Validation: two paper
+# obstacles, issue 16; 0 .. 31 obstacles; 1-4 people at 0.5 .. 1.6 m/s, slowing where the way is
+# narrow as in the paper's rooms (squeeze, issue 34); the sensor at rest, hovering, or flying squares
+# at 0.5 .. 1 m/s), 4 seeds each: 84 sequences, 33,600 scans. Validation: two paper
 # rooms (static sensor) and two moving-sensor worlds. Test: the paper's rooms with people and with the
 # quadcopter (never seen in training: the paper's generalisation test) and two moving-sensor
 # worlds. No seed is shared across splits, and none with the suites' seeds (1-3).

@@ -12,6 +12,6 @@ sensor:
   keep_out: 1.5
   motion: {type: flight, points: [[1.2, 0, 1.0], [1.2, 1.2, 1.0], [0, 1.2, 1.0]], loop: true, speed: 0.7, max_accel: 1.0, heading: fixed, hover: 0.03}
 actors:
-  - {kind: human, height: 1.87, speed: 0.8, path: {type: roam}}
-  - {kind: human, height: 1.84, speed: 1.0, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.85, speed: 1.4, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.87, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.84, speed: 1.0, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.85, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}

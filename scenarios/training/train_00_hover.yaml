@@ -12,5 +12,5 @@ sensor:
   keep_out: 1.0
   motion: {type: flight, hover: 0.05}
 actors:
-  - {kind: human, height: 1.89, speed: 0.8, path: {type: roam}}
-  - {kind: human, height: 1.82, speed: 1.3, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.89, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.82, speed: 1.3, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}

@@ -11,4 +11,4 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.73, speed: 1.4, path: {type: roam}}
+  - {kind: human, height: 1.73, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

@@ -15,5 +15,5 @@ sensor:
   keep_out: 1.5
   motion: {type: flight, points: [[1.2, 0, 1.0], [1.2, 1.2, 1.0], [0, 1.2, 1.0]], loop: true, speed: 0.5, max_accel: 1.0, heading: path, hover: 0.03}
 actors:
-  - {kind: human, height: 1.74, speed: 1.5, path: {type: roam}}
-  - {kind: human, height: 1.77, speed: 0.8, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 1.5, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.77, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}

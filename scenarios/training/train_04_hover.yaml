@@ -15,4 +15,4 @@ sensor:
   keep_out: 1.0
   motion: {type: flight, hover: 0.05}
 actors:
-  - {kind: human, height: 1.86, speed: 1.1, path: {type: roam}}
+  - {kind: human, height: 1.86, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

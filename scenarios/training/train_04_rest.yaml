@@ -14,7 +14,7 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.77, speed: 1.3, path: {type: roam}}
-  - {kind: human, height: 1.8, speed: 0.7, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.74, speed: 0.7, path: {type: roam}, start: 4.0}
-  - {kind: human, height: 1.83, speed: 0.7, path: {type: roam}, start: 6.0}
+  - {kind: human, height: 1.77, speed: 1.3, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.8, speed: 0.7, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 0.7, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.83, speed: 0.7, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 6.0}

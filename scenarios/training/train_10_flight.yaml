@@ -15,4 +15,4 @@ sensor:
   keep_out: 1.3
   motion: {type: flight, points: [[1.0, 0, 1.0], [1.0, 1.0, 1.0], [0, 1.0, 1.0]], loop: true, speed: 1.0, max_accel: 1.0, heading: fixed, hover: 0.03}
 actors:
-  - {kind: human, height: 1.85, speed: 0.8, path: {type: roam}}
+  - {kind: human, height: 1.85, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

@@ -15,7 +15,7 @@ sensor:
   keep_out: 1.0
   motion: {type: flight, hover: 0.05}
 actors:
-  - {kind: human, height: 1.83, speed: 1.5, path: {type: roam}}
-  - {kind: human, height: 1.56, speed: 0.9, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.57, speed: 1.3, path: {type: roam}, start: 4.0}
-  - {kind: human, height: 1.67, speed: 1.6, path: {type: roam}, start: 6.0}
+  - {kind: human, height: 1.83, speed: 1.5, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.56, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.57, speed: 1.3, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.67, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 6.0}

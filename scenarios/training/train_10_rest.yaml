@@ -14,6 +14,6 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.58, speed: 1.5, path: {type: roam}}
-  - {kind: human, height: 1.72, speed: 1.6, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.6, speed: 1.4, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.58, speed: 1.5, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.72, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.6, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}

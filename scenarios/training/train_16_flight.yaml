@@ -15,7 +15,7 @@ sensor:
   keep_out: 1.1
   motion: {type: flight, points: [[0.8, 0, 1.0], [0.8, 0.8, 1.0], [0, 0.8, 1.0]], loop: true, speed: 0.7, max_accel: 1.0, heading: path, hover: 0.03}
 actors:
-  - {kind: human, height: 1.87, speed: 0.9, path: {type: roam}}
-  - {kind: human, height: 1.67, speed: 1.5, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.75, speed: 0.8, path: {type: roam}, start: 4.0}
-  - {kind: human, height: 1.55, speed: 1.3, path: {type: roam}, start: 6.0}
+  - {kind: human, height: 1.87, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.67, speed: 1.5, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.75, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.55, speed: 1.3, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 6.0}

@@ -15,6 +15,6 @@ sensor:
   keep_out: 1.0
   motion: {type: flight, hover: 0.05}
 actors:
-  - {kind: human, height: 1.64, speed: 1.4, path: {type: roam}}
-  - {kind: human, height: 1.62, speed: 1.2, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.74, speed: 1.1, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.64, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.62, speed: 1.2, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}

@@ -14,5 +14,5 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.74, speed: 1.6, path: {type: roam}}
-  - {kind: human, height: 1.73, speed: 0.9, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.73, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}

@@ -15,6 +15,6 @@ sensor:
   keep_out: 1.1
   motion: {type: flight, points: [[0.8, 0, 1.0], [0.8, 0.8, 1.0], [0, 0.8, 1.0]], loop: true, speed: 1.0, max_accel: 1.0, heading: path, hover: 0.03}
 actors:
-  - {kind: human, height: 1.56, speed: 1.1, path: {type: roam}}
-  - {kind: human, height: 1.79, speed: 0.9, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.81, speed: 1.6, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.56, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.79, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.81, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}

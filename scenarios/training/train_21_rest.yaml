@@ -14,4 +14,4 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.67, speed: 1.0, path: {type: roam}}
+  - {kind: human, height: 1.67, speed: 1.0, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

@@ -15,4 +15,4 @@ sensor:
   keep_out: 1.0
   motion: {type: flight, hover: 0.05}
 actors:
-  - {kind: human, height: 1.74, speed: 1.4, path: {type: roam}}
+  - {kind: human, height: 1.74, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

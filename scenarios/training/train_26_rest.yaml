@@ -14,7 +14,7 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.76, speed: 0.9, path: {type: roam}}
-  - {kind: human, height: 1.62, speed: 0.8, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.6, speed: 0.6, path: {type: roam}, start: 4.0}
-  - {kind: human, height: 1.62, speed: 1.4, path: {type: roam}, start: 6.0}
+  - {kind: human, height: 1.76, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.62, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.6, speed: 0.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.62, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 6.0}

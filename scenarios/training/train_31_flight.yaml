@@ -15,4 +15,4 @@ sensor:
   keep_out: 1.1
   motion: {type: flight, points: [[0.8, 0, 1.0], [0.8, 0.8, 1.0], [0, 0.8, 1.0]], loop: true, speed: 1.0, max_accel: 1.0, heading: path, hover: 0.03}
 actors:
-  - {kind: human, height: 1.73, speed: 1.0, path: {type: roam}}
+  - {kind: human, height: 1.73, speed: 1.0, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}

@@ -14,6 +14,6 @@ sensor:
   mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
   motion: {type: static}
 actors:
-  - {kind: human, height: 1.64, speed: 1.6, path: {type: roam}}
-  - {kind: human, height: 1.72, speed: 1.1, path: {type: roam}, start: 2.0}
-  - {kind: human, height: 1.74, speed: 1.6, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.64, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.72, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 1.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
