@@ -6,6 +6,7 @@
 #include <chrono>
 #include <numeric>
 #include <optional>
+#include <thread>
 
 #include <fmt/format.h>
 #include <cxxopts.hpp>
@@ -207,6 +208,9 @@ static VerbOptions bench_mos_verb_options() {
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
   add("detector-config", "YAML overrides of the detector's configuration (detector/README.md)",
       cxxopts::value<std::string>());
+  add("rate", "feed the scans at this rate, Hz, as a sensor does (0: back to back); storm does GridNet's "
+      "work for the next scan in the time between",
+      cxxopts::value<double>()->default_value("0"));
   return opts;
 }
 
@@ -248,9 +252,15 @@ int bench_mos(int argc, char** argv) {
     throw UsageError(fmt::format("--detector {}", e.what()));
   }
   detector::Detector& detector = *det;
-  std::vector<double> total, pre, mos, clustering, fusion;
+  const double rate = r["rate"].as<double>();
+  if (!(rate >= 0 && rate <= 1000)) throw UsageError(fmt::format("--rate {}: allowed 0 (back to back) .. 1000 Hz", rate));
+  std::vector<double> total, pre, mos, clustering, fusion, gridnet;
   size_t tracks = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < scans + kWarmup; ++k) {
+    if (rate > 0)
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(k / rate)));
     const auto t0 = std::chrono::steady_clock::now();
     tracks += detector.process(frames[static_cast<size_t>(k)]).size();
     const double dt =
@@ -264,8 +274,16 @@ int bench_mos(int argc, char** argv) {
     mos.push_back(detector.last_times().mos);
     clustering.push_back(detector.last_times().clustering);
     fusion.push_back(detector.last_times().fusion);
+    gridnet.push_back(detector.last_times().gridnet);
   }
+  if (rate > 0) what += fmt::format(", fed at {:g} Hz", rate);
   print_stage_times(name, scans, what, {total, pre, mos, clustering, fusion}, tracks);
+  if (name == "storm")
+    fmt::print("  GridNet (its thread) mean {:.3f}  median {:.3f}  p95 {:.3f} (the answer; its work for the next scan "
+               "{})\n",
+               std::accumulate(gridnet.begin(), gridnet.end(), 0.0) / static_cast<double>(gridnet.size()),
+               percentile(gridnet, 0.5), percentile(gridnet, 0.95),
+               rate > 0 ? "between scans" : "waited for at the next scan, as scans come back to back");
   if (const std::string a = detector.activity(); !a.empty()) fmt::print("  stages               {}\n", a);
   return 0;
 }
@@ -302,6 +320,7 @@ static VerbOptions bench_gridnet_verb_options() {
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
   add("png", "also write each scan's grid as DIR/NNNNNN.png (probability in grey, truth boxes in red)",
       cxxopts::value<std::string>());
+  add("no-prepare", "no work between scans (GridNet::prepare, as storm does it): every re-encoding in the answer");
   return opts;
 }
 
@@ -316,6 +335,7 @@ int bench_gridnet(int argc, char** argv) {
   if (threads < 1 || threads > 64) throw UsageError(fmt::format("--threads {}: allowed 1 .. 64", threads));
   pin_to_core(r["cpu"].as<int>());
   models::set_torch_threads(threads);
+  const bool prepare = r.count("no-prepare") == 0;
   std::optional<std::string> scenario;
   if (r.count("scenario")) scenario = r["scenario"].as<std::string>();
   BenchWorld bw(scenario, 31, 3, 1, scans + 5);
@@ -329,14 +349,22 @@ int bench_gridnet(int argc, char** argv) {
   }
   models::GridNet net = r.count("model") ? models::GridNet::load(r["model"].as<std::string>())
                                          : models::GridNet(models::GridNetConfig{}, 1);
-  std::vector<double> ms;
+  std::vector<double> ms, between_ms;
+  int encoded_between = 0, reencoding = 0;  // scans whose answer re-encoded kept scans
   Eigen::Vector2d center;
   for (int k = 0; k < scans + 5; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto prob = net.infer(in[static_cast<size_t>(k)], center);
-    const double dt =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (k >= 5) ms.push_back(dt);
+    const auto t1 = std::chrono::steady_clock::now();
+    // As storm runs it: after the answer, the work between scans (GridNet::prepare), timed apart.
+    const int e = prepare ? net.prepare() : 0;
+    const auto t2 = std::chrono::steady_clock::now();
+    if (k >= 5) {
+      reencoding += net.last_encoded() > 1;
+      ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      between_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+      encoded_between += e;
+    }
     if (r.count("png") && !prob.empty()) {
       std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;
       for (const auto& t : truth[static_cast<size_t>(k)]) boxes.emplace_back(t.box.min, t.box.max);
@@ -347,8 +375,17 @@ int bench_gridnet(int argc, char** argv) {
   const double mean_ms = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
   fmt::print("storm bench gridnet: {} parameters, {} threads, scans of {}\n", net.parameters(), threads,
              bw.what);
-  fmt::print("  inference, cached   mean {:.2f} ms  median {:.2f}  p95 {:.2f} per scan\n", mean_ms,
-             percentile(ms, 0.5), percentile(ms, 0.95));
+  fmt::print("  inference, cached   mean {:.2f} ms  median {:.2f}  p95 {:.2f} per scan (the answer's latency; "
+             "{:.1f} % of the answers re-encoded kept scans)\n",
+             mean_ms, percentile(ms, 0.5), percentile(ms, 0.95), 100.0 * reencoding / scans);
+  if (prepare) {
+    const double mean_between =
+        std::accumulate(between_ms.begin(), between_ms.end(), 0.0) / static_cast<double>(between_ms.size());
+    fmt::print("  between scans       mean {:.2f} ms  p95 {:.2f} per scan ({:.2f} scans re-encoded per scan for "
+               "the next grid); work in all mean {:.2f} ms per scan\n",
+               mean_between, percentile(between_ms, 0.95), static_cast<double>(encoded_between) / scans,
+               mean_ms + mean_between);
+  }
   if (steps > 0) {
     const auto& c = net.config();
     std::vector<std::vector<models::Pillars>> pil;

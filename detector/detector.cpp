@@ -98,26 +98,42 @@ class StormDetector final : public Detector {
   std::vector<Track> process(const Frame& f) override {
     if (!frame_problem(f, last_stamp_).empty()) return impl_.process(f);  // rejected and counted there
     last_stamp_ = f.stamp;
-    const models::ScanInput in = gridnet_input(f);
-    double grid_ms = 0;
-    auto job = std::async(std::launch::async, [this, &in, &grid_ms] {
-      const auto t0 = Clock::now();
-      Eigen::Vector2d center;
-      const auto prob = net_.infer(in, center);
-      auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{} : blobs(center, prob);
-      grid_ms = ms(t0, Clock::now());
-      cells_.clear();  // for views: the cells over the threshold
-      for (size_t k = 0; k < prob.size(); ++k)
-        if (prob[k] >= static_cast<float>(cfg_.threshold))
-          cells_.push_back(models::cell_center(net_.config().bev, center, static_cast<int64_t>(k)));
-      return dets;
+    if (between_.valid()) between_.get();  // the last scan's work between scans (GridNet::prepare)
+    auto in = std::make_shared<const models::ScanInput>(gridnet_input(f));
+    auto grid_ms = std::make_shared<double>(0);
+    auto answer = std::make_shared<std::promise<std::vector<Eigen::Vector2d>>>();
+    auto job = answer->get_future();
+    // GridNet's thread answers this scan, then, while the fusion and the next scan's wait go on,
+    // re-encodes the history for the grid the next scan will most likely use.
+    between_ = std::async(std::launch::async, [this, in, grid_ms, answer] {
+      try {
+        const auto t0 = Clock::now();
+        Eigen::Vector2d center;
+        const auto prob = net_.infer(*in, center);
+        auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{} : blobs(center, prob);
+        *grid_ms = ms(t0, Clock::now());
+        cells_.clear();  // for views: the cells over the threshold
+        for (size_t k = 0; k < prob.size(); ++k)
+          if (prob[k] >= static_cast<float>(cfg_.threshold))
+            cells_.push_back(models::cell_center(net_.config().bev, center, static_cast<int64_t>(k)));
+        answer->set_value(std::move(dets));
+      } catch (...) {
+        answer->set_exception(std::current_exception());
+        return;
+      }
+      net_.prepare();
     });
     auto tracks = impl_.process(f, [&job] { return job.get(); });
-    if (job.valid()) job.get();  // a frame the MOS rejected still finishes GridNet's step
+    if (job.valid()) job.get();  // a frame the MOS rejected still waits for GridNet's answer
     times_ = impl_.last_times();
-    times_.gridnet = grid_ms;
+    times_.gridnet = *grid_ms;
     return tracks;
   }
+  ~StormDetector() override {
+    if (between_.valid()) between_.wait();
+  }
+  StormDetector(const StormDetector&) = delete;
+  StormDetector& operator=(const StormDetector&) = delete;
   [[nodiscard]] std::string name() const override { return "storm"; }
   [[nodiscard]] FrameInsight insight() const override {
     return {impl_.dynamic_points(), cells_, net_.config().bev.resolution};
@@ -148,6 +164,7 @@ class StormDetector final : public Detector {
   StageTimes times_;
   std::vector<Eigen::Vector2d> cells_;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
+  std::future<void> between_;  // GridNet's thread: this scan's answer, then its work between scans
 };
 
 // STORM with a perfect GridNet: STORM NG whose Algorithm 1 second loop gets the ground-truth xy

@@ -26,6 +26,11 @@ Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, i
 }
 
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
+  return pillarize(c, scan, center, nullptr);
+}
+
+Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
+                  const FreeSpaceCounts* counts) {
   // Points of each cell, in scan order, at most max_points: one stable sort by cell (a map of
   // vectors cost as much as the training step's convolutions).
   struct Q {
@@ -81,19 +86,34 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
     }
     a = e;
   }
-  if (c.free_space == 1) out.free = free_space_grid(c, scan, center);
+  if (c.free_space == 1 && !(counts && free_space_window(c, *counts, center, out.free)))
+    out.free = free_space_grid(c, scan, center);
   return out;
 }
 
-std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
-  const int g = c.cells;
-  std::vector<float> n(static_cast<size_t>(g) * static_cast<size_t>(g), 0.f);
+namespace {
+
+// The lattice index of a grid's first column (row): its centre is snapped to the lattice, and
+// `cells` is even, so the grid's lower edge lies on a lattice line.
+int64_t first_cell(const BevConfig& c, double center) {
+  return static_cast<int64_t>(std::llround(center / c.resolution)) - c.cells / 2;
+}
+
+}  // namespace
+
+FreeSpaceCounts free_space_counts(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
+                                  int margin) {
+  FreeSpaceCounts f;
+  f.col0 = first_cell(c, center.x()) - margin;
+  f.row0 = first_cell(c, center.y()) - margin;
+  f.cols = f.rows = c.cells + 2 * margin;
+  f.n.assign(static_cast<size_t>(f.cols) * static_cast<size_t>(f.rows), 0.f);
   const Eigen::Vector3d o = scan.T_world_sensor.translation();
-  // Grid coordinates (cells, continuous) of the sensor; each ray is walked cell by cell from the
-  // sensor's cell to the return's (Amanatides and Woo), the return's own cell not counted.
-  const double ou = (o.x() - center.x() + c.half()) / c.resolution,
-               ov = (o.y() - center.y() + c.half()) / c.resolution;
-  const int u0 = static_cast<int>(std::floor(ou)), v0 = static_cast<int>(std::floor(ov));
+  // Lattice coordinates (cells, continuous) of the sensor; each ray is walked cell by cell from the
+  // sensor's cell to the return's (Amanatides and Woo), the return's own cell not counted. Nothing
+  // here depends on the window but which cells are kept.
+  const double ou = o.x() / c.resolution, ov = o.y() / c.resolution;
+  const int64_t u0 = static_cast<int64_t>(std::floor(ou)), v0 = static_cast<int64_t>(std::floor(ov));
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (const auto& p : scan.points) {
     const Eigen::Vector3d ps(p[0], p[1], p[2]);
@@ -103,17 +123,17 @@ std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, co
     const double du = (w.x() - o.x()) / c.resolution, dv = (w.y() - o.y()) / c.resolution, dz = w.z() - o.z();
     const int su = du > 0 ? 1 : -1, sv = dv > 0 ? 1 : -1;
     const double tdu = du != 0 ? std::abs(1.0 / du) : inf, tdv = dv != 0 ? std::abs(1.0 / dv) : inf;
-    double tu = du != 0 ? (su > 0 ? u0 + 1 - ou : ou - u0) * tdu : inf;
-    double tv = dv != 0 ? (sv > 0 ? v0 + 1 - ov : ov - v0) * tdv : inf;
-    int cu = u0, cv = v0;
-    const int steps = std::abs(static_cast<int>(std::floor(ou + du)) - u0) +
-                      std::abs(static_cast<int>(std::floor(ov + dv)) - v0);
+    double tu = du != 0 ? (su > 0 ? static_cast<double>(u0 + 1) - ou : ou - static_cast<double>(u0)) * tdu : inf;
+    double tv = dv != 0 ? (sv > 0 ? static_cast<double>(v0 + 1) - ov : ov - static_cast<double>(v0)) * tdv : inf;
+    int64_t cu = u0 - f.col0, cv = v0 - f.row0;  // window coordinates
+    const int64_t steps = std::abs(static_cast<int64_t>(std::floor(ou + du)) - u0) +
+                          std::abs(static_cast<int64_t>(std::floor(ov + dv)) - v0);
     double t0 = 0;
-    for (int s = 0; s < steps; ++s) {
+    for (int64_t s = 0; s < steps; ++s) {
       const double t1 = std::min(tu, tv);
       const double z = o.z() + 0.5 * (t0 + t1) * dz;
-      if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < g && cv < g)
-        n[static_cast<size_t>(cv) * static_cast<size_t>(g) + static_cast<size_t>(cu)] += 1.f;
+      if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < f.cols && cv < f.rows)
+        f.n[static_cast<size_t>(cv) * static_cast<size_t>(f.cols) + static_cast<size_t>(cu)] += 1.f;
       if (tu < tv) {
         cu += su;
         tu += tdu;
@@ -124,8 +144,27 @@ std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, co
       t0 = t1;
     }
   }
-  for (auto& x : n) x = 1.f - std::exp(-0.5f * x);
-  return n;
+  return f;
+}
+
+bool free_space_window(const BevConfig& c, const FreeSpaceCounts& f, const Eigen::Vector2d& center,
+                       std::vector<float>& out) {
+  const int64_t dc = first_cell(c, center.x()) - f.col0, dr = first_cell(c, center.y()) - f.row0;
+  if (dc < 0 || dr < 0 || dc + c.cells > f.cols || dr + c.cells > f.rows) return false;
+  const size_t g = static_cast<size_t>(c.cells);
+  out.resize(g * g);
+  for (size_t row = 0; row < g; ++row) {
+    const float* src = f.n.data() + (static_cast<size_t>(dr) + row) * static_cast<size_t>(f.cols) +
+                       static_cast<size_t>(dc);
+    for (size_t col = 0; col < g; ++col) out[row * g + col] = 1.f - std::exp(-0.5f * src[col]);
+  }
+  return true;
+}
+
+std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center) {
+  std::vector<float> out;
+  free_space_window(c, free_space_counts(c, scan, center, 0), center, out);
+  return out;
 }
 
 std::vector<uint8_t> target_grid(const BevConfig& c, const Eigen::Vector2d& center,

@@ -63,6 +63,10 @@ Eigen::Vector2d cell_center(const BevConfig& c, const Eigen::Vector2d& center, i
 /// offsets from the pillar's point mean (x5) and from the pillar's centre (x5). Pillars come in
 /// ascending cell order; points in scan order. With c.free_space, also the scan's free_space_grid.
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center);
+struct FreeSpaceCounts;
+/// The same, the free space windowed from `counts` where they cover the grid (else walked anew).
+Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
+                  const FreeSpaceCounts* counts);
 
 /// World z between which a ray's crossing counts as free space: a person's body, above the floor
 /// returns' own cells and below the ceiling.
@@ -73,6 +77,24 @@ inline constexpr double kFreeZLow = 0.3, kFreeZHigh = 2.0;
 /// along the ray) within kFreeZLow .. kFreeZHigh, the return's own cell excluded. Returns nearer
 /// than min_range are no rays; cells^2 values, row-major.
 std::vector<float> free_space_grid(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center);
+
+/// One scan's ray crossings (free_space_grid's n) over a window of the cell lattice that every grid
+/// shares (grid centres are snapped to it): counted in lattice coordinates, so the window of any
+/// grid centre it covers is free_space_grid of that centre, bit for bit. GridNet's inference cache
+/// counts each scan once over its own grid and a margin, and re-encodes a kept scan in a moved grid
+/// without walking its 20,000 rays again.
+struct FreeSpaceCounts {
+  int64_t col0 = 0, row0 = 0;  // lattice index (world x / resolution, y / resolution) of the first cell
+  int cols = 0, rows = 0;
+  std::vector<float> n;  // rows * cols, row-major
+};
+/// Counts over the grid centred on `center` grown by `margin` cells on every side.
+FreeSpaceCounts free_space_counts(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
+                                  int margin);
+/// The grid centred on `center`'s free space from `counts`; false (and `out` untouched) when the
+/// counts do not cover that grid.
+bool free_space_window(const BevConfig& c, const FreeSpaceCounts& counts, const Eigen::Vector2d& center,
+                       std::vector<float>& out);
 
 /// The target: 1 for every cell whose centre lies in the xy footprint of a moving actor's box
 /// (world frame min/max), grown to at least the cell that holds the box centre.

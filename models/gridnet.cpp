@@ -86,6 +86,19 @@ struct GridNet::Impl {
   std::deque<ScanInput> raw;
   std::deque<net::Enc> enc;
   std::deque<Eigen::Vector2d> enc_center;  // each kept encoding's grid (aligned: redone when used elsewhere)
+  // each kept scan's ray crossings over its grid and kFreeMargin cells around (free space only):
+  // re-encoding it in a moved grid windows them instead of walking its rays again
+  std::deque<FreeSpaceCounts> free;
+  int last_encoded = 0;  // encoder passes of the last infer
+  static constexpr int kFreeMargin = 24;  // 4.8 m: the history's 0.6 s at 8 m/s
+
+  // One scan encoded in the grid centred on `at` (free space windowed from `counts` when given).
+  net::Enc encode(const ScanInput& s, const Eigen::Vector2d& at, const FreeSpaceCounts* counts) const {
+    const Pillars p = pillarize(cfg.bev, s, at, counts);
+    const Batch b = make_batch(cfg.bev, {{p}}, {{s.v_body}});
+    const auto in = inputs(b);
+    return net->encode(in.feats, in.mask, in.cells, in.free);
+  }
 
   explicit Impl(const GridNetConfig& c) : cfg(c), net(net::make(c)) {
     const auto m = models::radius_mask(c.bev);
@@ -277,6 +290,31 @@ void GridNet::reset_cache() {
   impl_->raw.clear();
   impl_->enc.clear();
   impl_->enc_center.clear();
+  impl_->free.clear();
+}
+
+int GridNet::last_encoded() const { return impl_->last_encoded; }
+
+int GridNet::prepare() {
+  torch::NoGradGuard ng;
+  Impl& m = *impl_;
+  const auto& c = m.cfg.bev;
+  const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);
+  if (m.cfg.aligned != 1 || m.raw.size() < 2 || m.raw.size() + 1 < span) return 0;
+  const Eigen::Vector3d p = m.raw.back().T_world_sensor.translation(),
+                        q = m.raw[m.raw.size() - 2].T_world_sensor.translation();
+  const Eigen::Vector2d next = grid_center(c, 2 * p - q);
+  // The next infer drops the oldest scan once the history is full: the scans it will use are the
+  // kept ones at 1, 1 + stride, ... (0, stride, ... while the history fills).
+  const size_t first = m.raw.size() == span ? 1 : 0;
+  int encoded = 0;
+  for (size_t t = first; t < m.raw.size(); t += static_cast<size_t>(m.cfg.stride)) {
+    if (m.enc_center[t] == next) continue;
+    m.enc[t] = m.encode(m.raw[t], next, c.free_space == 1 ? &m.free[t] : nullptr);
+    m.enc_center[t] = next;
+    ++encoded;
+  }
+  return encoded;
 }
 
 std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center) {
@@ -285,17 +323,17 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   const auto& c = m.cfg.bev;
   center = grid_center(c, scan.T_world_sensor.translation());
   const bool aligned = m.cfg.aligned == 1;
-  auto encode_one = [&](const ScanInput& s) {
-    const Pillars p = pillarize(c, s, aligned ? center : grid_center(c, s.T_world_sensor.translation()));
-    const Batch b = make_batch(c, {{p}}, {{s.v_body}});
-    const auto in = m.inputs(b);
-    return m.net->encode(in.feats, in.mask, in.cells, in.free);
+  auto encode_one = [&](const ScanInput& s, const FreeSpaceCounts* counts) {
+    return m.encode(s, aligned ? center : grid_center(c, s.T_world_sensor.translation()), counts);
   };
+  m.last_encoded = 1;
   m.raw.push_back(scan);
-  m.enc.push_back(encode_one(scan));
+  m.free.push_back(c.free_space == 1 && aligned ? free_space_counts(c, scan, center, Impl::kFreeMargin)
+                                                : FreeSpaceCounts{});
+  m.enc.push_back(encode_one(scan, c.free_space == 1 && aligned ? &m.free.back() : nullptr));
   m.enc_center.push_back(center);
   const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);  // scans kept
-  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front();
+  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front(), m.free.pop_front();
   if (m.raw.size() < span) return {};
   net::Enc e;
   std::vector<Tensor> cv, a, b2, z;
@@ -304,7 +342,8 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
     // The grid moved a cell since this scan was encoded: re-encoded in the current one, only the T
     // scans used (with a stride, the kept scans in between wait until they are used).
     if (aligned && !(m.enc_center[t] == center)) {
-      m.enc[t] = encode_one(m.raw[t]);
+      m.enc[t] = encode_one(m.raw[t], c.free_space == 1 ? &m.free[t] : nullptr);
+      ++m.last_encoded;
       m.enc_center[t] = center;
     }
     cv.push_back(m.enc[t].canvas);

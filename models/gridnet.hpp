@@ -102,6 +102,14 @@ class GridNet {
   /// Returns the probabilities for the newest scan's grid (empty until the history is full) and
   /// its centre.
   std::vector<float> infer(const ScanInput& scan, Eigen::Vector2d& center);
+  /// Work for the time between scans, after infer has given its answer: the kept scans the next
+  /// infer will use are re-encoded now in the grid it will most likely use (the sensor's position
+  /// one scan ahead at its last scan-to-scan displacement), so that a sensor crossing a cell costs
+  /// the next scan one encoder pass, not T. Changes no output: infer re-encodes whatever is not in
+  /// its grid. Returns how many scans it encoded.
+  int prepare();
+  /// Encoder passes the last infer ran (1, or more when kept scans were re-encoded in a moved grid).
+  [[nodiscard]] int last_encoded() const;
   void reset_cache();
 
  private:

@@ -126,3 +126,73 @@ TEST_CASE("a free-space GridNet: its model file says so, and cached inference eq
     CHECK_THROWS_WITH(net.predict(blind), Catch::Contains("free-space values, the model takes 768"));
   }
 }
+
+TEST_CASE("free space counted once on the lattice: every grid it covers gets free_space_grid's values, bit for bit",
+          "[gridnet]") {
+  // What the inference cache relies on when it re-encodes a kept scan in a moved grid.
+  const models::BevConfig c;
+  models::ScanInput s;
+  s.T_world_sensor.translation() = Vector3d(3.13, -1.07, 0.9);
+  s.T_world_sensor.linear() = Eigen::AngleAxisd(0.7, Vector3d::UnitZ()).toRotationMatrix();
+  for (int k = 0; k < 2000; ++k) {  // returns all around, near and far, up and down
+    const double a = 0.0031 * k * k, r = 0.5 + 0.0071 * k, e = 0.4 * std::sin(0.37 * k);
+    s.points.push_back({static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)),
+                        static_cast<float>(r * std::sin(e)), 40.f});
+  }
+  const Vector2d own = models::grid_center(c, s.T_world_sensor.translation());
+  const auto counts = models::free_space_counts(c, s, own, 5);
+  CHECK(counts.cols == 122);
+  for (const Vector2d& shift : {Vector2d(0, 0), Vector2d(1.0, 0), Vector2d(-1.0, 0.6), Vector2d(0.4, -1.0)}) {
+    const Vector2d center = models::grid_center(c, Vector3d(own.x() + shift.x(), own.y() + shift.y(), 0));
+    std::vector<float> windowed;
+    REQUIRE(models::free_space_window(c, counts, center, windowed));
+    const auto direct = models::free_space_grid(c, s, center);
+    CHECK(windowed == direct);  // exact
+    double total = 0;
+    for (float x : direct) total += x;
+    CHECK(total > 100);  // the rays free a few thousand cells: not a vacuous comparison
+    models::BevConfig cf = c;
+    cf.free_space = 1;
+    CHECK(models::pillarize(cf, s, center, &counts).free == direct);
+  }
+  // Six cells away the margin of five does not cover the grid: refused, and pillarize walks anew.
+  const Vector2d far = models::grid_center(c, Vector3d(own.x() + 1.2, own.y(), 0));
+  std::vector<float> out{1.f};
+  CHECK_FALSE(models::free_space_window(c, counts, far, out));
+  CHECK(out == std::vector<float>{1.f});
+  models::BevConfig cf = c;
+  cf.free_space = 1;
+  CHECK(models::pillarize(cf, s, far, &counts).free == models::free_space_grid(c, s, far));
+}
+
+TEST_CASE("GridNet::prepare re-encodes the history for the next grid between scans and changes no output",
+          "[gridnet]") {
+  models::GridNetConfig cfg = test::tiny_gridnet();
+  cfg.width = 8;
+  cfg.bev.free_space = 1;
+  cfg.stride = 2;
+  models::set_torch_threads(1);
+  // A sensor crossing a cell (0.5 m) every other scan, then resting: a wall of returns to its side.
+  std::vector<models::ScanInput> scans(14);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const double x = 0.26 * static_cast<double>(std::min<size_t>(k, 9));
+    scans[k].T_world_sensor.translation() = Vector3d(x, 0, 1);
+    scans[k].v_body = Vector3d(k < 9 ? 2.6 : 0, 0, 0);
+    for (int i = -4; i <= 4; ++i)
+      scans[k].points.push_back({0.4f * static_cast<float>(i) - static_cast<float>(x), 3.f, 0.f, 80.f});
+  }
+  models::GridNet plain(cfg, 7), prepared(cfg, 7);
+  int moving = 0, resting = 0;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    Vector2d c1, c2;
+    const auto a = plain.infer(scans[k], c1);
+    const auto b = prepared.infer(scans[k], c2);
+    CHECK(c1 == c2);
+    CHECK(a == b);  // bit for bit: the same encodings, computed earlier
+    const int e = prepared.prepare();
+    if (k < 8) moving += e;
+    if (k >= 11) resting += e;
+  }
+  CHECK(moving > 0);   // the grid moves: the history is re-encoded ahead
+  CHECK(resting == 0);  // at rest everything is already in its grid
+}
