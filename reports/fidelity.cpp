@@ -172,13 +172,17 @@ std::vector<FidelityBounds> calibration_bounds() {
   // dynablox: the defaults. lvdot-nc: its people rows (the paper has no LV-DOT row for the
   // quadcopter), its precision within 0.10 reported and not a gate (not reached:
   // scenarios/README.md). storm-ng: precision >= 0.98, the paper's lowest.
-  return {FidelityBounds{}, FidelityBounds{"lvdot-nc", 0.07, 0.05, 0.95, "human", 0.10, false},
-          FidelityBounds{"storm-ng", 0.07, 0.05, 0.98, "", -1, true}};
+  // storm: predicted, nothing of it fitted; issue 35's test of the simulator out of sample (its
+  // mean bound is the fits' 0.05; precision 0.97 is the lab's lowest STORM row).
+  return {FidelityBounds{}, FidelityBounds{"lvdot-nc", 0.07, 0.05, 0.95, "human", 0.10, false, true},
+          FidelityBounds{"storm-ng", 0.07, 0.05, 0.98, "", -1, true, true},
+          FidelityBounds{"storm", 0.07, 0.05, 0.97, "", -1, true, false}};
 }
 
 bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds) {
   size_t checked = 0;
   for (const auto& b : bounds) {
+    if (!b.gate) continue;
     const BoundsCheck c = check_bounds(f, b);
     if (!c.rows) continue;
     ++checked;
@@ -195,9 +199,10 @@ std::string bounds_verdict(const Fidelity& f, const FidelityBounds& b, const std
                               : fmt::format("precision >= {:.2f} on every row", b.precision);
   const auto yes = [&](bool ok) { return ok ? std::string("yes") : no; };
   return fmt::format(
-      "Bounds ({} against the paper's {}, {} {}rows): every row within +-{:.2f} of its recall at 0.5 m: {}; mean "
+      "{} ({} against the paper's {}, {} {}rows): every row within +-{:.2f} of its recall at 0.5 m: {}; mean "
       "|difference| {:.3f} <= {:.2f}: {}; {}: {}{}.",
-      b.method, paper_method(b.method), c.rows, b.kind.empty() ? "" : (b.kind == "human" ? "people " : b.kind + " "),
+      b.gate ? "Bounds" : "Prediction, not fitted and not a gate", b.method, paper_method(b.method), c.rows,
+      b.kind.empty() ? "" : (b.kind == "human" ? "people " : b.kind + " "),
       b.row, yes(c.rows_ok), c.mean, b.mean, yes(c.mean_ok), precision, yes(c.precision_ok),
       c.precision_required || c.precision_ok ? "" : " (reported, not a gate: not reached)");
 }
@@ -386,7 +391,7 @@ nlohmann::ordered_json fidelity_json(const Fidelity& f, const std::vector<Fideli
       e["precision_within"] = b.precision_within;
     else
       e["precision"] = b.precision;
-    e.update({{"precision_required", b.precision_required}, {"rows", c.rows}, {"mean_abs_recall_diff", c.mean},
+    e.update({{"precision_required", b.precision_required}, {"gate", b.gate}, {"rows", c.rows}, {"mean_abs_recall_diff", c.mean},
               {"rows_ok", c.rows_ok}, {"mean_ok", c.mean_ok}, {"precision_ok", c.precision_ok}, {"pass", c.pass()}});
     bj.push_back(e);
   }

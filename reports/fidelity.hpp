@@ -74,6 +74,9 @@ struct FidelityBounds {
   std::string kind;
   double precision_within = -1;
   bool precision_required = true;
+  /// false: a prediction's test (storm against the lab's STORM, issue 35), reported and written to
+  /// fidelity.json, never deciding bounds_pass: nothing was fitted to it.
+  bool gate = true;
 };
 struct BoundsCheck {
   bool rows_ok = true, mean_ok = true, precision_ok = true;
@@ -86,9 +89,10 @@ struct BoundsCheck {
 };
 BoundsCheck check_bounds(const Fidelity& f, const FidelityBounds& b);
 /// The calibration's bounds, one per fitted method: dynablox (the worlds), lvdot-nc (the worlds,
-/// its people rows) and storm-ng (its open parameters).
+/// its people rows) and storm-ng (its open parameters); then the prediction's test, not a gate:
+/// storm (STORM NG + GridNet) within +-0.07 of the lab's STORM on every row, precision >= 0.97.
 std::vector<FidelityBounds> calibration_bounds();
-/// Every bound whose method has paper rows in `f` passes, and at least one has.
+/// Every gating bound whose method has paper rows in `f` passes, and at least one has.
 bool bounds_pass(const Fidelity& f, const std::vector<FidelityBounds>& bounds);
 
 /// One bound's verdict in a sentence ("" when its method has no paper row in `f`); `no` is how a

@@ -190,7 +190,9 @@ TEST_CASE("fidelity: fitted and predicted methods, each fit's bounds, the seed-t
   CHECK(f.rows[0].spread.at("lvdot-nc").second == Approx(0.12));
   CHECK(f.rows[1].paper.count("lvdot-nc") == 0);
   const auto bounds = reports::calibration_bounds();
-  REQUIRE(bounds.size() == 3);
+  REQUIRE(bounds.size() == 4);
+  CHECK(bounds[3].method == "storm");  // the prediction's test: reported, never a gate
+  CHECK_FALSE(bounds[3].gate);
   const reports::FidelityBounds& lv = bounds[1];
   CHECK(lv.method == "lvdot-nc");
   const auto c = reports::check_bounds(f, lv);
@@ -203,6 +205,12 @@ TEST_CASE("fidelity: fitted and predicted methods, each fit's bounds, the seed-t
   reports::FidelityBounds gate = lv;
   gate.precision_required = true;
   CHECK_FALSE(reports::bounds_pass(f, {gate}));
+  // A prediction's failed test is reported and does not decide: lv's bound passes beside it.
+  reports::FidelityBounds prediction = gate;
+  prediction.gate = false;
+  CHECK(reports::bounds_pass(f, {lv, prediction}));
+  CHECK_FALSE(reports::bounds_pass(f, {prediction}));  // no gating bound checked: no verdict of pass
+  CHECK(reports::bounds_verdict(f, prediction).find("Prediction, not fitted and not a gate") == 0);
   const std::string md = reports::fidelity_markdown(f, bounds);
   CHECK(md.find("lvdot-nc (fitted)") != std::string::npos);
   CHECK(md.find("0.02-0.12") != std::string::npos);
