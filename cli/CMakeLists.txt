@@ -2,6 +2,7 @@
 # table and the exit codes in cli.cpp. storm_cli is a library so that the tests can call verbs.
 add_library(storm_cli STATIC
   bench.cpp
+  bench_gridnet.cpp
   bench_replay.cpp
   cli.cpp
   dataset.cpp

@@ -169,11 +169,9 @@ BoundsCheck check_bounds(const Fidelity& f, const FidelityBounds& b) {
 }
 
 std::vector<FidelityBounds> calibration_bounds() {
-  // dynablox: the defaults. lvdot-nc: its people rows (the paper has no LV-DOT row for the
-  // quadcopter), its precision within 0.10 reported and not a gate (not reached:
-  // scenarios/README.md). storm-ng: precision >= 0.98, the paper's lowest.
-  // storm: predicted, nothing of it fitted; issue 35's test of the simulator out of sample (its
-  // mean bound is the fits' 0.05; precision 0.97 is the lab's lowest STORM row).
+  // dynablox: the defaults. lvdot-nc: its people rows (no LV-DOT quadcopter row in the paper), its
+  // precision within 0.10 reported, not a gate (not reached). storm-ng: precision >= 0.98, the
+  // paper's lowest. storm: predicted, issue 35's out-of-sample test, never a gate (0.97: the lab's lowest).
   return {FidelityBounds{}, FidelityBounds{"lvdot-nc", 0.07, 0.05, 0.95, "human", 0.10, false, true},
           FidelityBounds{"storm-ng", 0.07, 0.05, 0.98, "", -1, true, true},
           FidelityBounds{"storm", 0.07, 0.05, 0.97, "", -1, true, false}};
@@ -387,10 +385,8 @@ nlohmann::ordered_json fidelity_json(const Fidelity& f, const std::vector<Fideli
     if (!c.rows) continue;
     nlohmann::ordered_json e{{"method", b.method}, {"kind", b.kind.empty() ? "all" : b.kind}, {"row", b.row},
                              {"mean", b.mean}};
-    if (b.precision_within >= 0)
-      e["precision_within"] = b.precision_within;
-    else
-      e["precision"] = b.precision;
+    e[b.precision_within >= 0 ? "precision_within" : "precision"] =
+        b.precision_within >= 0 ? b.precision_within : b.precision;
     e.update({{"precision_required", b.precision_required}, {"gate", b.gate}, {"rows", c.rows}, {"mean_abs_recall_diff", c.mean},
               {"rows_ok", c.rows_ok}, {"mean_ok", c.mean_ok}, {"precision_ok", c.precision_ok}, {"pass", c.pass()}});
     bj.push_back(e);
