@@ -222,13 +222,17 @@ DetectorConfig default_config(const std::string& name) {
   if (name == "dynablox") return c;  // its own section, `dynablox` (the original's defaults)
   if (name == "lvdot-nc" || name == "lvdot" || name == "lvdot-lidar") return c;  // one section, `lvdot`
   if (name == "storm" || name == "storm-oracle") {  // STORM NG's defaults plus storm's fusion rules
-    // Chosen on the validation seeds (models/README.md): without explained_2d a 2D cell beside a
-    // person's new 3D track revives the old one, and the duplicates cost 0.04-0.09 of strict
-    // precision; explaining only within 0.55 m (not the 0.75 m gate) and splitting blobs at peaks
-    // 0.5 m apart lets a person beside another's cluster be recovered (+0.006 recall at 0.25 m
-    // among 31 obstacles on val, strict precision within 0.007).
+    // Chosen on the validation seeds (scenarios/suites/validation.yaml; models/README.md): without
+    // explained_2d a 2D cell beside a person's new 3D track revives the old one, and the
+    // duplicates cost 0.04-0.09 of strict precision; explaining only within 0.45 m (not the 0.75
+    // m gate) and splitting blobs at peaks 0.5 m apart lets a person beside another's cluster be
+    // recovered. Any confirmed track may be recovered, however slow (min_speed_2d 0, as Algorithm
+    // 1 writes it): people slow down in narrow places (issue 34), and a 0.3 m/s floor kept the
+    // very tracks GridNet is for out (issue 35, val: +0.019 / +0.026 / +0.053 recall at 0.25 m
+    // among 16 / 21 / 31 obstacles against +0.009 / +0.010 / +0.014, strict precision -0.008).
     c.tracker.explained_2d = true;
-    c.tracker.explain_radius = 0.55;
+    c.tracker.explain_radius = 0.45;
+    c.tracker.min_speed_2d = 0.0;
     if (name == "storm") c.gridnet.peak_radius = 0.5;
     return c;
   }

@@ -7,7 +7,7 @@
 # quadcopter (never seen in training: the paper's generalisation test) and two moving-sensor
 # worlds. No seed is shared across splits, and none with the suites' seeds (1-3).
 # The targets are the cells that hold a moving actor's returns in the scan (target: visible).
-name: gridnet-v2
+name: gridnet-v3
 seconds: 40
 target: visible
 splits:

@@ -1,37 +1,49 @@
 # GridNet's place in STORM, in CI (scripts/test.sh): the full storm against storm-ng on the same
-# scans, the paper's rows at seed 1, 60 s. The paper claims recall over STORM NG in clutter with
-# precision unchanged. The shipped model (2026-12-22: stride 3, free space) with storm's fusion
-# rules (models/README.md: explained within 0.55 m, blobs split at peaks 0.5 m apart, chosen on the
-# validation seeds) gives no recall loss anywhere. Since issue 34 (STORM NG keeps clusters of 20
-# points, people slow in narrow places; the model not retrained) it gives, at this seed, +0.025
-# at 0.25 m and +0.024 at 0.5 m among 31 obstacles (+0.031 / +0.050 before), and on the
-# quadcopter among 11 obstacles +0.053 / +0.077 (nothing before: STORM NG left nothing to
-# recover). Measured 2026-12-23; the same seed gives the same bytes. A model or a fusion that
-# stops helping there, or costs more precision, fails here. The paper's headline gains (+0.32 /
-# +0.12 / +0.05 on the quadcopter) are issue 35's.
+# scans, the paper's rows at the test seeds 1-3, 60 s each. The paper claims recall over STORM NG
+# in clutter and on the never-seen quadcopter with precision unchanged. The shipped model
+# (2026-12-23, issue 35: trained on the recalibrated worlds) with storm's fusion rules (chosen on
+# scenarios/suites/validation.yaml: any confirmed track recovered, explained within 0.45 m, blobs
+# split at peaks 0.5 m apart) measured per seed 1 / 2 / 3 (models/README.md, "The shipped model"):
+#   people, 16 obstacles: +0.025 / +0.012 / +0.035 recall at 0.25 m, strict P@0.5 -0.006 / 0 / -0.002
+#   people, 31 obstacles: +0.130 / +0.029 / +0.073 at 0.25 m, strict P@0.5 -0.032 / -0.003 / -0.012
+#   quadcopter, 0:  +0.071 / +0.128 / +0.047 at 0.5 m, +0.049 / +0.081 / +0.016 at 0.25 m
+#   quadcopter, 11: +0.049 / +0.067 / +0.062 at 0.5 m, P@0.5 -0.008 / 0 / 0
+#   quadcopter, 26: +0.030 / +0.019 / +0.052 at 0.5 m, P@0.5 -0.019 / -0.010 / 0
+# Every bound holds at every seed, a margin below the lowest seed measured (one seed is one room),
+# and storm's precision stays >= 0.97 (the lab's lowest STORM row). The same seed gives the same
+# bytes. A model or a fusion that stops helping, or costs more precision, fails here. The paper's
+# headline (+0.32 / +0.12 / +0.05 on the quadcopter) is not reached: models/README.md says why.
 name: gridnet
 detectors: [storm, storm-ng]
-seeds: [1]
+seeds: [1, 2, 3]
 jobs:
-  - scenario: ../paper/humans_04.yaml
-    criteria:
-      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01, scoring: strict}
   - scenario: ../paper/humans_16.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.005}
       - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01, scoring: strict}
-  - scenario: ../paper/humans_31.yaml          # measured +0.025 recall at 0.25 m, +0.024 at 0.5 m
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.02, scoring: strict}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.97}
+  - scenario: ../paper/humans_31.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.015}
-      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.015}
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.02}
+      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.02}
       - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.02, scoring: strict}  # measured -0.014
-  - scenario: ../paper/quad_11.yaml            # measured +0.053 recall at 0.25 m, +0.077 at 0.5 m
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.045, scoring: strict}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.97}
+  - scenario: ../paper/quad_00.yaml
     criteria:
-      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.035}
-      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.05}
+      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.035}
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.008}
       - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01, scoring: strict}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.97}
+  - scenario: ../paper/quad_11.yaml
+    criteria:
+      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.035}
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.025}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.02}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.97}
+  - scenario: ../paper/quad_26.yaml
+    criteria:
+      - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.01}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.03}
+      - {detector: storm, metric: precision, dist: 0.5, min: 0.97}

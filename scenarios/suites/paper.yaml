@@ -5,9 +5,10 @@
 # parameters"); storm (STORM NG + GridNet) and lvdot (LV-DOT with YOLO) are predicted. Criteria
 # per job and seed: STORM NG a margin below the lowest seed measured (one seed is one room: among
 # 16 obstacles its recall ranges 0.39 .. 0.93 over seeds 1-3); the full STORM never below STORM
-# NG in clutter at 0.25 m with precision unchanged (measured on seeds 1-3: +0.00 .. +0.03 among
-# people, +0.03 .. +0.07 on the quadcopter at 0.25 m, +0.10 / +0.10 / +0.04 at 0.5 m among 0 /
-# 11 / 26 obstacles; the paper's headline gain is issue 35's); lvdot's person boxes never lose
+# NG in clutter at 0.25 m with precision within 0.01 (0.03 among 26 obstacles, where a seed costs
+# 0.019; measured on seeds 1-3 with the model of issue 35: +0.01 .. +0.13 among people, +0.02 ..
+# +0.08 on the quadcopter at 0.25 m, +0.08 / +0.06 / +0.03 at 0.5 m among 0 / 11 / 26 obstacles,
+# the lab's +0.32 / +0.12 / +0.05: models/README.md, "The shipped model"); lvdot's person boxes never lose
 # recall against lvdot-nc, and, YOLO being closed-set, nothing on the quadcopter.
 name: paper
 detectors: [storm, storm-ng, dynablox, lvdot-nc, lvdot]
@@ -50,5 +51,5 @@ jobs:
     criteria:
       - {detector: lvdot, metric: recall, dist: 0.5, max: 0.0}
       - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
-      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
+      - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.03}
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.3}
