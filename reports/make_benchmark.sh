@@ -26,6 +26,11 @@ echo "== single-thread benchmarks"
 $STORM bench detector --cpu 1 | tee "$WORK/bench_detector.txt"
 $STORM bench detector --detector dynablox --cpu 1 | tee "$WORK/bench_dynablox.txt"
 $STORM bench gridnet --model models/gridnet.pt --threads 1 --cpu 1 | tee "$WORK/bench_gridnet.txt"  # the shipped model, not a fresh default network
+# On a moving sensor: the platform suite's flying room (1 m/s), GridNet alone and the full storm fed at 10 Hz.
+$STORM bench gridnet --model models/gridnet.pt --scenario scenarios/platform/fast.yaml --threads 1 --cpu 1 \
+  --scans 100 --steps 0 | tee "$WORK/bench_gridnet_fast.txt"
+$STORM bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 \
+  | tee "$WORK/bench_storm_fast.txt"
 
 for suite in paper ci; do
   cat > "$WORK/preamble-$suite.md" <<MD
@@ -65,6 +70,12 @@ mv "$WORK/report-ci" "$stage/ci"
   echo
   echo "\$ storm bench gridnet --model models/gridnet.pt --threads 1 --cpu 1"
   cat "$WORK/bench_gridnet.txt"
+  echo
+  echo "\$ storm bench gridnet --model models/gridnet.pt --scenario scenarios/platform/fast.yaml --threads 1 --cpu 1 --scans 100 --steps 0"
+  cat "$WORK/bench_gridnet_fast.txt"
+  echo
+  echo "\$ storm bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10"
+  cat "$WORK/bench_storm_fast.txt"
   echo '```'
   echo
   echo "## storm sweep output (the paper suite)"
