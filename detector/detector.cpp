@@ -99,26 +99,27 @@ class StormDetector final : public Detector {
     if (!frame_problem(f, last_stamp_).empty()) return impl_.process(f);  // rejected and counted there
     last_stamp_ = f.stamp;
     if (between_.valid()) between_.get();  // the last scan's work between scans (GridNet::prepare)
-    auto in = std::make_shared<const models::ScanInput>(gridnet_input(f));
-    auto grid_ms = std::make_shared<double>(0);
-    auto answer = std::make_shared<std::promise<std::vector<Eigen::Vector2d>>>();
-    auto job = answer->get_future();
+    const models::ScanInput in = gridnet_input(f);
+    double grid_ms = 0;
+    std::promise<std::vector<Eigen::Vector2d>> answer;
+    auto job = answer.get_future();
     // GridNet's thread answers this scan, then, while the fusion and the next scan's wait go on,
-    // re-encodes the history for the grid the next scan will most likely use.
-    between_ = std::async(std::launch::async, [this, in, grid_ms, answer] {
+    // re-encodes the history for the grid the next scan will most likely use. `in` and `grid_ms`
+    // are used only before the answer, which this call waits for.
+    between_ = std::async(std::launch::async, [this, &in, &grid_ms, answer = std::move(answer)]() mutable {
       try {
         const auto t0 = Clock::now();
         Eigen::Vector2d center;
-        const auto prob = net_.infer(*in, center);
+        const auto prob = net_.infer(in, center);
         auto dets = prob.empty() ? std::vector<Eigen::Vector2d>{} : blobs(center, prob);
-        *grid_ms = ms(t0, Clock::now());
+        grid_ms = ms(t0, Clock::now());
         cells_.clear();  // for views: the cells over the threshold
         for (size_t k = 0; k < prob.size(); ++k)
           if (prob[k] >= static_cast<float>(cfg_.threshold))
             cells_.push_back(models::cell_center(net_.config().bev, center, static_cast<int64_t>(k)));
-        answer->set_value(std::move(dets));
+        answer.set_value(std::move(dets));
       } catch (...) {
-        answer->set_exception(std::current_exception());
+        answer.set_exception(std::current_exception());
         return;
       }
       net_.prepare();
@@ -126,7 +127,7 @@ class StormDetector final : public Detector {
     auto tracks = impl_.process(f, [&job] { return job.get(); });
     if (job.valid()) job.get();  // a frame the MOS rejected still waits for GridNet's answer
     times_ = impl_.last_times();
-    times_.gridnet = *grid_ms;
+    times_.gridnet = grid_ms;
     return tracks;
   }
   ~StormDetector() override {

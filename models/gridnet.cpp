@@ -92,9 +92,10 @@ struct GridNet::Impl {
   int last_encoded = 0;  // encoder passes of the last infer
   static constexpr int kFreeMargin = 24;  // 4.8 m: the history's 0.6 s at 8 m/s
 
-  // One scan encoded in the grid centred on `at` (free space windowed from `counts` when given).
-  net::Enc encode(const ScanInput& s, const Eigen::Vector2d& at, const FreeSpaceCounts* counts) const {
-    const Pillars p = pillarize(cfg.bev, s, at, counts);
+  // One scan encoded in the grid centred on `at`, its free space windowed from `counts` where
+  // they cover that grid (empty counts: walked anew).
+  net::Enc encode(const ScanInput& s, const Eigen::Vector2d& at, const FreeSpaceCounts& counts) const {
+    const Pillars p = pillarize(cfg.bev, s, at, &counts);
     const Batch b = make_batch(cfg.bev, {{p}}, {{s.v_body}});
     const auto in = inputs(b);
     return net->encode(in.feats, in.mask, in.cells, in.free);
@@ -310,7 +311,7 @@ int GridNet::prepare() {
   int encoded = 0;
   for (size_t t = first; t < m.raw.size(); t += static_cast<size_t>(m.cfg.stride)) {
     if (m.enc_center[t] == next) continue;
-    m.enc[t] = m.encode(m.raw[t], next, c.free_space == 1 ? &m.free[t] : nullptr);
+    m.enc[t] = m.encode(m.raw[t], next, m.free[t]);
     m.enc_center[t] = next;
     ++encoded;
   }
@@ -323,14 +324,15 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   const auto& c = m.cfg.bev;
   center = grid_center(c, scan.T_world_sensor.translation());
   const bool aligned = m.cfg.aligned == 1;
-  auto encode_one = [&](const ScanInput& s, const FreeSpaceCounts* counts) {
+  auto encode_one = [&](const ScanInput& s, const FreeSpaceCounts& counts) {
     return m.encode(s, aligned ? center : grid_center(c, s.T_world_sensor.translation()), counts);
   };
+
   m.last_encoded = 1;
   m.raw.push_back(scan);
   m.free.push_back(c.free_space == 1 && aligned ? free_space_counts(c, scan, center, Impl::kFreeMargin)
                                                 : FreeSpaceCounts{});
-  m.enc.push_back(encode_one(scan, c.free_space == 1 && aligned ? &m.free.back() : nullptr));
+  m.enc.push_back(encode_one(scan, m.free.back()));
   m.enc_center.push_back(center);
   const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);  // scans kept
   while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front(), m.free.pop_front();
@@ -342,7 +344,7 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
     // The grid moved a cell since this scan was encoded: re-encoded in the current one, only the T
     // scans used (with a stride, the kept scans in between wait until they are used).
     if (aligned && !(m.enc_center[t] == center)) {
-      m.enc[t] = encode_one(m.raw[t], c.free_space == 1 ? &m.free[t] : nullptr);
+      m.enc[t] = encode_one(m.raw[t], m.free[t]);
       ++m.last_encoded;
       m.enc_center[t] = center;
     }
