@@ -9,11 +9,13 @@
 // A scan waits until odometry covers it (its last point's time); one that odometry never will
 // cover (older than the first odometry message) is dropped and counted.
 #include <chrono>
+#include <csignal>
 #include <deque>
 
 #include <fmt/format.h>
 #include <geometry_msgs/PoseArray.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <topic_tools/shape_shifter.h>
@@ -219,13 +221,23 @@ void StormNode::report() const {
 }  // namespace
 }  // namespace storm::rosio
 
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+void on_stop(int) { g_stop = 1; }
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "storm_node");
+  // Our own SIGINT / SIGTERM handler: roscpp's shuts rosconsole down with the node, and the report
+  // of how many scans were processed (the one line a user reads on Ctrl-C) was never printed.
+  ros::init(argc, argv, "storm_node", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, on_stop);
+  std::signal(SIGTERM, on_stop);
   ros::NodeHandle pn("~");
   try {
     storm::rosio::StormNode node(pn);
-    ros::spin();
+    while (!g_stop && ros::ok()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
     node.report();
+    ros::shutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("storm_node: %s", e.what());
     return 2;

@@ -50,6 +50,7 @@ rostopic list > /dev/null 2>&1 || fail "roscore did not come up on port $port"
 
 roslaunch storm_sil storm_node.launch detector:=storm-ng output:=screen > "$work/node.log" 2>&1 &
 pids+=($!)
+launch=$!
 # rosbag's C++ recorder itself: the python wrapper's SIGINT handler fails on Python 3.11.
 /usr/lib/rosbag/record -O "$work/out.bag" /storm_node/detections __name:=storm_test_recorder > "$work/record.log" 2>&1 &
 pids+=($!)
@@ -83,3 +84,9 @@ replay_row=$(row storm-ng)
 [ -n "$node_row" ] || fail "no storm_node row in the table"
 [ "$node_row" == "$replay_row" ] || fail "storm_node scores differ from storm-ng replayed: '$node_row' vs '$replay_row'"
 echo "node_test: storm_node live scores exactly as storm-ng replayed from the bag"
+
+# Ctrl-C (SIGINT through roslaunch): the node reports what it did, every scan processed.
+stop "$launch"
+grep -Eq "storm_node: $scans scans processed \([0-9.]+ ms each\), 0 dropped without odometry, 0 did not decode, 0 waiting" \
+  "$work/node.log" || fail "storm_node's report on SIGINT is missing or wrong: $(grep 'scans processed' "$work/node.log")"
+echo "node_test: on SIGINT, storm_node reported $scans scans processed"
