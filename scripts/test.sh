@@ -18,3 +18,6 @@ BUILD_DIR=${STORM_BUILD_DIR:-build}
 "$BUILD_DIR/cli/storm" suite scenarios/suites/gridnet.yaml --jobs 2 --out "$BUILD_DIR/gridnet-suite"
 # LV-DOT's camera in CI: lvdot's recall over lvdot-nc's among 16 obstacles, nothing on the quadcopter.
 "$BUILD_DIR/cli/storm" suite scenarios/suites/camera.yaml --jobs 2 --out "$BUILD_DIR/camera-suite"
+# The docs, run: every shell block of the READMEs prints what it shows (tests/docs/README.md); the
+# blocks that cannot run here are listed with their reasons.
+python3 tests/docs/run_docs.py --build "$BUILD_DIR"

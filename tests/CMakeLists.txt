@@ -72,6 +72,13 @@ set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
 # The house rules (tests/check_layout.py): which folder may include which, no source file over 400
 # lines, no function over 80 lines without its reason.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The docs (tests/docs/README.md): docs.static checks what needs no run (every fenced block labelled
+# or marked, versions from CMakeLists.txt, the synopsis' and the prose's storm flags against --help);
+# scripts/test.sh then runs every shell block. docs.selftest tests the matching itself.
+add_test(NAME docs.static COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/run_docs.py --static
+                                  --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.selftest COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/test_docrun.py)
+set_tests_properties(docs.static docs.selftest PROPERTIES LABELS docs)
 add_test(NAME layout.rules COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/check_layout.py ${PROJECT_SOURCE_DIR})
 
 # Why the hand-written clustering and voxel walk stay (tests/bench/compare_pcl.cpp): each timed
