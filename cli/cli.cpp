@@ -27,7 +27,7 @@ const std::vector<Verb>& verbs() {
   static const std::vector<Verb> v = {
       {"demo", "the built-in demo: every detector on the demo room, scored, Table I layout", cmd_demo},
       {"run", "simulate a scenario, run detectors on identical scans, score them (results.json)", cmd_run},
-      {"replay", "run detectors on a recorded sequence (KITTI-style or PCD); score it if it has truth",
+      {"replay", "run detectors on a recording (KITTI-style, PCD or ROS 1 bags); score it if it has truth",
        cmd_replay},
       {"score", "score detections recorded offline (CSV) on a scenario or recording, like storm run", cmd_score},
       {"suite", "run a suite: scenario x seed jobs, criteria, JUnit XML; --jobs, --shard I/N", cmd_suite},
@@ -39,7 +39,7 @@ const std::vector<Verb>& verbs() {
       {"train", "train GridNet on a dataset (models/gridnet.pt)", cmd_train},
       {"evaluate", "GridNet on a dataset's val/test: cells, false blobs, storm-ng misses it recovers",
        cmd_evaluate},
-      {"simulate", "simulate scans and write them (SemanticKITTI-style or PCD) with ground truth",
+      {"simulate", "simulate scans and write them (SemanticKITTI-style, PCD or a ROS 1 bag) with truth",
        cmd_simulate},
       {"scenario", "check scenario and suite files, draw a scenario's top view", cmd_scenario},
       {"report", "a report (README.md + index.html + figures) from results.json files", cmd_report},

@@ -3,7 +3,7 @@
      holds this file, launch/ and the storm_node binary; put its parent folder on ROS_PACKAGE_PATH. -->
 <package format="2">
   <name>storm_sil</name>
-  <version>0.3.0</version>
+  <version>0.5.0</version>
   <description>STORM-SIL's storm_node: STORM, STORM NG, Dynablox or LV-DOT-NC live on a Livox Mid-360's topics.</description>
   <maintainer email="storm-sil@users.noreply.github.com">STORM-SIL</maintainer>
   <license>Proprietary</license>
