@@ -19,6 +19,8 @@ add_library(storm_cli STATIC
   scenario.cpp
   score.cpp
   simulate.cpp
+  slurm.cpp
+  slurm_plan.cpp
   camera_writer.cpp
   soak.cpp
   suite.cpp

@@ -32,6 +32,7 @@ const std::vector<Verb>& verbs() {
       {"score", "score detections recorded offline (CSV) on a scenario or recording, like storm run", cmd_score},
       {"suite", "run a suite: scenario x seed jobs, criteria, JUnit XML; --jobs, --shard I/N", cmd_suite},
       {"merge", "join the output folders of a suite's shards", cmd_merge},
+      {"slurm", "a suite, sweep or dataset as a Slurm job array of shards and a merge job; --resume", cmd_slurm},
       {"sweep", "the paper's experiments over seeds: Tables I, II and III", cmd_sweep},
       {"fidelity", "how close our tables come to the paper's (and our dynablox to the original's)", cmd_fidelity},
       {"dataset", "write GridNet's training data (SemanticKITTI-MOS layout + BEV targets) from a recipe",

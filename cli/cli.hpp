@@ -26,6 +26,7 @@ int cmd_view(int argc, char** argv);
 int cmd_soak(int argc, char** argv);
 int cmd_suite(int argc, char** argv);
 int cmd_merge(int argc, char** argv);
+int cmd_slurm(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);
 int cmd_fidelity(int argc, char** argv);
 int cmd_dataset(int argc, char** argv);

@@ -13,9 +13,11 @@
 #include <cxxopts.hpp>
 
 #include "cli/cli.hpp"
+#include "cli/dataset.hpp"
 #include "cli/options.hpp"
 #include "harness/progress.hpp"
 #include "harness/source.hpp"
+#include "harness/suite.hpp"
 #include "models/bev.hpp"
 #include "models/dataset.hpp"
 #include "models/train.hpp"
@@ -121,6 +123,13 @@ std::vector<uint8_t> target_of(const sim::Scan& scan, const models::BevConfig& b
 
 }  // namespace
 
+std::vector<DatasetSequence> dataset_sequences(const std::string& recipe_file) {
+  std::vector<DatasetSequence> out;
+  for (const auto& e : load_recipe(recipe_file).entries)
+    out.push_back({e.split, fmt::format("{}-s{}", scenarios::load_scenario(e.scenario).name, e.seed)});
+  return out;
+}
+
 // storm dataset's options and help.
 static VerbOptions dataset_verb_options() {
   VerbOptions opts(
@@ -136,6 +145,9 @@ static VerbOptions dataset_verb_options() {
   add("seconds", "cut every sequence to this long (default: the recipe's)", cxxopts::value<double>());
   add("resume", "keep the complete sequences of an interrupted run (always done; accepted for scripts)");
   add("quiet", "no progress bar");
+  add("shard", "write only shard I of N (0 <= I < N): the recipe's entries e with e mod N = I, into --out "
+               "beside the other shards' (no recipe.yaml, bev.yaml: a run without --shard writes them)",
+      cxxopts::value<std::string>());
   add("recipe", "recipe file", cxxopts::value<std::vector<std::string>>());
   opts.positional("recipe", "RECIPE.yaml");
   return opts;
@@ -150,14 +162,24 @@ int cmd_dataset(int argc, char** argv) {
   if (!r.count("out")) throw UsageError("--out DIR is required");
   const Recipe rec = load_recipe(recipe_file);
   const fs::path out = r["out"].as<std::string>();
+  const auto shard = r.count("shard") ? harness::parse_shard(r["shard"].as<std::string>())
+                                      : std::pair<size_t, size_t>{0, 1};
+  const bool sharded = r.count("shard") > 0;
   common::ensure_writable_dir(out);
-  common::remove_stale_temporaries(out);  // a killed run's half-written files, never under final names
+  // A killed run's half-written files, never under final names. Shards share the folder: each
+  // cleans only its own sequences' folders, never another shard's files in flight.
+  if (!sharded) common::remove_stale_temporaries(out);
   const models::BevConfig bev;
   double seconds = r.count("seconds") ? r["seconds"].as<double>() : rec.seconds;
   size_t kept = 0, written = 0;
   std::map<std::string, size_t> scans_per_split;
   Progress bar("dataset", rec.entries.size(), !r.count("quiet"));
-  for (const auto& e : rec.entries) {
+  for (size_t index = 0; index < rec.entries.size(); ++index) {
+    const RecipeEntry& e = rec.entries[index];
+    if (!harness::in_shard(index, shard)) {
+      bar.advance();
+      continue;
+    }
     auto built = scenarios::build_scenario(scenarios::load_scenario(e.scenario), e.seed);
     const double dur = seconds > 0 ? std::min(seconds, built.spec.duration) : built.spec.duration;
     const auto frames = static_cast<uint64_t>(std::floor(dur * built.sim_config.sensor.frame_rate + 1e-9));
@@ -168,6 +190,7 @@ int cmd_dataset(int argc, char** argv) {
       bar.advance();
       continue;
     }
+    if (sharded && fs::exists(dir)) common::remove_stale_temporaries(dir);
     sim::Simulator simulator(built.world, built.rig, built.sim_config);
     simulator.check_covers(frames);
     sim::SequenceWriter writer(dir, sim::ScanFormat::kitti);
@@ -184,7 +207,7 @@ int cmd_dataset(int argc, char** argv) {
     bar.advance();
   }
   bar.finish();
-  {
+  if (!sharded) {
     std::ifstream in(recipe_file, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();

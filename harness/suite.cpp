@@ -287,6 +287,19 @@ SuiteOutcome merge_suites(const std::vector<fs::path>& dirs, const fs::path& out
     }
     merged.jobs.push_back(std::move(j));
   }
+  // The criteria again, on the joined jobs: one "against" a job that ran in another shard holds or
+  // fails now, as in a run of the whole suite. Only where every finished job's results are here.
+  bool all_here = true;
+  for (const auto& j : merged.jobs)
+    all_here = all_here && (!j.error.empty() || fs::exists(out / "jobs" / j.job.id / "results.json"));
+  if (all_here) {
+    for (auto& j : merged.jobs) {
+      if (!j.error.empty()) continue;
+      j.result = read_results(out / "jobs" / j.job.id / "results.json");
+      for (auto& d : j.result.detectors) d.rows = {}, d.detections = {};
+    }
+    check_all(merged.jobs);
+  }
   write_suite(out, merged);
   return merged;
 }

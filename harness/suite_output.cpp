@@ -43,6 +43,7 @@ json suite_json(const SuiteOutcome& s) {
       cj["min"] = c.criterion.min ? json(*c.criterion.min) : json(nullptr);
       cj["max"] = c.criterion.max ? json(*c.criterion.max) : json(nullptr);
       cj["actual"] = c.actual ? json(*c.actual) : json(nullptr);
+      if (c.criterion.scoring != "paper") cj["scoring"] = c.criterion.scoring;
       if (!c.criterion.against.empty() || !c.criterion.versus.empty()) {
         if (!c.criterion.against.empty()) cj["against"] = c.criterion.against;
         if (!c.criterion.versus.empty()) cj["versus"] = c.criterion.versus;
@@ -179,6 +180,7 @@ SuiteOutcome read_suite(const fs::path& file) {
         if (!cj.at("min").is_null()) c.criterion.min = cj.at("min").get<double>();
         if (!cj.at("max").is_null()) c.criterion.max = cj.at("max").get<double>();
         if (!cj.at("actual").is_null()) c.actual = cj.at("actual").get<double>();
+        c.criterion.scoring = cj.value("scoring", std::string("paper"));
         c.criterion.against = cj.value("against", std::string());
         c.criterion.versus = cj.value("versus", std::string());
         if (cj.contains("reference") && !cj.at("reference").is_null()) c.reference = cj.at("reference").get<double>();

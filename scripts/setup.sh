@@ -15,6 +15,8 @@ PACKAGES=(
   librosbag-dev libroscpp-dev libtopic-tools-dev libsensor-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
   libgeometry-msgs-dev libtf2-msgs-dev ros-core python3-rosbag python3-sensor-msgs python3-nav-msgs
   python3-tf2-msgs python3-numpy
+  # Slurm 22.05 and munge: storm slurm's test starts a controller and a node on 127.0.0.1
+  slurm-wlm munge
 )
 
 missing=()

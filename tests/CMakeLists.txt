@@ -32,6 +32,7 @@ add_executable(storm_tests
   test_scenarios.cpp
   test_storm_ng.cpp
   test_simulator.cpp
+  test_slurm.cpp
   test_writers.cpp)
 target_link_libraries(storm_tests PRIVATE storm::sim storm::scenarios storm::detector storm::models storm::harness storm::reports storm::cli storm::pcd Catch2::Catch2 storm::warnings opencv_videoio opencv_core ${TCMALLOC_LIB})
 target_compile_definitions(storm_tests PRIVATE STORM_BINARY="$<TARGET_FILE:storm>" STORM_EXEC_CLIENT="$<TARGET_FILE:storm-exec-client>" STORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -60,7 +61,7 @@ add_test(NAME cli.help COMMAND storm --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: storm <verb>")
 add_test(NAME cli.version COMMAND storm --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^storm ${PROJECT_VERSION}")
-foreach(verb demo run replay score report view soak suite merge sweep dataset train simulate scenario bench)
+foreach(verb demo run replay score report view soak suite merge slurm sweep dataset train simulate scenario bench)
   add_test(NAME cli.${verb}.help COMMAND storm ${verb} --help)
   set_tests_properties(cli.${verb}.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 endforeach()
@@ -68,6 +69,13 @@ add_test(NAME cli.bench.sim.help COMMAND storm bench sim --help)
 set_tests_properties(cli.bench.sim.help PROPERTIES PASS_REGULAR_EXPRESSION "example")
 add_test(NAME cli.unknown_verb COMMAND storm frobnicate)
 set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
+
+# storm slurm against a real Slurm (tests/slurm/slurm_test.sh): munged, slurmctld and slurmd on
+# 127.0.0.1 in a temporary folder; a 3-shard job array of the CI suite and its merge job compared
+# byte for byte with one machine's run, a cancelled shard resumed, a dataset in shards. Skipped
+# (exit 77) where Slurm is not installed or not root.
+add_test(NAME slurm.array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:storm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.array PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # The house rules (tests/check_layout.py): which folder may include which, no source file over 400
 # lines, no function over 80 lines without its reason.

@@ -159,16 +159,15 @@ def check_synopsis(block, storm):
         words = line.split("#")[0].split()
         if len(words) < 2 or words[0] != "storm" or words[1].startswith("-"):
             continue
-        cmd = words[1:2]
-        if len(words) > 2 and re.fullmatch(r"[a-z]+", words[2]):
-            cmd.append(words[2])
+        cmd = storm_words(line)
         shown.add(cmd[0])
         text = help_text(storm, cmd)
-        for flag in re.findall(r"--[a-z][a-z0-9-]*", line.split("#")[0]):
+        own = re.split(r"\[?-- ", line.split("#")[0])[0]  # flags after `--` are another verb's
+        for flag in re.findall(r"--[a-z][a-z0-9-]*", own):
             if not re.search(re.escape(flag) + r"\b", text):
                 errors.append(f"{block.file}:{block.line + 1 + k}: 'storm {' '.join(cmd)}' has no flag {flag} "
                               f"(storm {' '.join(cmd)} --help)")
-    for v in verbs:
+    for v in verbs if block.marks.get("synopsis") != "partial" else []:
         if v not in shown:
             errors.append(f"{block.where()}: the synopsis lacks the verb '{v}' that storm --help lists")
     return errors
