@@ -204,8 +204,10 @@ int merge(const fs::path& out_dir) {
   std::vector<fs::path> dirs;
   for (size_t i = 0; i < p.shards; ++i) dirs.push_back(p.shard_dir(i));
   const harness::SuiteOutcome s = harness::merge_suites(dirs, p.out);
-  harness::print_summary(stdout, s);
-  if (p.verb == "suite") return suite_exit(s);
+  if (p.verb == "suite") {
+    harness::print_summary(stdout, s);
+    return suite_exit(s);
+  }
   // A sweep: its tables from the joined jobs (all kept: nothing runs again).
   std::vector<std::string> args = {"sweep", p.file, "--resume", "--quiet", "--out", p.out};
   args.insert(args.end(), p.args.begin(), p.args.end());

@@ -137,3 +137,27 @@ TEST_CASE("storm merge checks criteria 'against' a job of another shard on the j
   CHECK(rc == 0);
   CHECK(log.find("2 of 2 jobs run, 2 passed, 0 failed") != std::string::npos);
 }
+
+TEST_CASE("storm slurm sweep: the array script run as each node runs it, then the merge job prints the tables",
+          "[slurm]") {
+  const auto dir = test::temp_dir("slurm_sweep");
+  const std::string suite = tiny_suite(dir);
+  const FakeSbatch fake(dir);
+  const fs::path o = dir / "o";
+  auto [rc, log] = test::shell("slurm sweep " + suite + " --shards 2 --cpus-per-task 1 --out " + o.string() +
+                               " -- --seconds 3 --seeds 1,2");
+  REQUIRE(rc == 0);
+  for (int i = 0; i < 2; ++i) {  // what slurmd does: the script, with the task's id in its environment
+    const std::string cmd = fmt::format("SLURM_ARRAY_TASK_ID={} bash {} > {} 2>&1", i, (o / "slurm" / "shards.sbatch").string(),
+                                        (dir / fmt::format("shard{}.log", i)).string());
+    CHECK(std::system(cmd.c_str()) == 0);
+  }
+  CHECK(fs::exists(o / "shards" / "1" / "jobs" / "box_crossing-s2" / "results.json"));
+  std::tie(rc, log) = test::shell("slurm --merge " + o.string());
+  INFO(log);
+  CHECK(rc == 0);
+  CHECK(log.find("Table I: box among static obstacles") != std::string::npos);
+  CHECK(log.find("(" + (fs::path(kSrc) / "scenarios/ci/box_crossing.yaml").string() + ", seeds 1,2)") !=
+        std::string::npos);
+  CHECK(log.find("Table III: runtime") != std::string::npos);
+}
