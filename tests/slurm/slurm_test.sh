@@ -2,7 +2,7 @@
 # CTest slurm.array: storm slurm against a real Slurm (Debian's 22.05) on this machine only.
 #   munged, slurmctld and slurmd started in a temporary folder, bound to 127.0.0.1 on free ports,
 #   no systemd; every daemon stopped by its PID at the end, also when the test fails (trap).
-# 1. The CI suite (cut to $SECONDS_ s) as a 3-shard array with its merge job: results.json,
+# 1. The CI suite (cut to STORM_SLURM_TEST_SECONDS, default 4 s; 0: whole) as a 3-shard array with its merge job: results.json,
 #    frames.csv and detections byte for byte those of `storm suite` of the same jobs on one machine.
 # 2. Again, one shard cancelled (scancel) as soon as it runs: the merge job names it and its jobs
 #    and exits 1; storm slurm --resume resubmits only that shard and the merge then matches too.
@@ -10,7 +10,10 @@
 #   slurm_test.sh STORM_BINARY SOURCE_DIR
 set -euo pipefail
 STORM=$(realpath "$1") SRC=$(cd "$2" && pwd)
+# Every scenario cut to 4 s in CI (the whole CI suite twice would add 3 min); 0: the full suite.
 SECONDS_=${STORM_SLURM_TEST_SECONDS:-4}
+cut=(--seconds "$SECONDS_")
+[[ $SECONDS_ == 0 ]] && cut=()
 for exe in /usr/sbin/munged /usr/sbin/slurmctld /usr/sbin/slurmd /usr/bin/sbatch; do
   [[ -x $exe ]] || { echo "slurm_test: $exe is not installed (scripts/setup.sh installs slurm-wlm and munge)"; exit 77; }
 done
@@ -106,14 +109,14 @@ same_jobs() {  # every job's results.json, frames.csv and detections, byte for b
 cd "$work"
 # --- the one-machine run of the same jobs
 set +e
-"$STORM" suite "$SRC/scenarios/suites/ci.yaml" --seconds "$SECONDS_" --jobs 2 --quiet --out local > local.log 2>&1
+"$STORM" suite "$SRC/scenarios/suites/ci.yaml" "${cut[@]}" --jobs 2 --quiet --out local > local.log 2>&1
 local_rc=$?
 set -e
 [[ $local_rc -le 1 ]] || fail "storm suite (one machine) exited $local_rc: $(tail -3 local.log)"
 
 # --- 1. three shards and the merge job
 "$STORM" slurm "$SRC/scenarios/suites/ci.yaml" --shards 3 --cpus-per-task 1 --out "$work/array" \
-  -- --seconds "$SECONDS_" > submit.log || fail "storm slurm: $(cat submit.log)"
+  -- "${cut[@]}" > submit.log || fail "storm slurm: $(cat submit.log)"
 cat submit.log
 wait_jobs "$(array_id submit.log),$(merge_id submit.log)"
 merge_log=$work/array/slurm/logs/merge-$(merge_id submit.log).out
@@ -125,7 +128,7 @@ echo "slurm_test: 3 shards + merge: $(ls array/jobs | wc -l) jobs byte-identical
 
 # --- 2. one shard cancelled, the merge names it, --resume completes it
 "$STORM" slurm "$SRC/scenarios/suites/ci.yaml" --shards 3 --cpus-per-task 1 --out "$work/cancel" \
-  -- --seconds "$SECONDS_" > submit2.log || fail "storm slurm: $(cat submit2.log)"
+  -- "${cut[@]}" > submit2.log || fail "storm slurm: $(cat submit2.log)"
 a=$(array_id submit2.log) m=$(merge_id submit2.log)
 for _ in $(seq 600); do [[ $(squeue -h -j "${a}_1" -o %t 2>/dev/null) == R ]] && break; sleep 0.05; done
 scancel "${a}_1"
