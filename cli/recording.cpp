@@ -46,16 +46,21 @@ void add_bag_flags(cxxopts::OptionAdder& add) {
   add("frames", "bags: WORLD,SENSOR: the sensor's poses from /tf and /tf_static instead of odometry",
       cxxopts::value<std::string>());
   add("static", "bags: the sensor is at rest (at the world origin): read no poses");
+  add("max-pose-gap", "bags: s; a longer gap between two poses inside their span is an error (scans outside "
+      "the span are skipped, with a warning) (default 0.5)", cxxopts::value<double>());
 }
 
 std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
                                             SourceInfo& info, bool quiet) {
   const bool bags = std::all_of(paths.begin(), paths.end(), [](const std::string& p) { return rosio::names_bags(p); });
-  const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static");
+  const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static") ||
+                         r.count("max-pose-gap");
   if (!bags) {
     if (paths.size() != 1) throw UsageError("name one recording folder, or .bag files");
-    if (bag_flags) throw UsageError("--topic, --odom-topic, --frames and --static are for bags");
-    return recorded_source(paths.front(), info);
+    if (bag_flags) throw UsageError("--topic, --odom-topic, --frames, --static and --max-pose-gap are for bags");
+    auto src = recorded_source(paths.front(), info);
+    if (!info.skipped.empty()) fmt::print(stderr, "{}\n", info.skipped);
+    return src;
   }
 #ifdef STORM_HAVE_ROS
   std::vector<fs::path> files;
@@ -76,8 +81,12 @@ std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& path
   if ((r.count("frames") > 0) + o.is_static + (r.count("odom-topic") > 0) > 1)
     throw UsageError("give one of --odom-topic, --frames and --static");
   std::string summary;
+  if (r.count("max-pose-gap")) o.max_pose_gap = r["max-pose-gap"].as<double>();
+  if (!(o.max_pose_gap > 0) || o.max_pose_gap > 3600)
+    throw UsageError(fmt::format("--max-pose-gap {}: allowed 0 < s <= 3600", o.max_pose_gap));
   auto src = rosio::bag_source(files, o, info, summary);
   if (!quiet) fmt::print("{}\n", summary);
+  if (!info.skipped.empty()) fmt::print(stderr, "{}\n", info.skipped);
   return src;
 #else
   (void)quiet;

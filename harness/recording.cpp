@@ -239,18 +239,35 @@ std::vector<std::vector<TruthObject>> read_truth_csv(const fs::path& file, uint6
 
 namespace {
 
+// A recording's ragged end: the last scans, recorded after the last pose (a recorder stopped
+// between the two), are left out with one warning line in `skipped`; none left is an error.
+size_t kept_scans(const std::vector<fs::path>& scans, size_t poses, const std::string& what, const fs::path& dir,
+                  std::string& skipped) {
+  const size_t kept = std::min(scans.size(), poses);
+  if (kept == 0 && !scans.empty()) throw InputError(fmt::format("{}: {} scans but {}: no scan has a pose", dir.string(), scans.size(), what));
+  if (kept < scans.size())
+    skipped = fmt::format("warning: {}: {} of {} scans skipped, recorded after the last pose ({}): the first {}, the last {}",
+                          dir.string(), scans.size() - kept, scans.size(), what,
+                          fs::relative(scans[kept], dir).string(), fs::relative(scans.back(), dir).string());
+  return kept;
+}
+
 // A SemanticKITTI-style folder's scans: velodyne/*.bin, poses.txt, times.txt, and the body
-// velocity from odometry.csv where it is there.
-std::vector<RecordedScan> kitti_scans(const fs::path& dir) {
+// velocity from odometry.csv where it is there. Scans after the last pose or stamp are skipped.
+std::vector<RecordedScan> kitti_scans(const fs::path& dir, std::string& skipped) {
   std::vector<RecordedScan> scans;
   const auto bins = list_files(dir / "velodyne", ".bin");
   const auto poses = read_lines(dir / "poses.txt");
   const auto times = read_lines(dir / "times.txt");
-  if (bins.size() != poses.size() || bins.size() != times.size())
+  if (poses.size() > bins.size() || times.size() > bins.size() || (bins.size() && !poses.size()))
     throw InputError(
-        fmt::format("{}: {} scans in velodyne/, {} lines in poses.txt, {} in times.txt: they must agree",
+        fmt::format("{}: {} scans in velodyne/, {} lines in poses.txt, {} in times.txt: they must agree (or the "
+                    "last scans lack their pose and stamp)",
                     dir.string(), bins.size(), poses.size(), times.size()));
-  for (size_t i = 0; i < bins.size(); ++i) {
+  const size_t n = kept_scans(bins, std::min(poses.size(), times.size()),
+                              fmt::format("{} lines in poses.txt, {} in times.txt", poses.size(), times.size()), dir,
+                              skipped);
+  for (size_t i = 0; i < n; ++i) {
     RecordedScan s;
     s.file = bins[i];
     s.stamp = parse_number(times[i], dir / "times.txt", i + 1, "stamp");
@@ -273,7 +290,7 @@ std::vector<RecordedScan> kitti_scans(const fs::path& dir) {
   }
   if (fs::exists(dir / "odometry.csv")) {
     const Csv csv = read_csv(dir / "odometry.csv");
-    if (csv.rows.size() != scans.size())
+    if (csv.rows.size() < scans.size() || csv.rows.size() > bins.size())
       throw InputError(
           fmt::format("{}: {} rows for {} scans", csv.file.string(), csv.rows.size(), scans.size()));
     const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
@@ -285,7 +302,7 @@ std::vector<RecordedScan> kitti_scans(const fs::path& dir) {
 }
 
 // A PCD folder's scans: *.pcd in name order, poses from odometry.csv or poses.csv.
-std::vector<RecordedScan> pcd_scans(const fs::path& dir) {
+std::vector<RecordedScan> pcd_scans(const fs::path& dir, std::string& skipped) {
   std::vector<RecordedScan> scans;
   const auto pcds = list_files(dir, ".pcd");
   if (pcds.empty())
@@ -297,13 +314,15 @@ std::vector<RecordedScan> pcd_scans(const fs::path& dir) {
         fmt::format("{}: {} PCD files but no odometry.csv or poses.csv (columns stamp,x,y,z,qw,qx,qy,qz)",
                     dir.string(), pcds.size()));
   const Csv csv = read_csv(csv_file);
-  if (csv.rows.size() != pcds.size())
-    throw InputError(fmt::format("{}: {} poses for {} PCD files: they must agree", csv_file.string(),
-                                 csv.rows.size(), pcds.size()));
+  if (csv.rows.size() > pcds.size())
+    throw InputError(fmt::format("{}: {} poses for {} PCD files: they must agree (or the last files lack their pose)",
+                                 csv_file.string(), csv.rows.size(), pcds.size()));
+  const size_t n = kept_scans(pcds, csv.rows.size(), fmt::format("{} rows in {}", csv.rows.size(), csv_file.filename().string()),
+                              dir, skipped);
   const int st = csv.require("stamp"), x = csv.require("x"), y = csv.require("y"), z = csv.require("z");
   const int qw = csv.require("qw"), qx = csv.require("qx"), qy = csv.require("qy"), qz = csv.require("qz");
   const int vx = csv.column("vx_body"), vy = csv.column("vy_body"), vz = csv.column("vz_body");
-  for (size_t r = 0; r < pcds.size(); ++r) {
+  for (size_t r = 0; r < n; ++r) {
     RecordedScan s;
     s.file = pcds[r];
     s.stamp = csv.number(r, st);
@@ -326,7 +345,7 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
   info = {dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string(),
           dir.string(), std::nullopt, 0.0, 0.0, -1, "", "unknown", "recorded"};
   const bool kitti = fs::is_directory(dir / "velodyne");
-  std::vector<RecordedScan> scans = kitti ? kitti_scans(dir) : pcd_scans(dir);
+  std::vector<RecordedScan> scans = kitti ? kitti_scans(dir, info.skipped) : pcd_scans(dir, info.skipped);
   if (scans.empty()) throw InputError(fmt::format("{}: the recording has no scans", dir.string()));
   for (size_t i = 0; i < scans.size(); ++i) {
     if (!std::isfinite(scans[i].stamp))
@@ -339,7 +358,11 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
       scans.back().stamp - scans.front().stamp +
       (scans.size() > 1 ? (scans.back().stamp - scans.front().stamp) / double(scans.size() - 1) : 0.1);
   std::vector<std::vector<TruthObject>> truth;
-  if (fs::exists(dir / "truth.csv")) truth = read_truth_csv(dir / "truth.csv", scans.size());
+  if (fs::exists(dir / "truth.csv")) {  // rows of the skipped scans, if any, are read and left out
+    const size_t all = kitti ? list_files(dir / "velodyne", ".bin").size() : list_files(dir, ".pcd").size();
+    truth = read_truth_csv(dir / "truth.csv", all);
+    truth.resize(scans.size());
+  }
   info.burn_in = 2.0;  // the scenarios' default, from the first scan
   return std::make_unique<RecordingSource>(std::move(scans), kitti, std::move(truth));
 }

@@ -123,7 +123,6 @@ std::string pick_topic(const Bags& b, const std::string& named, const std::strin
                                all.empty() ? "no" : std::to_string(all.size()), what, flag, b.listing()));
 }
 
-
 // Every pose message of the chosen source, in stamp order (stamps going back are an error).
 PoseSeries read_odometry(const Bags& b, const std::string& topic) {
   PoseSeries s;
@@ -214,6 +213,8 @@ class BagSource final : public harness::FrameSource {
   [[nodiscard]] uint64_t frames() const override { return frames_; }
   [[nodiscard]] bool has_truth() const override { return has_truth_; }
   harness::SourceFrame get(uint64_t k) override;
+  /// Keeps the scans within the poses' span (pose_coverage); returns the warning line, "" if none.
+  std::string skip_uncovered();
   /// The next cloud; `bag_time` gets its message's time (for where()).
   [[nodiscard]] Cloud decode_next(double& bag_time);
   /// "FILE: topic T, message at S s", for errors only.
@@ -233,22 +234,41 @@ class BagSource final : public harness::FrameSource {
   rosbag::View view_;
   rosbag::View::iterator it_;
   uint64_t frames_ = 0;
+  std::vector<bool> keep_;  // per message of the topic (empty: all); message_: the next one's index
+  size_t message_ = 0;
   std::optional<MsgDefinitions> custom_;
   double last_stamp_ = -1e300;
 };
 
 Cloud BagSource::decode_next(double& bag_time) {
+  for (; !keep_.empty() && it_ != view_.end() && !keep_[message_]; ++message_) ++it_;
   if (it_ == view_.end()) throw InputError(fmt::format("{}: topic {} ended early", b_.name(), topic_));
   const rosbag::MessageInstance& m = *it_;
   bag_time = m.getTime().toSec();
   const auto bytes = raw_bytes(m);
   ++it_;
+  ++message_;
   try {
     return custom_ ? decode_livox_custom(*custom_, bytes.data(), bytes.size())
                    : decode_pointcloud2(bytes.data(), bytes.size());
   } catch (const WireError& e) {
     throw InputError(fmt::format("{}: {}", where(bag_time), e.what()));
   }
+}
+
+std::string BagSource::skip_uncovered() {
+  if (!poses_ || poses_->size() == 0) return "";  // at rest, or one chain of static transforms: all covered
+  std::vector<std::pair<double, double>> spans;
+  for (it_ = view_.begin(), message_ = 0; it_ != view_.end();) {
+    double bag_time = 0, a = 0, b = 0;
+    frame_times(decode_next(bag_time), a, b);
+    spans.emplace_back(a, b);
+  }
+  Coverage c = pose_coverage(spans, *poses_, b_.name(), topic_, pose_source_);
+  keep_ = std::move(c.keep);
+  frames_ = c.kept;
+  it_ = view_.begin(), message_ = 0;
+  return c.warning;
 }
 
 std::string BagSource::first_scan() const {
@@ -313,10 +333,6 @@ harness::SourceFrame BagSource::get(uint64_t k) {
 
 }  // namespace
 
-}  // namespace storm::rosio
-
-namespace storm::rosio {
-
 std::unique_ptr<harness::FrameSource> bag_source(const std::vector<fs::path>& files, const BagOptions& o,
                                                  harness::SourceInfo& info, std::string& summary) {
   Bags b;
@@ -360,7 +376,12 @@ std::unique_ptr<harness::FrameSource> bag_source(const std::vector<fs::path>& fi
     info.duration = end - begin + (n > 1 ? (end - begin) / (n - 1) : 0.1);
     info.burn_in = std::min(2.0, info.duration / 2);  // the scenarios' 2 s, or half of a shorter bag
   }
+  if (poses) check_pose_gaps(*poses, o.max_pose_gap, b.name(), pose_source);
   auto src = std::make_unique<BagSource>(std::move(b), topic, std::move(poses), pose_source, std::move(truth), has_truth);
+  const double all = static_cast<double>(src->frames());
+  info.skipped = src->skip_uncovered();
+  info.duration *= static_cast<double>(src->frames()) / all;  // the scans kept
+  info.burn_in = std::min(2.0, info.duration / 2);
   summary = fmt::format("{}: {} scans on {} ({}), poses: {}, ground truth: {}", info.file, src->frames(), topic,
                         files.size() == 1 ? "one bag" : fmt::format("{} bags", files.size()), pose_source,
                         has_truth ? truth_topic : "none");

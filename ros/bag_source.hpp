@@ -19,12 +19,17 @@ struct BagOptions {
   std::string odom_topic;  // nav_msgs/Odometry; empty: the bag's one Odometry topic, if any
   std::string world_frame, sensor_frame;  // --frames WORLD,SENSOR: poses from /tf (+ /tf_static)
   bool is_static = false;  // a sensor at rest at the world origin: no poses read
+  /// s: a longer gap between two poses inside their span is an error (scans in it would be
+  /// interpolated across it); scans outside the span are skipped with one warning.
+  double max_pose_gap = 0.5;
 };
 
 /// The frames of `bags` (one sequence, in time order). Checks the topics, reads every pose and
-/// truth message first; a cloud that does not decode, stamps going back, or poses that do not
-/// cover a scan throw harness::InputError naming the file, topic and stamp. `summary` gets what
-/// was chosen (topics, the time convention), for the user.
+/// truth message first; a cloud that does not decode, stamps going back, no scan within the poses'
+/// span, or a gap in the poses longer than max_pose_gap throw harness::InputError naming the file,
+/// topic and stamp. Scans before the first pose or after the last (a recording's ragged ends) are
+/// skipped: `skipped` gets the one warning line that says how many and where (empty: none).
+/// `summary` gets what was chosen (topics, the time convention), for the user.
 std::unique_ptr<harness::FrameSource> bag_source(const std::vector<std::filesystem::path>& bags,
                                                  const BagOptions& options, harness::SourceInfo& info,
                                                  std::string& summary);

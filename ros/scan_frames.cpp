@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "harness/errors.hpp"
 
 namespace storm::rosio {
 
@@ -169,6 +172,46 @@ detector::Frame make_frame(const Cloud& c, const PoseSeries* poses, const ScanTi
   f.sensor_poses.dt = n > 1 ? span / static_cast<double>(n - 1) : 0;
   for (size_t i = 0; i < n; ++i) f.sensor_poses.poses.push_back(poses->at(f.t_start + f.sensor_poses.dt * static_cast<double>(i)));
   return f;
+}
+
+Coverage pose_coverage(const std::vector<std::pair<double, double>>& spans, const PoseSeries& poses,
+                       const std::string& where, const std::string& topic, const std::string& pose_source) {
+  Coverage c;
+  c.keep.assign(spans.size(), true);
+  std::optional<size_t> first;
+  size_t last = 0;
+  for (size_t i = 0; i < spans.size(); ++i) {
+    if (poses.covers(spans[i].first, spans[i].second)) {
+      ++c.kept;
+      continue;
+    }
+    c.keep[i] = false;
+    if (!first) first = i;
+    last = i;
+  }
+  const size_t skipped = spans.size() - c.kept;
+  if (spans.empty() || c.kept == 0)
+    throw harness::InputError(fmt::format(
+        "{}: topic {}: no scan lies within the poses: the scans span [{:.6f}, {:.6f}] s, {} covers [{:.6f}, {:.6f}] s "
+        "(--static for a sensor at rest)",
+        where, topic, spans.empty() ? 0.0 : spans.front().first, spans.empty() ? 0.0 : spans.back().second,
+        pose_source, poses.first(), poses.last()));
+  if (skipped)
+    c.warning = fmt::format(
+        "warning: {}: {} of {} scans on {} skipped, outside the span of {} ([{:.6f}, {:.6f}] s): the first ending at "
+        "{:.6f} s, the last at {:.6f} s",
+        where, skipped, spans.size(), topic, pose_source, poses.first(), poses.last(), spans[*first].second,
+        spans[last].second);
+  return c;
+}
+
+void check_pose_gaps(const PoseSeries& poses, double max_gap, const std::string& where, const std::string& pose_source) {
+  const auto& s = poses.samples();
+  for (size_t i = 1; i < s.size(); ++i)
+    if (s[i].t - s[i - 1].t > max_gap)
+      throw harness::InputError(fmt::format("{}: {} has a gap of {:.3f} s, from {:.6f} to {:.6f} s (allowed --max-pose-gap "
+                                            "{} s: a longer one would be bridged by interpolation)",
+                                            where, pose_source, s[i].t - s[i - 1].t, s[i - 1].t, s[i].t, max_gap));
 }
 
 }  // namespace storm::rosio

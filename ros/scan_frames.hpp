@@ -67,6 +67,20 @@ class TfTree {
 /// older) and its stamp (the last point's time).
 void frame_times(const Cloud& cloud, double& t_start, double& stamp);
 
+/// Which scans lie within the poses' span (each scan's [start, end], in order): `keep` per scan, and
+/// the one warning line for those outside, a recording's ragged ends (empty: none). Throws
+/// harness::InputError naming `where` and the spans when no scan does.
+struct Coverage {
+  std::vector<bool> keep;
+  size_t kept = 0;
+  std::string warning;
+};
+Coverage pose_coverage(const std::vector<std::pair<double, double>>& spans, const PoseSeries& poses,
+                       const std::string& where, const std::string& topic, const std::string& pose_source);
+/// Throws harness::InputError when two poses are more than `max_gap` s apart (scans between them
+/// would be de-skewed across poses never measured).
+void check_pose_gaps(const PoseSeries& poses, double max_gap, const std::string& where, const std::string& pose_source);
+
 /// A scan's start and end: frame_times', or where another topic states them exactly (a simulated
 /// bag's truth).
 struct ScanTimes {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build needs (only those missing), then configures and builds
 # STORM-SIL in Release under build/. Safe to run again: it only does what is not done yet.
-# Usage: bash scripts/setup.sh            (as root, or with sudo available)
+# Usage: bash scripts/setup.sh [TARGET...]   (as root, or with sudo available)
+#   TARGET: only these build targets and what they need (scripts/demo.sh: storm); default: all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,4 +37,6 @@ fi
 
 BUILD_DIR=${STORM_BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$BUILD_DIR" -j2
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build "$BUILD_DIR" -j2 "${targets[@]}"

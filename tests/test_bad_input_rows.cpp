@@ -238,9 +238,13 @@ TEST_CASE("bad input rows: PCD recordings and their poses CSV", "[bad-input]") {
   const auto odometry = test::read_file(rec / "odometry.csv");
   fs::remove(rec / "odometry.csv");
   expect("replay " + r, 2, ": 5 PCD files but no odometry.csv or poses.csv (columns stamp,x,y,z,qw,qx,qy,qz)");
-  test::write_text(rec / "odometry.csv", odometry);
-  set_line(rec / "odometry.csv", 5, "");
-  expect("replay " + r, 2, "odometry.csv: 4 poses for 5 PCD files: they must agree");
+  // A ragged end (issue 36): the last file recorded after the last pose is skipped, with a warning;
+  // more poses than files is an error.
+  test::write_text(rec / "odometry.csv", odometry.substr(0, odometry.rfind('\n', odometry.size() - 2) + 1));
+  expect("replay " + r, 0, "warning: " + rec.string() + ": 1 of 5 scans skipped, recorded after the last pose (4 rows "
+                           "in odometry.csv): the first 000004.pcd, the last 000004.pcd");
+  test::write_text(rec / "odometry.csv", odometry + odometry.substr(odometry.rfind('\n', odometry.size() - 2) + 1));
+  expect("replay " + r, 2, "odometry.csv: 6 poses for 5 PCD files: they must agree (or the last files lack their pose)");
   const auto spoil = [&](size_t index, const std::string& line) {  // one line of the original
     test::write_text(rec / "odometry.csv", odometry);
     set_line(rec / "odometry.csv", index, line);

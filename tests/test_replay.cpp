@@ -103,6 +103,21 @@ TEST_CASE("replay and run: bad input is a clear error, exit 2", "[harness][repla
   test::write_text(dir / "times.txt", swapped);
   CHECK_THROWS_WITH(recorded_source(dir, info), Catch::Contains("times not increasing: scan 1"));
   test::write_text(dir / "times.txt", times);
+  // a ragged end (issue 36): the last scan without its pose and stamp is skipped, with a warning
+  const std::string poses = test::read_file(dir / "poses.txt");
+  const auto drop_last = [](const std::string& s) { return s.substr(0, s.rfind('\n', s.size() - 2) + 1); };
+  test::write_text(dir / "poses.txt", drop_last(poses));
+  test::write_text(dir / "times.txt", drop_last(times));
+  {
+    auto src = recorded_source(dir, info);
+    CHECK(src->frames() == 9);
+    CHECK_THAT(info.skipped, Catch::Contains(": 1 of 10 scans skipped, recorded after the last pose (9 lines in "
+                                             "poses.txt, 9 in times.txt): the first velodyne/000009.bin"));
+  }
+  test::write_text(dir / "poses.txt", "");
+  CHECK_THROWS_WITH(recorded_source(dir, info), Catch::Contains("0 lines in poses.txt"));
+  test::write_text(dir / "poses.txt", poses);
+  test::write_text(dir / "times.txt", times);
   // a scan missing
   std::filesystem::remove(dir / "velodyne" / "000009.bin");
   CHECK_THROWS_WITH(recorded_source(dir, info),

@@ -86,11 +86,13 @@ struct TestScan {
 
 // A bag written here with librosbag: livox-layout clouds on /points, odometry of a sensor at rest
 // at the origin on /odom over [odom_from, odom_to] (100 Hz), optionally a second cloud topic.
+// `gap`: no odometry strictly inside (gap.first, gap.second).
 void write_test_bag(const std::filesystem::path& file, const std::vector<TestScan>& scans, double odom_from,
-                    double odom_to, bool second_cloud_topic = false) {
+                    double odom_to, bool second_cloud_topic = false, std::pair<double, double> gap = {0, 0}) {
   rosbag::Bag bag;
   bag.open(file.string(), rosbag::bagmode::Write);
   for (double t = odom_from; t <= odom_to + 1e-9; t += 0.01) {
+    if (t > gap.first + 1e-9 && t < gap.second - 1e-9) continue;
     nav_msgs::Odometry o;
     o.header.stamp = rosio::ros_time(t);
     o.header.frame_id = "world";
@@ -156,10 +158,30 @@ TEST_CASE("rosbag: bad bags are clear errors naming the file, topic and stamp, e
     CHECK_THAT(replay_error((dir / "back.bag").string()),
                Catch::Contains("back.bag: topic /points") && Catch::Contains("stamps going back") &&
                    Catch::Contains("100.403000 s follows"));
+    // Ragged ends (issue 36): odometry that ends early, or starts a scan late as FAST-LIO's does,
+    // costs the scans outside it, named in one warning; none covered, or a gap inside, is an error.
     write_test_bag(dir / "short.bag", still_scans(20), 99.9, 100.8);
-    CHECK_THAT(replay_error((dir / "short.bag").string()),
-               Catch::Contains("short.bag: topic /points, message at 100.900000 s") &&
-                   Catch::Contains("covers only [99.900000, 100.800000] s"));
+    auto [rc, out] = test::shell("replay " + (dir / "short.bag").string() + " --detector storm-ng --quiet");
+    CHECK(rc == 0);
+    CHECK_THAT(out, Catch::Contains("warning: " + (dir / "short.bag").string() + ": 12 of 20 scans on /points skipped, "
+                                    "outside the span of odometry /odom ([99.900000, 100.800000] s): the first ending "
+                                    "at 100.803000 s, the last at 101.903000 s"));
+    write_test_bag(dir / "late.bag", still_scans(20), 100.05, 102.5);
+    std::tie(rc, out) = test::shell("replay " + (dir / "late.bag").string() + " --detector storm-ng");
+    CHECK(rc == 0);
+    CHECK_THAT(out, Catch::Contains("late.bag: 19 scans on /points") &&
+                        Catch::Contains("1 of 20 scans on /points skipped") && Catch::Contains("the first ending at 100.003000 s"));
+    write_test_bag(dir / "none.bag", still_scans(5), 200, 201);
+    CHECK_THAT(replay_error((dir / "none.bag").string()),
+               Catch::Contains("none.bag: topic /points: no scan lies within the poses: the scans span [100.000000, "
+                               "100.403000] s, odometry /odom covers [200.000000, 201.000000] s"));
+    write_test_bag(dir / "gap.bag", still_scans(20), 99.9, 102.5, false, {100.5, 101.2});
+    CHECK_THAT(replay_error((dir / "gap.bag").string()),
+               Catch::Contains("gap.bag: odometry /odom has a gap of 0.700 s, from 100.500000 to 101.200000 s "
+                               "(allowed --max-pose-gap 0.5 s"));
+    std::tie(rc, out) = test::shell("replay " + (dir / "gap.bag").string() + " --max-pose-gap 1 --detector storm-ng --quiet");
+    CHECK(rc == 0);
+    CHECK_THAT(replay_error((dir / "gap.bag").string() + " --max-pose-gap 0"), Catch::Contains("--max-pose-gap 0: allowed 0 < s <= 3600"));
   }
   SECTION("points with NaN coordinates are dropped and counted") {
     auto scans = still_scans(10);
