@@ -54,7 +54,9 @@ if(TARGET storm_rosbag)
 endif()
 target_sources(storm_tests PRIVATE test_rosmsg.cpp)
 target_link_libraries(storm_tests PRIVATE storm::rosmsg)
-catch_discover_tests(storm_tests)
+# --warn NoTests: a CTest whose filter matches no test case fails (a ';' in a test's name once cut
+# the filter short, and eight test cases passed in CTest without running).
+catch_discover_tests(storm_tests EXTRA_ARGS --warn NoTests)
 
 # CLI smoke tests on the installed binary itself.
 add_test(NAME cli.help COMMAND storm --help)
@@ -73,9 +75,12 @@ set_tests_properties(cli.unknown_verb PROPERTIES WILL_FAIL TRUE)
 # storm slurm against a real Slurm (tests/slurm/slurm_test.sh): munged, slurmctld and slurmd on
 # 127.0.0.1 in a temporary folder; a 3-shard job array of the CI suite and its merge job compared
 # byte for byte with one machine's run, a cancelled shard resumed, a dataset in shards. Skipped
-# (exit 77) where Slurm is not installed or not root.
-add_test(NAME slurm.array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:storm> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.array PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# (exit 77) where Slurm is not installed or not root. Not in the sanitizer builds: it checks the
+# scheduling, which they do not change, at several times the run time.
+if(NOT STORM_SANITIZE AND NOT STORM_FUZZ)
+  add_test(NAME slurm.array COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:storm> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.array PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
 
 # The house rules (tests/check_layout.py): which folder may include which, no source file over 400
 # lines, no function over 80 lines without its reason.

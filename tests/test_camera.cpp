@@ -227,7 +227,7 @@ TEST_CASE("person detector model: detection rates, box noise and false boxes ove
   CHECK(sd == Approx(c.box_sigma * 40).epsilon(0.08));  // the box is 40 px wide
 }
 
-TEST_CASE("lvdot: a person box makes a track dynamic at once; the LiDAR path needs its consistency ticks",
+TEST_CASE("lvdot: a person box makes a track dynamic at once, the LiDAR path needs its consistency ticks",
           "[camera][lvdot]") {
   // The camera looks along +x from the LiDAR; its view ends at y = x tan(39.7 deg) = 2.9 m at x = 3.5 (the centre of the person).
   const auto dir = test::temp_dir("lvdot_handover");
@@ -327,7 +327,7 @@ TEST_CASE("lvdot without a camera frame is lvdot-nc, track for track", "[camera]
   CHECK(nc->name() == "lvdot-nc");
 }
 
-TEST_CASE("lvdot's depth keys in a detector configuration; the old keys are refused", "[camera][lvdot][config]") {
+TEST_CASE("lvdot's depth keys in a detector configuration, the old keys are refused", "[camera][lvdot][config]") {
   for (const char* name : {"lvdot", "lvdot-nc", "lvdot-lidar"}) {
     const auto c = harness::parse_detector_config(
         std::string(name) + ":\n  lvdot: {depth_skip_pixel: 3, dbscan_min_points_cluster: 12, depth_max_value: 4}\n",

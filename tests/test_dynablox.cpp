@@ -135,7 +135,7 @@ TEST_CASE("dynablox ever-free: free voxels whose whole neighbourhood is free bec
   CHECK(expected > 3000);
 }
 
-TEST_CASE("dynablox: points that appear in ever-free space are a detection at their mean; one that stays "
+TEST_CASE("dynablox: points that appear in ever-free space are a detection at their mean, one that stays "
           "is dynamic for counter_to_reset frames, then static",
           "[dynablox]") {
   const Config c;

@@ -235,7 +235,7 @@ TEST_CASE("lvdot timers: 3 ticks per 10 Hz scan, 4 once in 33 (1,818 per 600 sca
   CHECK(once.ticks() == 10);
 }
 
-TEST_CASE("lvdot: a person-sized box moving at 1 m/s is reported; standing, short or wide boxes never are",
+TEST_CASE("lvdot: a person-sized box moving at 1 m/s is reported, standing, short or wide boxes never are",
           "[lvdot]") {
   const MovingBox person{{-2, 1.5, 0.9}, {1, 0, 0}, {0.5, 0.5, 1.4}};
   const MovingBox still{{2, -2, 0.9}, {0, 0, 0}, {0.5, 0.5, 1.4}};
@@ -284,7 +284,7 @@ TEST_CASE("lvdot on bad input: NaN points counted and left out, a stamp going ba
                     Catch::Contains("lvdot.frame_skip = 0"));
 }
 
-TEST_CASE("lvdot: lvdot-nc, lvdot and lvdot-lidar by name; which use the camera", "[lvdot]") {
+TEST_CASE("lvdot: lvdot-nc, lvdot and lvdot-lidar by name, which use the camera", "[lvdot]") {
   CHECK(detector::make_detector("lvdot-nc")->name() == "lvdot-nc");
   CHECK(detector::make_detector("lvdot")->name() == "lvdot");
   CHECK(detector::make_detector("lvdot-lidar")->name() == "lvdot-lidar");

@@ -63,7 +63,7 @@ void require_same(const UvBox& a, const UvBox& b) {
 
 }  // namespace
 
-TEST_CASE("lvdot uv: no depth, no box; an empty image gives none and another type throws", "[lvdot]") {
+TEST_CASE("lvdot uv: no depth, no box, an empty image gives none and another type throws", "[lvdot]") {
   CHECK(uv_detect(cv::Mat::zeros(480, 640, CV_16UC1), kParams).empty());
   CHECK(uv_detect(cv::Mat(), kParams).empty());
   CHECK_THROWS_AS(uv_detect(cv::Mat::zeros(480, 640, CV_32FC1), kParams), std::invalid_argument);

@@ -193,7 +193,7 @@ TEST_CASE("rosbag: bad bags are clear errors naming the file, topic and stamp, e
   }
 }
 
-TEST_CASE("rosbag: an unfinished bag leaves nothing behind; a finished one appears whole", "[ros][writer]") {
+TEST_CASE("rosbag: an unfinished bag leaves nothing behind, a finished one appears whole", "[ros][writer]") {
   const auto dir = test::temp_dir("rosbag-writer");
   sim::Scan scan;  // an empty scan at t = 0.1: enough for the writer
   scan.stamp = 0.1;

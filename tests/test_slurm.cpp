@@ -79,7 +79,7 @@ TEST_CASE("storm slurm: bad flags are usage errors naming the flag", "[slurm][ba
   CHECK(log.find("plan.json: cannot read the file (not a folder that storm slurm submitted)") != std::string::npos);
 }
 
-TEST_CASE("storm slurm: the merge job names the shard and its jobs without results; --resume resubmits it alone",
+TEST_CASE("storm slurm: the merge job names the shard and its jobs without results, --resume resubmits it alone",
           "[slurm]") {
   const auto dir = test::temp_dir("slurm_fake");
   const std::string suite = tiny_suite(dir);
