@@ -50,6 +50,12 @@ void add_bag_flags(cxxopts::OptionAdder& add) {
       "the span are skipped, with a warning) (default 0.5)", cxxopts::value<double>());
 }
 
+// A recording's ragged ends: the one warning line, also with --quiet.
+static std::unique_ptr<FrameSource> warn_skipped(std::unique_ptr<FrameSource> src, const SourceInfo& info) {
+  if (!info.skipped.empty()) fmt::print(stderr, "{}\n", info.skipped);
+  return src;
+}
+
 std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
                                             SourceInfo& info, bool quiet) {
   const bool bags = std::all_of(paths.begin(), paths.end(), [](const std::string& p) { return rosio::names_bags(p); });
@@ -58,9 +64,7 @@ std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& path
   if (!bags) {
     if (paths.size() != 1) throw UsageError("name one recording folder, or .bag files");
     if (bag_flags) throw UsageError("--topic, --odom-topic, --frames, --static and --max-pose-gap are for bags");
-    auto src = recorded_source(paths.front(), info);
-    if (!info.skipped.empty()) fmt::print(stderr, "{}\n", info.skipped);
-    return src;
+    return warn_skipped(recorded_source(paths.front(), info), info);
   }
 #ifdef STORM_HAVE_ROS
   std::vector<fs::path> files;
@@ -86,8 +90,7 @@ std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& path
     throw UsageError(fmt::format("--max-pose-gap {}: allowed 0 < s <= 3600", o.max_pose_gap));
   auto src = rosio::bag_source(files, o, info, summary);
   if (!quiet) fmt::print("{}\n", summary);
-  if (!info.skipped.empty()) fmt::print(stderr, "{}\n", info.skipped);
-  return src;
+  return warn_skipped(std::move(src), info);
 #else
   (void)quiet;
   no_ros(paths.front());

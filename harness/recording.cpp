@@ -254,9 +254,10 @@ size_t kept_scans(const std::vector<fs::path>& scans, size_t poses, const std::s
 
 // A SemanticKITTI-style folder's scans: velodyne/*.bin, poses.txt, times.txt, and the body
 // velocity from odometry.csv where it is there. Scans after the last pose or stamp are skipped.
-std::vector<RecordedScan> kitti_scans(const fs::path& dir, std::string& skipped) {
+std::vector<RecordedScan> kitti_scans(const fs::path& dir, std::string& skipped, size_t& listed) {
   std::vector<RecordedScan> scans;
   const auto bins = list_files(dir / "velodyne", ".bin");
+  listed = bins.size();
   const auto poses = read_lines(dir / "poses.txt");
   const auto times = read_lines(dir / "times.txt");
   if (poses.size() > bins.size() || times.size() > bins.size() || (bins.size() && !poses.size()))
@@ -302,9 +303,10 @@ std::vector<RecordedScan> kitti_scans(const fs::path& dir, std::string& skipped)
 }
 
 // A PCD folder's scans: *.pcd in name order, poses from odometry.csv or poses.csv.
-std::vector<RecordedScan> pcd_scans(const fs::path& dir, std::string& skipped) {
+std::vector<RecordedScan> pcd_scans(const fs::path& dir, std::string& skipped, size_t& listed) {
   std::vector<RecordedScan> scans;
   const auto pcds = list_files(dir, ".pcd");
+  listed = pcds.size();
   if (pcds.empty())
     throw InputError(
         fmt::format("{}: no velodyne/ folder and no .pcd files: not a recording", dir.string()));
@@ -345,7 +347,8 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
   info = {dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string(),
           dir.string(), std::nullopt, 0.0, 0.0, -1, "", "unknown", "recorded"};
   const bool kitti = fs::is_directory(dir / "velodyne");
-  std::vector<RecordedScan> scans = kitti ? kitti_scans(dir, info.skipped) : pcd_scans(dir, info.skipped);
+  size_t listed = 0;  // scan files, the skipped ones included
+  std::vector<RecordedScan> scans = kitti ? kitti_scans(dir, info.skipped, listed) : pcd_scans(dir, info.skipped, listed);
   if (scans.empty()) throw InputError(fmt::format("{}: the recording has no scans", dir.string()));
   for (size_t i = 0; i < scans.size(); ++i) {
     if (!std::isfinite(scans[i].stamp))
@@ -359,8 +362,7 @@ std::unique_ptr<FrameSource> recorded_source(const fs::path& dir, SourceInfo& in
       (scans.size() > 1 ? (scans.back().stamp - scans.front().stamp) / double(scans.size() - 1) : 0.1);
   std::vector<std::vector<TruthObject>> truth;
   if (fs::exists(dir / "truth.csv")) {  // rows of the skipped scans, if any, are read and left out
-    const size_t all = kitti ? list_files(dir / "velodyne", ".bin").size() : list_files(dir, ".pcd").size();
-    truth = read_truth_csv(dir / "truth.csv", all);
+    truth = read_truth_csv(dir / "truth.csv", listed);
     truth.resize(scans.size());
   }
   info.burn_in = 2.0;  // the scenarios' default, from the first scan
