@@ -7,6 +7,8 @@
 
 #include "cli/options.hpp"
 #include "ros/bag_files.hpp"
+#include "ros/message_store.hpp"
+#include "ros/recording_source.hpp"
 #ifdef STORM_HAVE_ROS
 #include "ros/bag_source.hpp"
 #include "ros/bag_writer.hpp"
@@ -56,20 +58,7 @@ static std::unique_ptr<FrameSource> warn_skipped(std::unique_ptr<FrameSource> sr
   return src;
 }
 
-std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
-                                            SourceInfo& info, bool quiet) {
-  const bool bags = std::all_of(paths.begin(), paths.end(), [](const std::string& p) { return rosio::names_bags(p); });
-  const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static") ||
-                         r.count("max-pose-gap");
-  if (!bags) {
-    if (paths.size() != 1) throw UsageError("name one recording folder, or .bag files");
-    if (bag_flags) throw UsageError("--topic, --odom-topic, --frames, --static and --max-pose-gap are for bags");
-    return warn_skipped(recorded_source(paths.front(), info), info);
-  }
-#ifdef STORM_HAVE_ROS
-  std::vector<fs::path> files;
-  for (const auto& p : paths)
-    for (const auto& f : rosio::bag_files(p)) files.push_back(f);
+static rosio::BagOptions bag_options(const cxxopts::ParseResult& r) {
   rosio::BagOptions o;
   if (r.count("topic")) o.topic = r["topic"].as<std::string>();
   if (r.count("odom-topic")) o.odom_topic = r["odom-topic"].as<std::string>();
@@ -84,17 +73,48 @@ std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& path
   }
   if ((r.count("frames") > 0) + o.is_static + (r.count("odom-topic") > 0) > 1)
     throw UsageError("give one of --odom-topic, --frames and --static");
-  std::string summary;
   if (r.count("max-pose-gap")) o.max_pose_gap = r["max-pose-gap"].as<double>();
   if (!(o.max_pose_gap > 0) || o.max_pose_gap > 3600)
     throw UsageError(fmt::format("--max-pose-gap {}: allowed 0 < s <= 3600", o.max_pose_gap));
-  auto src = rosio::bag_source(files, o, info, summary);
+  return o;
+}
+
+std::unique_ptr<FrameSource> open_recording(const std::vector<std::string>& paths, const cxxopts::ParseResult& r,
+                                            SourceInfo& info, bool quiet) {
+  const auto all = [&](bool (*test)(const fs::path&)) {
+    return std::all_of(paths.begin(), paths.end(), [&](const std::string& p) { return test(p); });
+  };
+  const bool bags = all(rosio::names_bags), ros2 = all(rosio::names_rosbag2);
+  const bool bag_flags = r.count("topic") || r.count("odom-topic") || r.count("frames") || r.count("static") ||
+                         r.count("max-pose-gap");
+  if (!bags && !ros2) {
+    if (paths.size() != 1) throw UsageError("name one recording folder, or bags (ROS 1 .bag; ROS 2 .mcap, .db3, rosbag2 folders)");
+    if (bag_flags) throw UsageError("--topic, --odom-topic, --frames, --static and --max-pose-gap are for bags");
+    return warn_skipped(recorded_source(paths.front(), info), info);
+  }
+  const rosio::BagOptions o = bag_options(r);
+  std::string summary;
+  std::unique_ptr<FrameSource> src;
+  if (ros2) {
+    std::vector<fs::path> files(paths.begin(), paths.end());
+    fs::path at = fs::absolute(files.front()).lexically_normal();
+    if (at.filename().empty()) at = at.parent_path();  // "folder/"
+    const bool one_file = files.size() == 1 && !fs::is_directory(at);
+    const std::string label = one_file ? at.stem().string() : fs::is_directory(at) ? at.filename().string()
+                                                                                   : at.parent_path().filename().string();
+    src = rosio::recording_source(rosio::open_rosbag2(files), label, o, info, summary);
+  } else {
+#ifdef STORM_HAVE_ROS
+    std::vector<fs::path> files;
+    for (const auto& p : paths)
+      for (const auto& f : rosio::bag_files(p)) files.push_back(f);
+    src = rosio::bag_source(files, o, info, summary);
+#else
+    no_ros(paths.front());
+#endif
+  }
   if (!quiet) fmt::print("{}\n", summary);
   return warn_skipped(std::move(src), info);
-#else
-  (void)quiet;
-  no_ros(paths.front());
-#endif
 }
 
 std::shared_ptr<RecordedDetections> read_recorded_detections(const std::string& spec) {

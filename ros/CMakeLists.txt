@@ -1,9 +1,14 @@
-# storm::rosmsg: ROS 1 messages without ROS (always built; unit tests and fuzzers reach it anywhere):
+# storm::rosmsg: ROS 1 messages without ROS, and ROS 2 recordings without ROS 2 (always built; unit
+# tests and fuzzers reach it anywhere):
 #   wire        the serialized format
 #   msg_def     message definitions and their MD5 sums (genmsg's rule); ros/msg/*.msg embedded
 #   clouds      PointCloud2 (any per-point time field) and Livox CustomMsg decoded, both written
 #   storm_msgs  our ground-truth and detections topics
 #   scan_frames poses over time (odometry, /tf chains) and clouds as detector frames
+#   pose_msgs   Odometry and TFMessage
+#   cdr         ROS 2 definitions (ros/msg2/*.msg embedded) and CDR <-> ROS 1 bytes
+#   mcap_reader, db3_reader, rosbag2_store: rosbag2 recordings (MCAP, SQLite) as a message store
+#   recording_source: any message store (these, or ROS 1 bags) as a frame source for storm replay
 # storm::rosbag (only where Debian's ROS 1 is installed; scripts/setup.sh installs it): bags read
 # as a frame source and written by storm simulate / storm run, and storm_node, any built-in
 # detector live on ROS topics.
@@ -19,13 +24,31 @@ foreach(m ${STORM_ROS_MSGS})
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/ros_messages.inc
      CONTENT "const std::pair<const char*, const char*> kShippedMessages[] = {\n@messages@};\n" @ONLY)
+# ROS 2's texts where they differ from ROS 1's (ros/msg2/), and the types ROS 2 rigs record.
+file(GLOB_RECURSE msg2_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg2 CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/msg2/*.msg)
+list(SORT msg2_files)
+set(messages "")
+foreach(f ${msg2_files})
+  string(REGEX REPLACE "\\.msg$" "" m ${f})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/msg2/${f} text)
+  string(APPEND messages "    {\"${m}\", R\"storm_msg(${text})storm_msg\"},\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/ros_messages2.inc
+     CONTENT "const std::pair<const char*, const char*> kShippedMessages2[] = {\n@messages@};\n" @ONLY)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
-add_library(storm_rosmsg STATIC bag_files.cpp wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+find_package(ZLIB REQUIRED)
+add_library(storm_rosmsg STATIC bag_files.cpp wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp
+            pose_msgs.cpp cdr.cpp mcap_reader.cpp db3_reader.cpp rosbag2_store.cpp recording_source.cpp)
 add_library(storm::rosmsg ALIAS storm_rosmsg)
 target_include_directories(storm_rosmsg PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(storm_rosmsg PUBLIC storm::detector storm::harness fmt::fmt PRIVATE PkgConfig::NETTLE storm::warnings)
+target_link_libraries(storm_rosmsg PUBLIC storm::detector storm::harness fmt::fmt
+                      PRIVATE PkgConfig::NETTLE PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::SQLITE3 ZLIB::ZLIB yaml-cpp
+                              storm::warnings)
 
 # Debian's ROS 1 (Noetic-era 1.15), found by its headers and libraries: the catkin CMake configs
 # of rosbag pull in ROS 2's pluginlib (ament) on Debian 12, which fails outside a ROS 2 setup.

@@ -11,18 +11,9 @@
 #include "harness/external.hpp"
 #include "harness/source.hpp"
 #include "ros/bag_files.hpp"
+#include "ros/recording_source.hpp"
 
 namespace storm::rosio {
-
-struct BagOptions {
-  std::string topic;       // the cloud topic; empty: the bag's one cloud topic
-  std::string odom_topic;  // nav_msgs/Odometry; empty: the bag's one Odometry topic, if any
-  std::string world_frame, sensor_frame;  // --frames WORLD,SENSOR: poses from /tf (+ /tf_static)
-  bool is_static = false;  // a sensor at rest at the world origin: no poses read
-  /// s: a longer gap between two poses inside their span is an error (scans in it would be
-  /// interpolated across it); scans outside the span are skipped with one warning.
-  double max_pose_gap = 0.5;
-};
 
 /// The frames of `bags` (one sequence, in time order). Checks the topics, reads every pose and
 /// truth message first; a cloud that does not decode, stamps going back, no scan within the poses'

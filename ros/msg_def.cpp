@@ -157,17 +157,14 @@ MsgDefinitions MsgDefinitions::parse(const std::string& datatype, const std::str
   return d;
 }
 
-const MsgDefinitions& MsgDefinitions::shipped(const std::string& datatype) {
-  static std::mutex mutex;
-  static std::map<std::string, MsgDefinitions> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  if (const auto it = cache.find(datatype); it != cache.end()) return it->second;
-  const auto text_of = [](const std::string& type) -> std::string {
-    for (const auto& [name, text] : kShippedMessages)
-      if (type == name) return text;
-    throw WireError(fmt::format("{} is not one of the message types in ros/msg/", type));
-  };
-  // The root's text, then each type it uses (depth first, once each), as gencpp writes it.
+const char* shipped_text(const std::string& type) {
+  for (const auto& [name, text] : kShippedMessages)
+    if (type == name) return text;
+  return nullptr;
+}
+
+MsgDefinitions MsgDefinitions::assemble(const std::string& datatype,
+                                        const std::function<std::string(const std::string&)>& text_of) {
   std::string full = text_of(datatype);
   std::set<std::string> seen = {datatype};
   std::function<void(const std::string&)> add_deps = [&](const std::string& type) {
@@ -178,7 +175,20 @@ const MsgDefinitions& MsgDefinitions::shipped(const std::string& datatype) {
     }
   };
   add_deps(datatype);
-  return cache.emplace(datatype, parse(datatype, full)).first->second;
+  return parse(datatype, full);
+}
+
+const MsgDefinitions& MsgDefinitions::shipped(const std::string& datatype) {
+  static std::mutex mutex;
+  static std::map<std::string, MsgDefinitions> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = cache.find(datatype); it != cache.end()) return it->second;
+  const auto text_of = [](const std::string& type) -> std::string {
+    if (const char* text = shipped_text(type)) return text;
+    throw WireError(fmt::format("{} is not one of the message types in ros/msg/", type));
+  };
+  // As gencpp writes it.
+  return cache.emplace(datatype, assemble(datatype, text_of)).first->second;
 }
 
 const MsgSpec& MsgDefinitions::spec(const std::string& type) const {

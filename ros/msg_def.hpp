@@ -5,6 +5,7 @@
 // fields, each nested type replaced by its own sum). A Livox CustomMsg is read from the definition
 // its bag carries, with no compiled Livox package; our own types' definitions are shipped in
 // ros/msg/ and embedded here.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct MsgSpec {
   std::vector<std::string> constants;  // "type name=value", in order
 };
 
+/// The .msg text of a type in ros/msg/ (ROS 1), nullptr when there is none.
+const char* shipped_text(const std::string& type);
+
 /// Bytes of a fixed-size builtin (bool, int8 .. float64, time, duration); 0 for string or unknown.
 size_t builtin_size(const std::string& type);
 
@@ -35,8 +39,13 @@ class MsgDefinitions {
   static MsgDefinitions parse(const std::string& datatype, const std::string& definition);
   /// Our shipped types (ros/msg/): "storm_sil/Truth", "livox_ros_driver2/CustomMsg", ...
   static const MsgDefinitions& shipped(const std::string& datatype);
+  /// The full definition of `datatype` from each type's own .msg text (`text_of` throws WireError
+  /// for a type it does not know): the root's text, then each type it uses, depth first, once each.
+  static MsgDefinitions assemble(const std::string& datatype, const std::function<std::string(const std::string&)>& text_of);
 
   [[nodiscard]] const MsgSpec& root() const { return specs_.at(root_); }
+  /// Every type the definition holds, in the order of its text (root first).
+  [[nodiscard]] const std::vector<std::string>& types() const { return order_; }
   /// The spec of a type the definition holds; throws WireError when it does not.
   [[nodiscard]] const MsgSpec& spec(const std::string& type) const;
   /// genmsg's MD5 sum of a type, as 32 hex digits.

@@ -10,6 +10,8 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config
   libembree-dev libeigen3-dev libfmt-dev libcxxopts-dev catch2 libyaml-cpp-dev libopencv-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-openmp libtcmalloc-minimal4 libpcl-dev nettle-dev
+  # ROS 2 recordings without ROS 2: MCAP chunks (zstd, lz4, CRC32) and rosbag2's SQLite storage
+  libzstd-dev liblz4-dev zlib1g-dev libsqlite3-dev
   python3 python3-matplotlib
   # ROS 1 (Debian's Noetic-era 1.15): bags in storm replay / simulate / run / score, storm_node, and
   # the real parts its tests start (roscore, rosbag play / record, python3-rosbag)
@@ -24,6 +26,10 @@ missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node and npm: the rosbag2 test writes its MCAP files with npm packages (tests/rosbag2/). Debian's,
+# unless a node with its npm is installed already (NodeSource's nodejs bundles npm and conflicts
+# with Debian's npm package).
+command -v npm >/dev/null || missing+=(nodejs npm)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   SUDO=""

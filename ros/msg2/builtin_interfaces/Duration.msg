@@ -1,0 +1,3 @@
+# A span of time (ROS 2).
+int32 sec
+uint32 nanosec
