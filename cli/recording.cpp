@@ -9,6 +9,8 @@
 #include "ros/bag_files.hpp"
 #include "ros/message_store.hpp"
 #include "ros/recording_source.hpp"
+#include "ros/sim_mcap.hpp"
+#include "storm_version.hpp"
 #ifdef STORM_HAVE_ROS
 #include "ros/bag_source.hpp"
 #include "ros/bag_writer.hpp"
@@ -126,13 +128,30 @@ std::shared_ptr<RecordedDetections> read_recorded_detections(const std::string& 
 #endif
 }
 
+static std::string library() { return fmt::format("storm-sil {}", STORM_VERSION); }
+
 void write_run_bag(const std::string& dir, const RunResult& result) {
+  rosio::write_detections_mcap(fs::path(dir) / "detections.mcap", result, library());
 #ifdef STORM_HAVE_ROS
   rosio::write_detections_bag(fs::path(dir) / "detections.bag", result);
 #else
   (void)dir;
   (void)result;
 #endif
+}
+
+std::unique_ptr<ScanSink> mcap_sink(const std::string& dir, const std::string& name, bool livox_custom) {
+  class McapSink final : public ScanSink {
+   public:
+    McapSink(const fs::path& file, bool custom) : w_(file, rosio::SimBagOptions{custom}, library()) {}
+    void write(const sim::Scan& scan) override { w_.write(scan); }
+    void write_camera(const sim::CameraFrame& f) override { w_.write_camera(f); }
+    void finish() override { w_.finish(); }
+
+   private:
+    rosio::SimMcapWriter w_;
+  };
+  return std::make_unique<McapSink>(fs::path(dir) / (name + ".mcap"), livox_custom);
 }
 
 std::unique_ptr<ScanSink> bag_sink(const std::string& dir, const std::string& name, bool livox_custom) {

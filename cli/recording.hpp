@@ -32,7 +32,8 @@ std::shared_ptr<harness::RecordedDetections> read_recorded_detections(const std:
 /// Whether this storm reads and writes ROS 1 bags.
 bool have_ros();
 
-/// DIR/detections.bag (every detector's detections and markers) where this storm has ROS; else nothing.
+/// DIR/detections.mcap (every detector's detections and markers, ROS 2), and DIR/detections.bag (the
+/// same, ROS 1) where this storm has ROS.
 void write_run_bag(const std::string& dir, const harness::RunResult& result);
 
 /// Where storm simulate --format rosbag puts its scans: DIR/NAME.bag (ros/bag_writer.hpp).
@@ -44,5 +45,7 @@ class ScanSink {
   virtual void finish() = 0;
 };
 std::unique_ptr<ScanSink> bag_sink(const std::string& dir, const std::string& name, bool livox_custom);
+/// OUT/NAME.mcap (ROS 2; needs no ROS).
+std::unique_ptr<ScanSink> mcap_sink(const std::string& dir, const std::string& name, bool livox_custom);
 
 }  // namespace storm::cli

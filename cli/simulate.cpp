@@ -38,6 +38,7 @@ struct SimulateOptions {
   std::optional<std::string> out;
   sim::ScanFormat format = sim::ScanFormat::kitti;
   bool rosbag = false, livox_custom = false;  // --format rosbag: OUT/NAME.bag instead of a sequence folder
+  bool mcap = false;                          // --format mcap: OUT/NAME.mcap (ROS 2)
   bool camera = false;                        // --camera: the RGB-D camera's frames too
 };
 
@@ -87,12 +88,13 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
   std::optional<sim::SequenceWriter> writer;
   std::unique_ptr<ScanSink> bag;
   if (o.out && o.rosbag) bag = bag_sink(*o.out, name, o.livox_custom);
+  else if (o.out && o.mcap) bag = mcap_sink(*o.out, name, o.livox_custom);
   else if (o.out) writer.emplace(*o.out, o.format);
   std::optional<CameraPass> camera;
   std::optional<CameraWriter> camera_writer;
   if (o.camera) {
     camera.emplace(camera_setup, cfg.seed);
-    if (o.out && !o.rosbag) camera_writer.emplace(*o.out, camera_setup.camera);
+    if (o.out && !bag) camera_writer.emplace(*o.out, camera_setup.camera);
   }
 
   const auto& bodies = world.bodies();
@@ -142,7 +144,7 @@ int simulate_scene(const std::string& name, sim::World& world, const sim::Sensor
       "real-time factor {:.0f}x (wall {:.2f} s, one thread){}\n",
       name, frames, sim_seconds, total_points / std::max<double>(1.0, double(frames)),
       total_ms / std::max<double>(1.0, double(frames)), sim_seconds / (total_ms / 1000.0), total_ms / 1000.0,
-      o.out ? fmt::format("; written to {}", o.rosbag ? *o.out + "/" + name + ".bag" : *o.out) : std::string());
+      o.out ? fmt::format("; written to {}", o.rosbag ? *o.out + "/" + name + ".bag" : o.mcap ? *o.out + "/" + name + ".mcap" : *o.out) : std::string());
   return 0;
 }
 
@@ -157,12 +159,15 @@ static VerbOptions simulate_verb_options() {
       "examples:\n  storm simulate scenarios/paper/humans_16.yaml --out out/h16\n"
       "  storm simulate --demo --seconds 5 --out out/demo\n"
       "  storm simulate --demo --format pcd --out out/demo-pcd\n"
-      "  storm simulate scenarios/paper/humans_16.yaml --format rosbag --out out/h16\n\n"
+      "  storm simulate scenarios/paper/humans_16.yaml --format rosbag --out out/h16\n"
+      "  storm simulate scenarios/paper/humans_16.yaml --format mcap --out out/h16\n\n"
       "The folder gets velodyne/ and labels/ (SemanticKITTI style) or NNNNNN.pcd, plus\n"
       "poses.txt, times.txt, calib.txt, odometry.csv and truth.csv (see sim/README.md);\n"
       "with --format rosbag one ROS 1 bag, NAME.bag: /livox/lidar (livox_ros_driver2's PointCloud2\n"
       "layout, or CustomMsg with --livox-custom), /odom, /tf, /storm/truth and /storm/truth_markers\n"
-      "(ros/README.md).\n"
+      "(ros/README.md); with --format mcap the same as a ROS 2 rig records it, NAME.mcap (zstd\n"
+      "chunks, indexed: Foxglove opens and seeks it), /tf as world -> base_link and /tf_static\n"
+      "base_link -> livox_frame.\n"
       "--camera adds the scenario's RGB-D camera (sensors.camera, or the default D435i beside the\n"
       "LiDAR): camera/depth, instance and image PNGs with intrinsics.yaml, frames.csv and people.csv\n"
       "(the person detector model's boxes), or the camera topics in the bag (sim/README.md).\n");
@@ -172,9 +177,9 @@ static VerbOptions simulate_verb_options() {
       cxxopts::value<double>());
   add("out", "output folder (required)", cxxopts::value<std::string>());
   add("format", "kitti, pcd (DATA binary), pcd-compressed (DATA binary_compressed, as PCL's tools write) or "
-      "rosbag (one ROS 1 bag)", cxxopts::value<std::string>()->default_value("kitti"));
+      "rosbag (one ROS 1 bag) or mcap (one ROS 2 MCAP file)", cxxopts::value<std::string>()->default_value("kitti"));
   add("camera", "also render the RGB-D camera's frames (depth, instance ids, grey image, person boxes)");
-  add("livox-custom", "--format rosbag: /livox/lidar as livox_ros_driver2/CustomMsg instead of PointCloud2");
+  add("livox-custom", "--format rosbag or mcap: /livox/lidar as livox_ros_driver2/CustomMsg instead of PointCloud2");
   add("seed", "replace the seed of all randomness (layout, paths, noise)", cxxopts::value<uint64_t>());
   add("no-noise", "turn range and angle noise off");
   add("quiet", "no per-scan lines");
@@ -200,13 +205,14 @@ int cmd_simulate(int argc, char** argv) {
   o.per_scan = !r.count("quiet");
   o.out = r["out"].as<std::string>();
   o.rosbag = r["format"].as<std::string>() == "rosbag";
+  o.mcap = r["format"].as<std::string>() == "mcap";
   o.livox_custom = r.count("livox-custom") > 0;
   o.camera = r.count("camera") > 0;
-  if (o.livox_custom && !o.rosbag) throw UsageError("--livox-custom is for --format rosbag");
+  if (o.livox_custom && !o.rosbag && !o.mcap) throw UsageError("--livox-custom is for --format rosbag or mcap");
   try {
-    if (!o.rosbag) o.format = sim::parse_scan_format(r["format"].as<std::string>());
+    if (!o.rosbag && !o.mcap) o.format = sim::parse_scan_format(r["format"].as<std::string>());
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string(e.what()) + ", rosbag");
+    throw UsageError(std::string(e.what()) + ", rosbag, mcap");
   }
   if (demo) {
     o.seconds = r.count("seconds") ? seconds_flag(r["seconds"].as<double>()) : 5.0;

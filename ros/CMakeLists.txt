@@ -9,6 +9,7 @@
 #   cdr         ROS 2 definitions (ros/msg2/*.msg embedded) and CDR <-> ROS 1 bytes
 #   mcap_reader, db3_reader, rosbag2_store: rosbag2 recordings (MCAP, SQLite) as a message store
 #   recording_source: any message store (these, or ROS 1 bags) as a frame source for storm replay
+#   marker_specs, mcap_writer, sim_mcap: MCAP written (storm simulate --format mcap, storm run --out)
 # storm::rosbag (only where Debian's ROS 1 is installed; scripts/setup.sh installs it): bags read
 # as a frame source and written by storm simulate / storm run, and storm_node, any built-in
 # detector live on ROS topics.
@@ -43,7 +44,8 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 find_package(ZLIB REQUIRED)
 add_library(storm_rosmsg STATIC bag_files.cpp wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp
-            pose_msgs.cpp cdr.cpp mcap_reader.cpp db3_reader.cpp rosbag2_store.cpp recording_source.cpp)
+            pose_msgs.cpp cdr.cpp mcap_reader.cpp db3_reader.cpp rosbag2_store.cpp recording_source.cpp
+            marker_specs.cpp mcap_writer.cpp sim_mcap.cpp)
 add_library(storm::rosmsg ALIAS storm_rosmsg)
 target_include_directories(storm_rosmsg PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(storm_rosmsg PUBLIC storm::detector storm::harness fmt::fmt

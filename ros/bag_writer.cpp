@@ -60,12 +60,6 @@ void open_for_writing(rosbag::Bag& bag, const fs::path& tmp, const fs::path& fil
 
 }  // namespace
 
-std::string ros_name(const std::string& name) {
-  std::string out;
-  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out = "d_" + out;
-  return out;
-}
 
 struct SimBagWriter::Impl {
   fs::path file, tmp;

@@ -44,7 +44,7 @@ class SimBagWriter {
 /// ROS names ("storm-ng" -> storm_ng). Written under a temporary name, then renamed.
 void write_detections_bag(const std::filesystem::path& file, const harness::RunResult& result);
 
-/// A detector's name as a ROS graph name: [A-Za-z0-9_] only ("storm-ng" -> "storm_ng").
+/// A detector's name as a ROS graph name (ros/marker_specs.hpp).
 std::string ros_name(const std::string& name);
 
 }  // namespace storm::rosio

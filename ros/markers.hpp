@@ -8,15 +8,9 @@
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "detector/tracker.hpp"
-#include "harness/source.hpp"
+#include "ros/marker_specs.hpp"
 
 namespace storm::rosio {
-
-using Rgba = std::array<float, 4>;
-
-/// The colour of the i-th detector of a run (and of storm_node's detector, i = 0).
-Rgba detector_colour(size_t i);
 
 visualization_msgs::MarkerArray truth_markers(const std::vector<harness::TruthObject>& objects,
                                               const std::vector<std::string>& names, const ros::Time& stamp,

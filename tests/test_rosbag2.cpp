@@ -3,13 +3,19 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <filesystem>
+#include <map>
 
 #include "harness/errors.hpp"
 #include "ros/cdr.hpp"
 #include "ros/clouds.hpp"
+#include "harness/source.hpp"
+#include "ros/message_store.hpp"
 #include "ros/pose_msgs.hpp"
+#include "ros/recording_source.hpp"
 #include "ros/rosbag2_files.hpp"
 #include "ros/wire.hpp"
+#include "sim_helpers.hpp"
 
 using namespace storm;
 using namespace storm::rosio;
@@ -157,4 +163,113 @@ TEST_CASE("rosbag2: MCAP framing errors name the file", "[rosbag2]") {
   for (int k = 0; k < 8; ++k) bad.push_back(static_cast<uint8_t>(uint64_t{1000} >> (8 * k)));  // 1000 bytes of records
   for (int k = 0; k < 10; ++k) bad.push_back(0);
   CHECK_THROWS_WITH(open_mcap_bytes("z.mcap", bad), Catch::Contains("z.mcap: the Chunk record at byte 8"));
+}
+
+namespace {
+
+const std::string kSrc = STORM_SOURCE_DIR;
+
+std::filesystem::path simulated_mcap(const std::string& scenario, double seconds, const std::string& name,
+                                     const std::string& extra = "") {
+  const auto dir = test::temp_dir(name);
+  const auto [rc, out] = test::shell("simulate " + kSrc + "/scenarios/" + scenario + ".yaml --quiet --seconds " +
+                                     std::to_string(seconds) + " --format mcap " + extra + " --out " + dir.string());
+  INFO(out);
+  REQUIRE(rc == 0);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".mcap") return e.path();
+  FAIL("no .mcap in " << dir);
+  return {};
+}
+
+std::map<std::string, uint64_t> topic_counts(const std::filesystem::path& file) {
+  std::map<std::string, uint64_t> out;
+  const auto f = open_mcap(file);
+  for (const auto& c : f->channels()) out[c.topic + " " + c.type] = c.count;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("rosbag2: a simulated MCAP replays into the frames the live run fed the detectors", "[rosbag2][replay]") {
+  for (const char* scenario : {"ci/human_04_short", "platform/slow_est"}) {
+    for (const char* extra : {"", "--livox-custom"}) {
+      INFO(scenario << " " << extra);
+      const auto file = simulated_mcap(scenario, 3, std::string("mcap-frames-") + (*extra ? "custom" : "pc2"), extra);
+      harness::SourceInfo live_info, info;
+      auto live = harness::simulated_source(kSrc + "/scenarios/" + scenario + ".yaml", std::nullopt, 3, live_info);
+      std::string summary;
+      auto replay = recording_source(open_rosbag2({file}), "x", {}, info, summary);
+      REQUIRE(replay->frames() == live->frames());
+      REQUIRE(replay->has_truth());
+      for (uint64_t k = 0; k < live->frames(); ++k) {
+        const auto a = live->get(k), b = replay->get(k);
+        INFO("frame " << k);
+        CHECK(b.frame.stamp == Approx(a.frame.stamp).margin(1e-9));
+        CHECK(b.frame.t_start == Approx(a.frame.t_start).margin(1e-9));  // ROS time is whole ns
+        REQUIRE(b.frame.points.size() == a.frame.points.size());
+        double dt = 0, dxyz = 0, di = 0;
+        for (size_t i = 0; i < a.frame.points.size(); ++i) {
+          const auto &p = a.frame.points[i], &q = b.frame.points[i];
+          dt = std::max(dt, double(std::abs(p.t - q.t)));
+          dxyz = std::max({dxyz, double(std::abs(p.x - q.x)), double(std::abs(p.y - q.y)), double(std::abs(p.z - q.z))});
+          di = std::max(di, double(std::abs(p.intensity - q.intensity)));
+        }
+        CHECK(dxyz == 0);
+        CHECK(dt < 2e-9);
+        CHECK(di <= (*extra ? 0.5 : 0.0));  // CustomMsg's reflectivity is a uint8
+        CHECK((b.frame.T_world_sensor.matrix() - a.frame.T_world_sensor.matrix()).norm() < 1e-9);
+        CHECK((b.frame.v_body - a.frame.v_body).norm() < 1e-9);
+        CHECK(b.truth.size() == a.truth.size());
+      }
+    }
+  }
+}
+
+TEST_CASE("rosbag2: storm replay of a simulated MCAP prints the table storm run prints", "[rosbag2][replay]") {
+  const auto file = simulated_mcap("ci/human_04_short", 6, "mcap-table");
+  const std::string scenario = kSrc + "/scenarios/ci/human_04_short.yaml --seconds 6";
+  // lvdot-nc is left out: one of its detections moves with the poses' ns rounding (a ROS 1 bag too).
+  const std::string detectors = " --detector storm,storm-ng,dynablox --quiet";
+  const auto [rc1, run] = test::shell("run " + scenario + detectors);
+  const auto [rc2, replay] = test::shell("replay " + file.string() + detectors + " --frames world,livox_frame");
+  REQUIRE(rc1 == 0);
+  REQUIRE(rc2 == 0);
+  const auto table = [](const std::string& s) { return s.substr(s.find('\n')); };  // after the timing line
+  CHECK(table(replay) == table(run));
+  CHECK_THAT(table(run), Catch::Contains("storm-ng   |"));
+}
+
+TEST_CASE("rosbag2: MCAP out holds what a ROS 2 rig records, and a run's detections", "[rosbag2][writer]") {
+  const auto file = simulated_mcap("ci/human_04_short", 1, "mcap-topics", "--camera");
+  const auto c = topic_counts(file);
+  CHECK(c.at("/livox/lidar sensor_msgs/msg/PointCloud2") == 10);
+  CHECK(c.at("/storm/truth storm_sil/msg/Truth") == 10);
+  CHECK(c.at("/storm/truth_markers visualization_msgs/msg/MarkerArray") == 10);
+  CHECK(c.at("/tf_static tf2_msgs/msg/TFMessage") == 1);
+  CHECK(c.at("/odom nav_msgs/msg/Odometry") >= 20);
+  CHECK(c.at("/camera/depth/image_rect_raw sensor_msgs/msg/Image") == 30);
+  CHECK(c.at("/camera/depth/camera_info sensor_msgs/msg/CameraInfo") == 30);
+  CHECK(c.at("/camera/color/image_raw sensor_msgs/msg/Image") == 30);
+  const auto dir = test::temp_dir("mcap-run-out");
+  const auto [rc, out] = test::shell("run " + kSrc + "/scenarios/ci/human_04_short.yaml --seconds 2 --burn-in 1 --detector storm-ng,lvdot-nc --quiet --out " + dir.string());
+  INFO(out);
+  REQUIRE(rc == 0);
+  const auto d = topic_counts(dir / "detections.mcap");
+  CHECK(d.at("/storm/storm_ng/detections storm_sil/msg/Detections") == 20);
+  CHECK(d.at("/storm/lvdot_nc/markers visualization_msgs/msg/MarkerArray") == 20);
+  // Our reader checks every chunk's CRC32 and the index it wrote.
+  auto f = open_mcap(dir / "detections.mcap");
+  CHECK(f->warning().empty());
+  std::vector<int> all(f->channels().size());
+  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  auto cur = f->read(all);
+  RawMessage m;
+  uint64_t n = 0, last = 0;
+  while (cur->next(m)) {
+    CHECK(m.log_time >= last);
+    last = m.log_time;
+    ++n;
+  }
+  CHECK(n == 80);
 }

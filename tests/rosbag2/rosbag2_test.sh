@@ -7,7 +7,10 @@
 #      unindexed and unchunked) and the CDR rows of a SQLite bag (make_db3.py writes the .db3).
 #   2. storm-ng and storm track the box in each: recall and precision at 0.5 m >= 0.95, the position
 #      error within the box's half width (0.3 m, the visible face) + one voxel.
-#   3. Bad input exits 2 naming the file (and topic): not MCAP, a cut-short file (read to its last
+#   3. storm's MCAP out (storm simulate --format mcap --camera, storm run --out's detections.mcap)
+#      read by @mcap/core's indexed reader (summary, chunk indexes, CRCs) and every message decoded
+#      by @foxglove/rosmsg2-serialization through the schema it carries: what Foxglove does.
+#   4. Bad input exits 2 naming the file (and topic): not MCAP, a cut-short file (read to its last
 #      whole chunk, with a warning), a CRC mismatch, an unknown compression, a JSON topic, a
 #      topic of a type storm does not know, --topic of another type.
 #   rosbag2_test.sh STORM_BINARY SOURCE_DIR WORK_DIR
@@ -22,7 +25,7 @@ if ! cmp -s "$SRC/tests/rosbag2/package-lock.json" "$gen/package-lock.json" || [
   cp "$SRC/tests/rosbag2/package.json" "$SRC/tests/rosbag2/package-lock.json" "$gen/"
   (cd "$gen" && npm ci --no-audit --no-fund --loglevel=error)
 fi
-cp "$SRC/tests/rosbag2/generate.mjs" "$gen/"
+cp "$SRC/tests/rosbag2/generate.mjs" "$SRC/tests/rosbag2/check.mjs" "$gen/"
 rm -rf "$files"
 node "$gen/generate.mjs" "$files" "$SRC"
 python3 "$SRC/tests/rosbag2/make_db3.py" "$files/sqlite_rows.bin" "$files/sqlite_bag"
@@ -54,6 +57,25 @@ replay sqlite sqlite_bag
 replay sqlite_file sqlite_bag/sqlite_bag_0.db3
 replay split split_bag
 replay split_files split_bag/split_bag_0.mcap split_bag/split_bag_1.mcap
+
+# storm's own MCAP, opened as Foxglove opens it.
+"$STORM" simulate "$SRC/scenarios/ci/human_04_short.yaml" --seconds 1 --camera --format mcap --out "$WORK/sim" --quiet >/dev/null
+"$STORM" run "$SRC/scenarios/ci/human_04_short.yaml" --seconds 2 --burn-in 1 --detector storm-ng,storm --out "$WORK/run" --quiet >/dev/null
+node "$gen/check.mjs" "$WORK/sim/human_04_short.mcap" >"$WORK/sim.json" || fail "@mcap/core does not read storm's MCAP"
+node "$gen/check.mjs" "$WORK/run/detections.mcap" >"$WORK/run.json" || fail "@mcap/core does not read detections.mcap"
+python3 - "$WORK/sim.json" "$WORK/run.json" <<'EOF' || fail "storm's MCAP out does not hold what it should"
+import json, sys
+sim, run = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+counts = {t: (v["type"], v["count"]) for t, v in sim.items()}
+print("storm simulate --format mcap, as @mcap/core reads it:", counts)
+assert counts["/livox/lidar"] == ("sensor_msgs/msg/PointCloud2", 10)
+assert sim["/livox/lidar"]["first"]["width"] == 20000 and sim["/livox/lidar"]["first"]["point_step"] == 26
+assert counts["/storm/truth"] == ("storm_sil/msg/Truth", 10) and counts["/tf_static"][1] == 1
+assert counts["/camera/depth/image_rect_raw"] == ("sensor_msgs/msg/Image", 30)
+assert sim["/camera/depth/camera_info"]["first"]["k"][0] > 0
+assert len(sim["/storm/truth_markers"]["first"]["markers"]) >= 3
+assert run["/storm/storm_ng/detections"]["count"] == 20 and run["/storm/storm/markers"]["count"] == 20
+EOF
 
 # expect_error NAME 'TEXT' ARGS...: exit 2 and TEXT in the message.
 expect_error() {
