@@ -1,4 +1,4 @@
-// storm bench replay: a recording (a bag, or a KITTI / PCD folder) read and decoded and run through
+// storm bench replay: a recording (a ROS 1 bag, a ROS 2 MCAP / SQLite, or a KITTI / PCD folder) read and decoded and run through
 // one detector, one thread: ms per scan for each, and the real-time factor against the scans' own
 // spacing (a bag of a 10 Hz Mid-360: 100 ms a scan).
 #include <sched.h>
@@ -22,10 +22,13 @@ using namespace harness;
 static VerbOptions bench_replay_verb_options() {
   VerbOptions opts("storm bench replay",
                    "Time storm replay's work on a recording, one thread: reading and decoding each scan\n"
-                   "(for a bag: the chunk, the PointCloud2 or CustomMsg, the per-point poses) and the\n"
+                   "(for a bag: the chunk, the PointCloud2 or CustomMsg, the per-point poses; for ROS 2 also\n"
+                   "the CDR) and the\n"
                    "detector on it; the real-time factor is the recording's duration over the time taken.\n\n"
                    "example:\n  storm simulate scenarios/paper/humans_16.yaml --format rosbag --out out/h16\n"
-                   "  storm bench replay out/h16/humans_16.bag --detector storm-ng --cpu 0\n");
+                   "  storm bench replay out/h16/humans_16.bag --detector storm-ng --cpu 0\n"
+                   "  storm simulate scenarios/paper/humans_16.yaml --format mcap --out out/h16\n"
+                   "  storm bench replay out/h16/humans_16.mcap --detector storm-ng --cpu 0\n");
   auto add = opts.add();
   add("detector", "a built-in detector (storm-ng, dynablox, lvdot-nc, storm)",
       cxxopts::value<std::string>()->default_value("storm-ng"));

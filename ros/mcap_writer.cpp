@@ -18,7 +18,7 @@ using namespace mcap_format;
 
 namespace {
 
-constexpr size_t kChunkTarget = 4u << 20;
+constexpr size_t kChunkTarget = 1u << 20;  // two Mid-360 scans: a seek decompresses little
 
 // Little-endian fields into a buffer.
 struct Buf {

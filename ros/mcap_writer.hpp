@@ -1,6 +1,6 @@
 #pragma once
 // MCAP files written (https://mcap.dev/spec), as Foxglove opens and seeks them: the ros2 profile,
-// zstd chunks of about 4 MiB with their CRC32s, a MessageIndex per channel after each chunk, and
+// zstd chunks of about 1 MiB with their CRC32s, a MessageIndex per channel after each chunk, and
 // a summary (schemas, channels, statistics, chunk indexes, summary offsets) before the footer.
 // Written under a temporary name and renamed by finish(), so an .mcap that exists is whole.
 #include <cstdint>

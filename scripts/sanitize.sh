@@ -33,10 +33,11 @@ slow+="|people never walk into|an unwritable output folder|lvdot-nc: a static ro
 slow+="|moving box is tracked|MOS: a static room stays|a recording without scans|an unreadable replay folder"
 slow+="|the Python example client|MOS: a hovering sensor|scans out of order|NaN points in a recording"
 slow+="|storm dataset writes|killed|the same suite and seeds|storm fidelity --reference|lab layout: a room"
+slow+="|a simulated MCAP replays|storm replay of a simulated MCAP|MCAP out holds"
 (cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.
-for t in scenario detector_config recording detections model ros_messages; do
+for t in scenario detector_config recording detections model ros_messages rosbag2; do
   work=$(mktemp -d)
   cp -r "tests/fuzz/corpus/$t/." "$work/"
   if [[ $t == model ]]; then  # a tiny valid model, written by the target itself

@@ -56,9 +56,12 @@ target_sources(storm_tests PRIVATE test_rosmsg.cpp test_rosbag2.cpp)
 target_link_libraries(storm_tests PRIVATE storm::rosmsg)
 # ROS 2 recordings written by npm packages no code of ours wrote (tests/rosbag2/): storm-ng and
 # storm track the box in each MCAP and SQLite convention; bad files exit 2 with their names.
-add_test(NAME rosbag2.replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rosbag2/rosbag2_test.sh $<TARGET_FILE:storm>
-                                     ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/rosbag2-test)
-set_tests_properties(rosbag2.replay PROPERTIES LABELS rosbag2 TIMEOUT 600)
+# Not in the sanitizer builds: fuzz_rosbag2 covers the same parsers there, at a fraction of the time.
+if(NOT STORM_SANITIZE AND NOT STORM_FUZZ)
+  add_test(NAME rosbag2.replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rosbag2/rosbag2_test.sh $<TARGET_FILE:storm>
+                                       ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/rosbag2-test)
+  set_tests_properties(rosbag2.replay PROPERTIES LABELS rosbag2 TIMEOUT 600)
+endif()
 # --warn NoTests: a CTest whose filter matches no test case fails (a ';' in a test's name once cut
 # the filter short, and eight test cases passed in CTest without running).
 catch_discover_tests(storm_tests EXTRA_ARGS --warn NoTests)

@@ -2,7 +2,7 @@
 # The long local fuzz runs (issue 8: >= 10^6 executions per target), one target after another, on
 # the ASan + UBSan build of scripts/sanitize.sh. Each target starts from a scratch copy of its seed
 # corpus; a crash input is left as $LOG/<target>-crash-<sha1>.
-#   bash tests/fuzz/long_run.sh [target...]      (default: all five)
+#   bash tests/fuzz/long_run.sh [target...]      (default: all six)
 #   RUNS=1000000  STORM_ASAN_DIR=build-asan  LOG=/tmp/storm-fuzz-long
 # Prints one line per target: executions, seconds, exit status (0: clean). Measured on one core of
 # the 2-core CI machine: 6 min (detections) to 40-140 min (recording, model, detector_config, scenario).
@@ -16,7 +16,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 targets=("$@")
-((${#targets[@]})) || targets=(scenario detector_config recording detections model)
+((${#targets[@]})) || targets=(scenario detector_config recording detections model rosbag2)
 status=0
 for t in "${targets[@]}"; do
   bin="$BUILD/tests/fuzz/fuzz_$t"

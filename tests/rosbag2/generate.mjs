@@ -263,7 +263,7 @@ function writeRows(file, msgs) {
   const parts = [];
   for (const [topic, type, t, m] of msgs) {
     let i = topics.findIndex((x) => x.name === topic);
-    if (i < 0) i = topics.push({ name: topic, type: ros2Name(type) }) - 1;
+    if (i < 0) i = topics.push({ name: topic, type: ros2Name(type), definition: fullText(type) }) - 1;
     const data = cdr(type, m);
     const head = Buffer.alloc(14);
     head.writeUInt16LE(i, 0), head.writeBigUInt64LE(BigInt(Math.round(t * 1e9)), 2), head.writeUInt32LE(data.byteLength, 10);

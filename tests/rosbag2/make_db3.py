@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """A rosbag2 SQLite bag (Humble's layout: tables schema, topics, messages; metadata.yaml) from the
-CDR rows generate.mjs wrote with @foxglove/rosmsg2-serialization. Usage: make_db3.py ROWS OUT_DIR"""
+CDR rows generate.mjs wrote with @foxglove/rosmsg2-serialization; with --jazzy, Jazzy's layout
+(also message_definitions, each type's ros2msg text). Usage: make_db3.py ROWS OUT_DIR [--jazzy]"""
 import json
 import os
 import sqlite3
@@ -8,6 +9,7 @@ import struct
 import sys
 
 rows_file, out_dir = sys.argv[1], sys.argv[2]
+jazzy = "--jazzy" in sys.argv[3:]
 with open(rows_file, "rb") as f:
     topics = json.loads(f.readline())
     data = f.read()
@@ -25,6 +27,15 @@ CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timesta
 CREATE INDEX timestamp_idx ON messages (timestamp ASC);
 INSERT INTO schema VALUES (3, 'humble');
 """)
+if jazzy:
+    db.executescript("""
+CREATE TABLE message_definitions(id INTEGER PRIMARY KEY, topic_type TEXT NOT NULL, encoding TEXT NOT NULL,
+                                 encoded_message_definition TEXT NOT NULL, type_description_hash TEXT NOT NULL);
+UPDATE schema SET ros_distro = 'jazzy', schema_version = 4;
+""")
+    for t in {t["type"]: t for t in topics}.values():
+        db.execute("INSERT INTO message_definitions (topic_type, encoding, encoded_message_definition, type_description_hash) "
+                   "VALUES (?, 'ros2msg', ?, '')", (t["type"], t["definition"]))
 for i, t in enumerate(topics):
     db.execute("INSERT INTO topics VALUES (?, ?, ?, 'cdr', '')", (i + 1, t["name"], t["type"]))
 at, count, first, last = 0, {}, None, None

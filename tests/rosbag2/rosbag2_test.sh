@@ -4,7 +4,8 @@
 #      pinned in package-lock.json; installed once into the build folder with `npm ci`) writes a box
 #      room with a box walking at 1 m/s in five MCAP conventions (PointCloud2 with livox `timestamp`,
 #      Ouster `t`, no time field; CustomMsg; odometry or /tf only; zstd, lz4, uncompressed chunks,
-#      unindexed and unchunked) and the CDR rows of a SQLite bag (make_db3.py writes the .db3).
+#      unindexed and unchunked) and the CDR rows of a SQLite bag (make_db3.py writes the .db3, in
+#      Humble's layout and in Jazzy's, with its message_definitions).
 #   2. storm-ng and storm track the box in each: recall and precision at 0.5 m >= 0.95, the position
 #      error within the box's half width (0.3 m, the visible face) + one voxel.
 #   3. storm's MCAP out (storm simulate --format mcap --camera, storm run --out's detections.mcap)
@@ -29,6 +30,7 @@ cp "$SRC/tests/rosbag2/generate.mjs" "$SRC/tests/rosbag2/check.mjs" "$gen/"
 rm -rf "$files"
 node "$gen/generate.mjs" "$files" "$SRC"
 python3 "$SRC/tests/rosbag2/make_db3.py" "$files/sqlite_rows.bin" "$files/sqlite_bag"
+python3 "$SRC/tests/rosbag2/make_db3.py" "$files/sqlite_rows.bin" "$files/jazzy_bag" --jazzy
 
 fail() { echo "rosbag2_test: $*" >&2; exit 1; }
 # replay NAME ARGS...: both detectors, the box tracked.
@@ -55,6 +57,7 @@ replay custom custom_zstd.mcap --odom-topic /odom
 replay unchunked livox_unchunked.mcap
 replay sqlite sqlite_bag
 replay sqlite_file sqlite_bag/sqlite_bag_0.db3
+replay jazzy jazzy_bag
 replay split split_bag
 replay split_files split_bag/split_bag_0.mcap split_bag/split_bag_1.mcap
 
