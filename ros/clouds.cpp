@@ -80,6 +80,10 @@ double absolute_time(TimeKind kind, double v, double header) {
 }
 
 float intensity_of(double v) { return static_cast<float>(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 255.0)); }
+// A tag or laser line of any numeric type as a byte: out of 0..255 (or NaN) clamped, never cast
+// undefined (fuzz_rosbag2 found a float32 `tag` of 3.9e9).
+uint8_t byte_of(double v) { return static_cast<uint8_t>(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 255.0)); }
+constexpr double kMaxCoordinate = 1e30;  // m: beyond it (and beyond float's range) a coordinate is no return
 
 }  // namespace
 
@@ -154,14 +158,15 @@ Cloud decode_pointcloud2(const uint8_t* data, size_t size) {
       const uint8_t* p = points + static_cast<size_t>(row) * row_step + static_cast<size_t>(col) * point_step;
       const double x = load_field(p + fx->offset, fx->type), y = load_field(p + fy->offset, fy->type),
                    z = load_field(p + fz->offset, fz->type);
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || (x == 0 && y == 0 && z == 0)) {
+      if (!(std::abs(x) < kMaxCoordinate && std::abs(y) < kMaxCoordinate && std::abs(z) < kMaxCoordinate) ||
+          (x == 0 && y == 0 && z == 0)) {
         ++c.nan_points;
         continue;
       }
       CloudPoint q{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
                    fi ? intensity_of(load_field(p + fi->offset, fi->type)) : 0.f, c.header_stamp};
-      if (ftag) q.tag = static_cast<uint8_t>(load_field(p + ftag->offset, ftag->type));
-      if (fline) q.line = static_cast<uint8_t>(load_field(p + fline->offset, fline->type));
+      if (ftag) q.tag = byte_of(load_field(p + ftag->offset, ftag->type));
+      if (fline) q.line = byte_of(load_field(p + fline->offset, fline->type));
       if (ft) {
         const double v = load_field(p + ft->offset, ft->type);
         if (!std::isfinite(v))
@@ -238,7 +243,8 @@ Cloud decode_livox_custom(const MsgDefinitions& defs, const uint8_t* data, size_
       for (uint32_t i = 0; i < n; ++i, p += step) {
         const float x = static_cast<float>(load<float>(p + ox)), y = static_cast<float>(load<float>(p + oy)),
                     z = static_cast<float>(load<float>(p + oz));
-        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || (x == 0 && y == 0 && z == 0)) {
+        if (!(std::abs(x) < kMaxCoordinate && std::abs(y) < kMaxCoordinate && std::abs(z) < kMaxCoordinate) ||
+          (x == 0 && y == 0 && z == 0)) {
           ++c.nan_points;
           continue;
         }

@@ -273,3 +273,32 @@ TEST_CASE("rosbag2: MCAP out holds what a ROS 2 rig records, and a run's detecti
   }
   CHECK(n == 80);
 }
+
+TEST_CASE("rosbag2: a float tag out of a byte's range is clamped, a coordinate past float's range is no return",
+          "[rosbag2]") {
+  // fuzz_rosbag2 found it (tests/fuzz/regressions/rosbag2/pointcloud2_float_tag_overflow): a
+  // float32 `tag` of 3.9e9 was cast to uint8, undefined behaviour; so was a float64 coordinate
+  // of 1e300 cast to float.
+  WireWriter w;
+  write_header(w, 0, 100.0, "lidar");
+  w.put(uint32_t{1}), w.put(uint32_t{3});
+  w.put(uint32_t{4});
+  const std::pair<const char*, uint8_t> fields[] = {{"x", 8}, {"y", 8}, {"z", 8}, {"tag", 7}};
+  for (uint32_t k = 0; k < 4; ++k) {
+    w.string(fields[k].first);
+    w.put(uint32_t{8 * k}), w.put(fields[k].second), w.put(uint32_t{1});
+  }
+  w.put(uint8_t{0}), w.put(uint32_t{32}), w.put(uint32_t{96});
+  w.put(uint32_t{96});
+  for (const auto& [x, tag] : {std::pair{1.0, 3.9e9f}, std::pair{1e300, 1.0f}, std::pair{2.0, -5.0f}}) {
+    w.put(x), w.put(0.5), w.put(1.0);
+    w.put(tag), w.put(0.0f);
+  }
+  w.put(uint8_t{1});
+  const auto b = w.take();
+  const Cloud c = decode_pointcloud2(b.data(), b.size());
+  REQUIRE(c.points.size() == 2);
+  CHECK(c.nan_points == 1);
+  CHECK(c.points[0].tag == 255);
+  CHECK(c.points[1].tag == 0);
+}
