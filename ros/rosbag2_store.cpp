@@ -112,7 +112,7 @@ class Rosbag2Store final : public MessageStore {
 };
 
 void Rosbag2Store::add(const Rosbag2File& f, const Rosbag2Channel& c) {
-  const std::string type = ros1_type_name(c.type);
+  const std::string type = c.type.empty() ? "(no schema)" : ros1_type_name(c.type);
   if (const auto it = topics_.find(c.topic); it != topics_.end()) {
     if (it->second.type != type)
       throw InputError(fmt::format("{}: topic {} carries both {} and {}", f.file(), c.topic, ros2_type_name(it->second.type),
@@ -132,6 +132,7 @@ void Rosbag2Store::add(const Rosbag2File& f, const Rosbag2Channel& c) {
       throw WireError(fmt::format("message encoding '{}' (allowed: cdr)", c.encoding));
     if (!c.schema_encoding.empty() && c.schema_encoding != "ros2msg")
       throw WireError(fmt::format("schema encoding '{}' (allowed: ros2msg)", c.schema_encoding));
+    if (c.type.empty()) throw WireError("the channel has no schema, so no type: nothing to decode it by");
     const MsgDefinitions ros2 = c.schema.empty() ? ros2_builtin(c.type) : parse_ros2_definition(c.type, c.schema);
     x.cdr = std::make_shared<CdrTranscoder>(ros2);
     auto ros1 = std::make_shared<MsgDefinitions>(ros1_equivalent(ros2));

@@ -245,12 +245,16 @@ async function writeMcap(file, msgs, { compression = "zstd", indexed = true, chu
     await w.addMessage({ channelId: await channel(topic, type), sequence: seq++, logTime: ns, publishTime: ns, data: cdr(type, m) });
   }
   if (extra) {
-    // A topic of a type storm does not know, and one in JSON: listed, and refused only when chosen.
+    // A topic of a type storm does not know, one in JSON and one without a schema: listed, and
+    // refused only when chosen.
     const ns = BigInt(T0 * 1e9);
     await w.addMessage({ channelId: await channel("/mystery", "foo_msgs/Bar"), sequence: seq++, logTime: ns, publishTime: ns,
                          data: cdr("foo_msgs/Bar", { x: 7, label: "what" }) });
     await w.addMessage({ channelId: await channel("/notes", "nav_msgs/Odometry", "json"), sequence: seq++, logTime: ns,
                          publishTime: ns, data: new TextEncoder().encode("{}") });
+    // A channel with no schema at all (schema id 0): no type to decode it by.
+    const raw = await w.registerChannel({ topic: "/raw", schemaId: 0, messageEncoding: "cdr", metadata: new Map() });
+    await w.addMessage({ channelId: raw, sequence: seq++, logTime: ns, publishTime: ns, data: new Uint8Array([0, 1, 0, 0]) });
   }
   await w.end();
   writable.close();

@@ -13,7 +13,8 @@
 #      by @foxglove/rosmsg2-serialization through the schema it carries: what Foxglove does.
 #   4. Bad input exits 2 naming the file (and topic): not MCAP, a cut-short file (read to its last
 #      whole chunk, with a warning), a CRC mismatch, an unknown compression, a JSON topic, a
-#      topic of a type storm does not know, --topic of another type.
+#      topic of a type storm does not know, one with no schema, --topic of another type. (A
+#      known type without a definition in the file is read through ours: the Humble SQLite bag.)
 #   rosbag2_test.sh STORM_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 STORM=$(realpath "$1") SRC=$(cd "$2" && pwd) WORK=$3
@@ -119,4 +120,5 @@ expect_error compression "unknown compression (allowed: none, zstd, lz4)" zstx.m
 expect_error json "topic /notes: message encoding 'json' (allowed: cdr)" custom_zstd.mcap --odom-topic /notes
 expect_error wrong_type "topic /odom is nav_msgs/Odometry, not point-cloud" livox_zstd.mcap --topic /odom
 expect_error unknown_type "topic /mystery is foo_msgs/Bar, not point-cloud" custom_zstd.mcap --topic /mystery
+expect_error no_schema "topic /raw is (no schema), not point-cloud" custom_zstd.mcap --topic /raw
 echo "rosbag2_test: all passed"
