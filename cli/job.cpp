@@ -95,9 +95,11 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
   for (const auto& d : res.detectors) fmt::print(", {} {:.2f} ms", d.name, d.ms_total);
   fmt::print("\n");
   for (const auto& d : res.detectors)
-    if (d.warnings.rejected_frames || d.warnings.dropped_points)
-      fmt::print("warning: {}: {} frames rejected, {} points dropped (last: {})\n", d.name,
-                 d.warnings.rejected_frames, d.warnings.dropped_points, d.warnings.last);
+    if (d.warnings.rejected_frames || d.warnings.dropped_points || d.warnings.pose_jumps)
+      fmt::print("warning: {}: {} frames rejected, {} points dropped{} (last: {})\n", d.name,
+                 d.warnings.rejected_frames, d.warnings.dropped_points,
+                 d.warnings.pose_jumps ? fmt::format(", {} pose jumps (its grid started afresh)", d.warnings.pose_jumps) : "",
+                 d.warnings.last);
   if (!res.has_truth) {
     fmt::print("no ground truth (no truth.csv, no storm_sil/Truth topic): nothing scored{}\n",
                out ? "; tracks per frame are in " + *out + "/frames.csv" : "");
@@ -111,6 +113,7 @@ int run_and_report(FrameSource& src, SourceInfo info, const cxxopts::ParseResult
   }
   if (res.detectors.size() > 1) fmt::print("(* best in its column)\n");
   fmt::print("{}\n", scoring_note(scoring));
+  print_faults(stdout, res);
   if (out)
     fmt::print("results: {}/results.json, per frame: {}/frames.csv{}\n", *out, *out,
                have_ros() ? fmt::format(", detections for RViz/Foxglove: {}/detections.bag", *out) : "");

@@ -61,6 +61,7 @@ struct Frame {
 struct InputWarnings {
   size_t rejected_frames = 0;
   size_t dropped_points = 0;  // NaN or infinite coordinates
+  size_t pose_jumps = 0;      // odometry jumps met (the state started afresh; storm and storm-ng)
   std::string last;           // the latest reason, for the log
 };
 

@@ -25,6 +25,10 @@ void MosConfig::validate() const {
   if (!(fov_min_deg < fov_max_deg))
     throw std::invalid_argument(
         fmt::format("mos.fov_min = {}, fov_max = {}: need fov_min < fov_max (degrees)", fov_min_deg, fov_max_deg));
+  if (!(pose_jump >= 0 && pose_jump <= 100))
+    throw std::invalid_argument(fmt::format("mos.pose_jump = {}: allowed 0 .. 100 m (0: never)", pose_jump));
+  if (!(pose_jump_yaw >= 0 && pose_jump_yaw <= 180))
+    throw std::invalid_argument(fmt::format("mos.pose_jump_yaw = {}: allowed 0 .. 180 deg (0: never)", pose_jump_yaw));
   if (!(min_range >= 0 && max_range > min_range))
     throw std::invalid_argument(
         fmt::format("mos.min_range = {}, max_range = {}: need 0 <= min < max", min_range, max_range));
@@ -167,6 +171,11 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   }
   last_rejected_ = false;
   last_stamp_ = frame.stamp;
+  if (grid_ && pose_jumped(frame)) {
+    ++warnings_.pose_jumps;
+    warnings_.last = fmt::format("the pose jumped at {:.3f} s: the grid started afresh", frame.stamp);
+    grid_.reset();
+  }
   if (!grid_) {
     // The voxels keep times as float seconds since epoch_, a multiple of 1024 s at or before the
     // first stamp: a robot's clock (1.7e9 s) would leave a float 128 s apart, and a simulation's
@@ -205,6 +214,31 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   cast_free(frame, out, mark);
   update_voxels(static_cast<float>(frame.stamp - epoch_), mark);
   return out;
+}
+
+bool MotionSegmenter::pose_jumped(const Frame& frame) {
+  const Pose& T = frame.T_world_sensor;
+  bool jumped = false;
+  if (recent_.size() == 2) {
+    // Constant velocity from the last two poses, to this stamp.
+    const double dt0 = recent_t_[1] - recent_t_[0], dt = frame.stamp - recent_t_[1];
+    const double s = dt0 > 0 ? dt / dt0 : 0;
+    const Eigen::Vector3d predicted = recent_[1].translation() + s * (recent_[1].translation() - recent_[0].translation());
+    const auto yaw = [](const Pose& P) { return std::atan2(P.linear()(1, 0), P.linear()(0, 0)); };
+    const auto wrap = [](double a) { return std::remainder(a, 2 * 3.14159265358979323846); };
+    const double yaw_predicted = yaw(recent_[1]) + s * wrap(yaw(recent_[1]) - yaw(recent_[0]));
+    const double dyaw = std::abs(wrap(yaw(T) - yaw_predicted)) * 180 / 3.14159265358979323846;
+    const double dp = (T.translation() - predicted).norm();
+    // A jump stands out of the odometry's own scatter: beyond the bound and 4 x the recent RMS of
+    // these prediction errors (a noisy estimate is noise, not a jump to start afresh for).
+    jumped = (config_.pose_jump > 0 && dp > config_.pose_jump && dp > 4 * std::sqrt(err2_)) ||
+             (config_.pose_jump_yaw > 0 && dyaw > config_.pose_jump_yaw && dyaw > 4 * std::sqrt(yaw_err2_));
+    if (!jumped) err2_ = 0.9 * err2_ + 0.1 * dp * dp, yaw_err2_ = 0.9 * yaw_err2_ + 0.1 * dyaw * dyaw;
+  }
+  if (jumped) recent_.clear(), recent_t_.clear();
+  recent_.push_back(T), recent_t_.push_back(frame.stamp);
+  if (recent_.size() > 2) recent_.erase(recent_.begin()), recent_t_.erase(recent_t_.begin());
+  return jumped;
 }
 
 void split_points(const MosResult& r, const OccupancyGrid& g, bool grow,

@@ -37,6 +37,18 @@ struct MosConfig {
   double fov_min_deg = -7.0, fov_max_deg = 52.0;
   double edge_guard_deg = 3.0;
   double edge_margin = 11.0;  // m (the grid's reach: such rays carve nothing)
+  /// Ours, not the paper's (which assumes odometry without jumps): a pose that moved between two
+  /// scans by more than pose_jump m, or turned by more than pose_jump_yaw deg, beyond what the
+  /// previous two scans' motion predicts (constant velocity) is a jump of the odometry (a
+  /// relocalisation, an estimator that diverged), not motion: the grid, built in the old frame,
+  /// would call the whole room moving until tau_u passed. It is started afresh at the new pose and
+  /// the jump counted (warnings). A jump must also be 4 x the recent RMS of those prediction
+  /// errors: a noisy estimate is not a jump. 0: never. A 5 m/s flight at 8 m/s^2 changes its
+  /// motion per 0.1 s scan by 0.08 m.
+  /// The heading check is off by default: the simulator's `heading: path` flights turn 90 deg
+  /// within one scan where a loop closes (platform_fast at 15.4 s), which it would call a jump.
+  double pose_jump = 0.25;     // m
+  double pose_jump_yaw = 0.0;  // deg (0: not checked)
   void validate() const;
 };
 
@@ -81,7 +93,12 @@ class MotionSegmenter {
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
   std::vector<size_t> unfree_;  // voxels that stopped being free this scan
+  /// Whether `frame`'s pose jumped from the last two (pose_jump): then the grid is started afresh.
+  bool pose_jumped(const Frame& frame);
   InputWarnings warnings_;
+  std::vector<Pose> recent_;       // the last two accepted frames' poses
+  std::vector<double> recent_t_;   // and their stamps
+  double err2_ = 0, yaw_err2_ = 0;  // running mean square of the constant-velocity prediction's error (m^2, deg^2)
   bool last_rejected_ = false;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
   double epoch_ = 0;  // s: voxel times are float seconds since it (set at the first frame)

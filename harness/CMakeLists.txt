@@ -4,6 +4,8 @@ add_library(storm_harness STATIC
   detector_config.cpp
   exec_channel.cpp
   external.cpp
+  faults.cpp
+  fault_scores.cpp
   frame_from_scan.cpp
   frame_score.cpp
   progress.cpp

@@ -277,6 +277,14 @@ void score_frame(const FrameTruth& f, const std::vector<detector::Track>& tracks
   const auto paper = match_pairs(markers, det_pos, max_dist, true);
   const Ownership own = ownership(f, tracks, strict);
   add_curves(r, f, tracks.size(), strict, paper, own);
+  // This frame's own counts at 0.5 m (the paper's scoring), for windows of time (faults).
+  FrameCount fc{f.frame, f.since_start, {}};
+  for (const auto& m : paper)
+    if (m.distance <= 0.5) ++fc.at50.tp;
+  fc.at50.fn = f.truth.size() - fc.at50.tp;
+  fc.at50.hits = own.hits;
+  fc.at50.fp = tracks.size() - own.hits - own.ignored_count;
+  r.frame_counts.push_back(fc);
   add_truth_rows(r, bins, f, tracks, strict, paper);
   add_detection_rows(r, f, tracks, paper, own);
 }

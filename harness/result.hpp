@@ -74,6 +74,31 @@ struct BinCounts {
   std::array<size_t, 3> found{};
 };
 
+/// One scored frame's counts at 0.5 m, the paper's scoring (windows of time: faults).
+struct FrameCount {
+  uint64_t frame = 0;
+  double t = 0;  // s since the job's first frame
+  Counts at50;
+};
+
+/// A fault's cost to one detector (harness/fault_scores.hpp): precision and recall at 0.5 m during
+/// its window and in the second after it, and how long after its end recall came back.
+struct FaultEffect {
+  std::string detector;
+  Counts during, after;
+  double recovery = -1;  // s from the window's end to a 1 s stretch with recall within 0.05 of the
+                         // run's fault-free recall; -1: not within the run
+  double fp_seconds = 0;  // s of frames with a false positive in the 5 s from the fault's start
+  double fp_seconds_baseline = 0;  // the same, per 5 s of the fault-free frames
+};
+
+struct FaultResult {
+  std::string type;
+  double at = 0, duration = 0;
+  size_t scans = 0;  // scans it touched
+  std::vector<FaultEffect> effects;  // per detector
+};
+
 struct DetectorResult {
   std::string name, config_source, config_text, model_file, model_sha256;
   detector::DetectorConfig config;
@@ -102,6 +127,7 @@ struct DetectorResult {
   detector::InputWarnings warnings;
   std::vector<FrameRow> rows;  // scored frames only; without truth, every track of every frame
   std::vector<FrameDetections> detections;  // every frame's tracks, as reported
+  std::vector<FrameCount> frame_counts;     // scored frames only
   [[nodiscard]] Metrics at(double dist, Scoring scoring = Scoring::paper) const;  // dist on the curve
   [[nodiscard]] const std::array<Counts, kCurvePoints>& counts(Scoring s) const {
     return s == Scoring::paper ? curve : strict_curve;
@@ -116,6 +142,7 @@ struct RunResult {
   bool has_truth = true;
   double sim_ms = 0;  // mean per frame (simulation, or reading the recording)
   std::vector<DetectorResult> detectors;
+  std::vector<FaultResult> faults;  // the scenario's faults, where it has some
 };
 
 /// The cause names, in the order they are tested (for tables and figures).

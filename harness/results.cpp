@@ -107,6 +107,30 @@ void read_curve(const json& curve, std::array<Counts, kCurvePoints>& out, const 
 
 }  // namespace
 
+// A fault's cost per detector (harness/faults.hpp): P/R at 0.5 m during and after, recovery, FP time.
+json faults_json(const std::vector<FaultResult>& faults) {
+  json out = json::array();
+  const auto pr = [](const Counts& c) {
+    json j = {{"tp", c.tp}, {"fp", c.fp}, {"fn", c.fn}, {"hits", c.hits}};
+    j["precision"] = c.hits + c.fp ? json(double(c.hits) / double(c.hits + c.fp)) : json(nullptr);
+    j["recall"] = c.tp + c.fn ? json(double(c.tp) / double(c.tp + c.fn)) : json(nullptr);
+    return j;
+  };
+  for (const auto& f : faults) {
+    json fj = {{"type", f.type}, {"at", f.at}, {"duration", f.duration}, {"scans", f.scans}};
+    json per = json::object();
+    for (const auto& e : f.effects)
+      per[e.detector] = {{"during", pr(e.during)},
+                         {"after", pr(e.after)},
+                         {"recovery_s", e.recovery < 0 ? json(nullptr) : json(e.recovery)},
+                         {"fp_seconds", e.fp_seconds},
+                         {"fp_seconds_baseline", e.fp_seconds_baseline}};
+    fj["detectors"] = per;
+    out.push_back(fj);
+  }
+  return out;
+}
+
 json results_json(const RunResult& r) {
   json j;
   j["schema"] = kResultsSchema;
@@ -158,10 +182,12 @@ json results_json(const RunResult& r) {
     dj["breakdown"] = bj;
     dj["warnings"] = {{"rejected_frames", d.warnings.rejected_frames},
                       {"dropped_points", d.warnings.dropped_points},
+                      {"pose_jumps", d.warnings.pose_jumps},
                       {"last", d.warnings.last}};
     dets.push_back(dj);
   }
   j["detectors"] = dets;
+  if (!r.faults.empty()) j["faults"] = faults_json(r.faults);
   return j;
 }
 
@@ -325,6 +351,7 @@ RunResult read_results(const std::filesystem::path& file) {
       }
       const auto& w = dj.at("warnings");
       d.warnings.rejected_frames = w.at("rejected_frames").get<size_t>();
+      d.warnings.pose_jumps = w.value("pose_jumps", size_t{0});  // results written before 0.5.0's faults: none
       d.warnings.dropped_points = w.at("dropped_points").get<size_t>();
       d.warnings.last = w.at("last").get<std::string>();
       r.detectors.push_back(std::move(d));

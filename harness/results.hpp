@@ -38,6 +38,8 @@ RunResult read_results(const std::filesystem::path& file);
 void print_table(std::FILE* out, const std::vector<std::string>& names,
                  const std::vector<std::array<Metrics, 3>>& metrics);
 void print_table(std::FILE* out, const RunResult& r, Scoring scoring = Scoring::paper);
+/// The scenario's faults, one row per fault and detector (harness/faults.hpp); nothing without faults.
+void print_faults(std::FILE* out, const RunResult& r);
 /// One line saying how a table was scored.
 std::string scoring_note(Scoring scoring);
 /// Recall by kind, speed, visibility and proximity bin at 0.5 m, one column per detector.

@@ -78,4 +78,23 @@ void print_breakdown(std::FILE* out, const RunResult& r) {
   }
 }
 
+void print_faults(std::FILE* out, const RunResult& r) {
+  if (r.faults.empty()) return;
+  const auto pr = [](const Counts& c) {
+    const auto v = [](size_t a, size_t b) { return b ? fmt::format("{:.2f}", double(a) / double(b)) : std::string("-"); };
+    return v(c.hits, c.hits + c.fp) + "/" + v(c.tp, c.tp + c.fn);
+  };
+  fmt::print(out, "\nFaults: precision/recall at 0.5 m during the fault (an instant: its first second) and in the "
+                  "second after; back: s until a second's recall is within 0.05 of the fault-free frames'; FP: s of "
+                  "frames with a false positive in the 5 s from its start (fault-free: per 5 s)\n");
+  fmt::print(out, "{:<15} {:>6} {:>5} {:>5}  {:<10} {:>10} {:>10} {:>7} {:>12}\n", "fault", "at s", "dur", "scans",
+             "detector", "during", "after", "back s", "FP s (free)");
+  for (const auto& f : r.faults)
+    for (const auto& e : f.effects)
+      fmt::print(out, "{:<15} {:>6.1f} {:>5.1f} {:>5}  {:<10} {:>10} {:>10} {:>7} {:>5.1f} ({:.1f})\n", f.type, f.at,
+                 f.duration, f.scans, e.detector, pr(e.during), pr(e.after),
+                 e.recovery < 0 ? std::string("never") : fmt::format("{:.1f}", e.recovery), e.fp_seconds,
+                 e.fp_seconds_baseline);
+}
+
 }  // namespace storm::harness

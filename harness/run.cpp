@@ -1,5 +1,7 @@
 #include "harness/run.hpp"
 
+#include "harness/faults.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -187,8 +189,8 @@ FrameTruth frame_truth(uint64_t k, SourceFrame& sf, double t_first, const std::v
                        const MarkerHistory* history, const RunOptions& o) {
   FrameTruth ft;
   ft.frame = k;
-  ft.stamp = sf.frame.stamp;
-  ft.since_start = sf.frame.stamp - t_first;
+  ft.stamp = sf.stamp();
+  ft.since_start = sf.stamp() - t_first;
   ft.present = std::move(sf.truth);
   for (size_t i = 0; i < ft.present.size(); ++i)
     if (in_view(sf.sensor_truth.value_or(sf.frame.T_world_sensor), ft.present[i].box_min, ft.present[i].box_max, o))
@@ -207,16 +209,21 @@ FrameTruth frame_truth(uint64_t k, SourceFrame& sf, double t_first, const std::v
   return ft;
 }
 
-// One detector on one frame: its tracks, times and rows (scored when `scored`).
+// One detector on one frame: its tracks, times and rows (scored when `scored`). A scan that never
+// reached it (a fault) is scored on its last output (`last`: what a consumer holds); scans
+// delivered late are processed after it, their output unused (a detector rejects the old stamps).
 void run_detector(detector::Detector& det, DetectorResult& r, BinMap& bins, const SourceFrame& sf,
-                  const FrameTruth& ft, bool scored, bool has_truth, FrameReport& rep) {
+                  const FrameTruth& ft, bool scored, bool has_truth, FrameReport& rep,
+                  std::vector<detector::Track>& last) {
   const auto t0 = Clock::now();
-  const auto tracks = det.process(sf.frame);
+  if (sf.delivered) last = det.process(sf.frame);
+  for (const auto& f : sf.late) (void)det.process(f);
+  const auto& tracks = last;
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   r.ms_total += ms;
   rep.tracks.push_back(tracks.size());
   rep.ms.push_back(ms);
-  r.detections.push_back({ft.frame, sf.frame.stamp, tracks});
+  r.detections.push_back({ft.frame, sf.stamp(), tracks});
   const auto& st = det.last_times();
   r.ms_preprocess += st.preprocess;
   r.ms_mos += st.mos;
@@ -227,7 +234,7 @@ void run_detector(detector::Detector& det, DetectorResult& r, BinMap& bins, cons
     for (const auto& t : tracks) {
       FrameRow row;
       row.frame = ft.frame;
-      row.stamp = sf.frame.stamp;
+      row.stamp = sf.stamp();
       row.det_id = t.id;
       row.det_pos = t.position;
       r.rows.push_back(row);
@@ -292,6 +299,7 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
   double sim_ms = 0;
   const std::vector<ObstacleFootprint> obstacles = source.obstacles();
   MarkerHistory history;
+  std::vector<std::vector<detector::Track>> last(dets.size());  // each detector's latest output
   const bool with_truth_2d = truth_used(specs);
   if (with_truth_2d && !res.has_truth)
     throw InputError("--detector storm-oracle needs ground truth: a simulated scenario or a recording with truth");
@@ -300,18 +308,18 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
     if (with_truth_2d) sf.frame.truth_2d = truth_2d(sf.truth);
     sim_ms += sf.sim_ms;
     if (k == 0) t_first = sf.frame.t_start;
-    const bool scored = res.has_truth && sf.frame.stamp - t_first >= info.burn_in - 1e-9;
+    const bool scored = res.has_truth && sf.stamp() - t_first >= info.burn_in - 1e-9;
     const FrameTruth ft = frame_truth(k, sf, t_first, &obstacles, &history, o);
     res.scored_frames += scored;
     FrameReport rep;
     rep.frame = k;
-    rep.stamp = sf.frame.stamp;
+    rep.stamp = sf.stamp();
     rep.sim_ms = sf.sim_ms;
     rep.points = sf.frame.points.size();
     rep.scored = scored;
     for (const size_t i : ft.truth) rep.truth_returns += ft.present[i].returns;
     for (size_t d = 0; d < dets.size(); ++d)
-      run_detector(*dets[d], res.detectors[d], bins[d], sf, ft, scored, res.has_truth, rep);
+      run_detector(*dets[d], res.detectors[d], bins[d], sf, ft, scored, res.has_truth, rep, last[d]);
     history.add(ft.stamp, ft.present);
     if (o.on_frame) o.on_frame(rep);
     if (o.progress) o.progress(k + 1, res.frames);
@@ -319,6 +327,8 @@ RunResult run_job(FrameSource& source, const SourceInfo& info, const std::vector
   const double n = std::max<double>(1.0, static_cast<double>(res.frames));
   res.sim_ms = sim_ms / n;
   for (size_t d = 0; d < dets.size(); ++d) finish_detector(res.detectors[d], *dets[d], bins[d], n);
+  if (const auto* faulty = dynamic_cast<const FaultySource*>(&source))
+    res.faults = score_faults(faulty->faults(), faulty->log(), res.detectors);
   return res;
 }
 

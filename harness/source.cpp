@@ -1,6 +1,8 @@
 // Simulated frame sources: a scenario file or the built-in demo room (recordings: recording.cpp).
 #include "harness/source.hpp"
 
+#include "harness/faults.hpp"
+
 #include <cstdlib>
 #include <algorithm>
 #include <chrono>
@@ -172,7 +174,11 @@ std::unique_ptr<FrameSource> simulated_source(const std::string& scenario_file, 
   const sim::SimulatorConfig cfg = built->sim_config;
   std::optional<CameraRig> rig;
   if (camera) rig.emplace(CameraRig{sim::Camera(built->camera, cfg.seed), built->person_detector, cfg.seed});
-  return std::make_unique<SimSource>(std::move(built), nullptr, cfg, frames, std::move(rig));
+  const auto faults = built->spec.faults;
+  const uint64_t fault_seed = built->spec.seed;
+  std::unique_ptr<FrameSource> src = std::make_unique<SimSource>(std::move(built), nullptr, cfg, frames, std::move(rig));
+  if (faults.empty()) return src;
+  return std::make_unique<FaultySource>(std::move(src), faults, fault_seed);
 }
 
 std::shared_ptr<const std::vector<Eigen::Vector2d>> truth_2d(const std::vector<TruthObject>& truth) {

@@ -55,6 +55,13 @@ struct SourceFrame {
   /// field of view is the true sensor's).
   std::optional<detector::Pose> sensor_truth;
   double sim_ms = 0;  // time spent producing the frame (simulation or reading; a camera's rendering too)
+  /// Faults (harness/faults.hpp): false when this scan never reaches the detectors (they are scored
+  /// on their last output); `late`: scans delivered right after it (a duplicate, one out of order).
+  bool delivered = true;
+  std::vector<detector::Frame> late;
+  /// The scan's true stamp, where the delivered one differs (a clock that jumped).
+  std::optional<double> true_stamp;
+  [[nodiscard]] double stamp() const { return true_stamp.value_or(frame.stamp); }
 };
 
 class FrameSource {

@@ -1,6 +1,6 @@
 add_library(storm_scenarios STATIC
   builder.cpp
-  camera_loader.cpp
+  camera_loader.cpp faults_loader.cpp
   flight_paths.cpp
   free_space.cpp
   ground_paths.cpp

@@ -293,7 +293,8 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
   ScenarioSpec s;
   s.file = file;
   r.only_keys(root,
-              {"name", "description", "seed", "duration", "burn_in", "room", "obstacles", "sensor", "sensors", "actors"},
+              {"name", "description", "seed", "duration", "burn_in", "room", "obstacles", "sensor", "sensors", "actors",
+               "faults"},
               "the scenario");
   const YAML::Node name = Reader::get(root, "name");
   if (!name) fail({file, 1}, "name is required ([a-z0-9_-]+)");
@@ -363,6 +364,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& file) {
     for (size_t i = 0; i < act.size(); ++i)
       s.actors.push_back(parse_actor(r, act[i], fmt::format("actors[{}]", i), s.duration));
   }
+  if (const auto f = Reader::get(root, "faults")) s.faults = detail::parse_faults(r, f, s.duration);
   return s;
 }
 

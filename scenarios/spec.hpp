@@ -128,6 +128,27 @@ struct ActorSpec {
   Origin origin;
 };
 
+/// One injected sensor or data fault (`faults:`; scenarios/README.md, "Faults"): what reaches the
+/// detectors changes, the ground truth stays exact. Windows [at, at + duration] in s of scenario
+/// time; time_jump and odometry_step are instants whose change stays.
+struct FaultSpec {
+  std::string type;  // scan_drop | packet_loss | duplicate | out_of_order | time_jump | odometry_gap |
+                     // odometry_step | odometry_drift | odometry_noise | blinding | dust
+  double at = 0;        // s
+  double duration = 0;  // s
+  double probability = 1.0;  // per scan in the window: scan_drop, packet_loss, duplicate, out_of_order
+  double burst = 0.01;       // packet_loss: s of firings lost in one burst (a run of UDP packets)
+  double by = 0;             // time_jump: s the stamps move (negative: back)
+  std::array<double, 3> translation{0, 0, 0};  // odometry_step: m, world frame
+  double yaw_deg = 0;                          // odometry_step
+  std::array<double, 3> rate{0, 0, 0};         // odometry_drift: m/s, world frame
+  double sigma = 0, yaw_sigma_deg = 0;         // odometry_noise: m per axis, deg, per scan
+  std::optional<std::array<double, 2>> sector;  // blinding: azimuth from .. to, deg, sensor frame; none: all
+  int points = 0;                               // dust: per scan
+  double radius = 1.0;                          // dust: m about the sensor
+  Origin origin;
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string description;
@@ -139,6 +160,7 @@ struct ScenarioSpec {
   SensorSpec sensor;
   CameraSpec camera;
   std::vector<ActorSpec> actors;
+  std::vector<FaultSpec> faults;
   std::string file;  // where it was loaded from
 };
 

@@ -146,5 +146,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file);
 std::string read_text(const std::string& path);
 /// sensors.camera (camera_loader.cpp).
 CameraSpec parse_camera(const Reader& r, const YAML::Node& n);
+/// faults (faults_loader.cpp), each window within [0, duration].
+std::vector<FaultSpec> parse_faults(const Reader& r, const YAML::Node& n, double duration);
 
 }  // namespace storm::scenarios::detail

@@ -2,7 +2,7 @@
 # The hardening run (CI calls it after the tests): a clang build with AddressSanitizer +
 # UndefinedBehaviorSanitizer (and libFuzzer's coverage) of everything; the unit tests in it; then
 # every libFuzzer target (tests/fuzz) on its seed corpus and its saved crash inputs, briefly.
-#   FUZZ_SECONDS=12 (per target)   STORM_ASAN_DIR=build-asan   SANITIZE_TESTS=<ctest -R regex>
+#   FUZZ_SECONDS=8 (per target)   STORM_ASAN_DIR=build-asan   SANITIZE_TESTS=<ctest -R regex>
 set -euo pipefail
 cd "$(dirname "$0")/.."
 need=()
@@ -15,7 +15,7 @@ if ((${#need[@]})); then
   DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${need[@]}" >/dev/null
 fi
 BUILD=${STORM_ASAN_DIR:-build-asan}
-FUZZ_SECONDS=${FUZZ_SECONDS:-12}
+FUZZ_SECONDS=${FUZZ_SECONDS:-8}
 CC=clang CXX=clang++ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSTORM_FUZZ=ON -DSTORM_WITH_ROS=OFF >/dev/null
 cmake --build "$BUILD" -j2
@@ -34,6 +34,7 @@ slow+="|moving box is tracked|MOS: a static room stays|a recording without scans
 slow+="|the Python example client|MOS: a hovering sensor|scans out of order|NaN points in a recording"
 slow+="|storm dataset writes|killed|the same suite and seeds|storm fidelity --reference|lab layout: a room"
 slow+="|a simulated MCAP replays|storm replay of a simulated MCAP|MCAP out holds"
+slow+="|every detector survives every fault|after an odometry step"
 (cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.

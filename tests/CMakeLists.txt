@@ -16,6 +16,7 @@ add_executable(storm_tests
   test_dubins_ekf.cpp
   test_dynablox.cpp
   test_external.cpp
+  test_faults.cpp
   test_gridnet.cpp
   test_bev_blobs.cpp
   test_gridnet_input.cpp

@@ -1,0 +1,85 @@
+// What a fault cost each detector: precision and recall at 0.5 m (the paper's scoring) during its
+// window and in the second after it, the time until recall came back, and the false positives in
+// the 5 s from its start against the fault-free frames' rate.
+#include <algorithm>
+
+#include "harness/faults.hpp"
+
+namespace storm::harness {
+
+using scenarios::FaultSpec;
+
+namespace {
+
+bool is_instant(const FaultSpec& f) { return f.type == "time_jump" || f.type == "odometry_step"; }
+
+// The window a fault's "during" covers: its own, or the second after an instant.
+std::pair<double, double> during_of(const FaultSpec& f) {
+  return {f.at, is_instant(f) ? f.at + 1.0 : f.at + f.duration};
+}
+
+Counts sum(const std::vector<FrameCount>& frames, double a, double b, bool open_left = false) {
+  Counts c;
+  for (const auto& f : frames)
+    if ((open_left ? f.t > a + 1e-9 : f.t >= a - 1e-9) && f.t <= b + 1e-9) c += f.at50;
+  return c;
+}
+
+double recall(const Counts& c) { return c.tp + c.fn ? static_cast<double>(c.tp) / double(c.tp + c.fn) : -1; }
+
+FaultEffect effect(const FaultSpec& f, const std::vector<FaultSpec>& all, const DetectorResult& d) {
+  FaultEffect e;
+  e.detector = d.name;
+  const auto& frames = d.frame_counts;
+  const auto [a, b] = during_of(f);
+  e.during = sum(frames, a, b);
+  e.after = sum(frames, b, b + 1.0, true);
+  // The fault-free frames: outside every fault's window and the time after it.
+  const auto faulty = [&](double t) {
+    for (const auto& g : all) {
+      const auto [ga, gb] = during_of(g);
+      if (t >= ga - 1e-9 && t <= gb + (is_instant(g) ? 4.0 : 2.0) + 1e-9) return true;
+    }
+    return false;
+  };
+  Counts base;
+  size_t base_frames = 0, base_fp = 0;
+  for (const auto& x : frames)
+    if (!faulty(x.t)) base += x.at50, ++base_frames, base_fp += x.at50.fp > 0;
+  const double period = frames.size() >= 2 ? (frames.back().t - frames.front().t) / double(frames.size() - 1) : 0.1;
+  size_t fp_frames = 0;
+  for (const auto& x : frames)
+    if (x.t >= f.at - 1e-9 && x.t <= f.at + 5.0 + 1e-9) fp_frames += x.at50.fp > 0;
+  e.fp_seconds = static_cast<double>(fp_frames) * period;
+  e.fp_seconds_baseline = base_frames ? static_cast<double>(base_fp) / double(base_frames) * 5.0 : 0;
+  const double r0 = recall(base);
+  if (r0 < 0 || frames.empty()) return e;
+  for (double dt = 0; b + dt + 1.0 <= frames.back().t + 1e-9; dt += period) {
+    const double r = recall(sum(frames, b + dt, b + dt + 1.0));
+    if (r >= 0 && r >= r0 - 0.05) {
+      e.recovery = dt;
+      break;
+    }
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<FaultResult> score_faults(const std::vector<FaultSpec>& faults, const FaultLog& log,
+                                      const std::vector<DetectorResult>& detectors) {
+  std::vector<FaultResult> out;
+  for (size_t i = 0; i < faults.size(); ++i) {
+    const FaultSpec& f = faults[i];
+    FaultResult r;
+    r.type = f.type;
+    r.at = f.at;
+    r.duration = f.duration;
+    r.scans = i < log.scans.size() ? log.scans[i] : 0;
+    for (const auto& d : detectors) r.effects.push_back(effect(f, faults, d));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace storm::harness

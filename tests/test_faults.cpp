@@ -1,0 +1,226 @@
+// Sensor and data faults (harness/faults.hpp): the scenario's faults: section parsed with
+// file:line errors; each fault changes exactly what it should in what the detectors get, against
+// the same scenario without it (same seed: same scans); every detector survives every fault; the
+// measurement of what each cost.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "harness/faults.hpp"
+#include "harness/run.hpp"
+#include "harness/source.hpp"
+#include "scenarios/loader.hpp"
+#include "sim_helpers.hpp"
+
+using namespace storm;
+using namespace storm::harness;
+
+namespace {
+
+const std::string kBase =
+    "name: faulty\nseed: 7\nduration: 6.0\nroom: {size: [10.0, 10.0, 3.0]}\n"
+    "obstacles: {random: {count: 4}}\nsensor: {mount: {at: [0.0, 0.0, 0.5]}}\n"
+    "actors:\n  - {kind: human, path: {type: random, goals: 10}}\n";
+
+std::string scenario_file(const std::string& name, const std::string& faults) {
+  const auto dir = test::temp_dir("faults-" + name);
+  const auto file = dir / (name + ".yaml");
+  std::ofstream(file) << kBase << faults;
+  return file.string();
+}
+
+std::string parse_error(const std::string& faults) {
+  try {
+    (void)scenarios::parse_scenario(kBase + faults, "f.yaml");
+  } catch (const scenarios::ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Both sources' frames, the clean and the faulty, side by side.
+struct Pair {
+  std::vector<SourceFrame> clean, faulty;
+};
+
+Pair frames(const std::string& name, const std::string& faults, double seconds = 3.0) {
+  SourceInfo a, b;
+  auto clean = simulated_source(scenario_file(name + "-clean", ""), std::nullopt, seconds, a);
+  auto faulty = simulated_source(scenario_file(name, faults), std::nullopt, seconds, b);
+  Pair p;
+  for (uint64_t k = 0; k < clean->frames(); ++k) p.clean.push_back(clean->get(k)), p.faulty.push_back(faulty->get(k));
+  return p;
+}
+
+bool in(double t, double a, double b) { return t >= a - 1e-9 && t <= b + 1e-9; }
+
+}  // namespace
+
+TEST_CASE("faults: the section's errors name the file, line and what is allowed", "[faults]") {
+  CHECK_THAT(parse_error("faults:\n  - scan_dorp: {at: 1, duration: 1}\n"),
+             Catch::Contains("f.yaml:10: faults[0] = 'scan_dorp': allowed scan_drop, packet_loss"));
+  CHECK_THAT(parse_error("faults:\n  - scan_drop: {duration: 1}\n"), Catch::Contains("faults[0].scan_drop.at is required"));
+  CHECK_THAT(parse_error("faults:\n  - blinding: {at: 5, duration: 2}\n"),
+             Catch::Contains("faults[0].blinding.duration = 2: allowed above 0 .. 1"));
+  CHECK_THAT(parse_error("faults:\n  - dust: {at: 1, duration: 1, points: 10, sigma: 1}\n"),
+             Catch::Contains("unknown key 'sigma' in faults[0].dust"));
+  CHECK_THAT(parse_error("faults:\n  - odometry_step: {at: 1}\n"), Catch::Contains("give translation (m) or yaw (deg)"));
+  CHECK_THAT(parse_error("faults:\n  - blinding: {at: 1, duration: 1, sector: [30, -30]}\n"),
+             Catch::Contains("allowed from < to"));
+  const auto s = scenarios::parse_scenario(kBase + "faults:\n  - time_jump: {at: 2, by: -0.5}\n", "f.yaml");
+  REQUIRE(s.faults.size() == 1);
+  CHECK(s.faults[0].by == -0.5);
+}
+
+TEST_CASE("faults: each changes exactly what it should in what the detectors get", "[faults]") {
+  SECTION("scan_drop and blinding, dust and packet loss") {
+    const auto p = frames("points", "faults:\n  - scan_drop: {at: 0.5, duration: 0.3}\n"
+                                    "  - blinding: {at: 1.0, duration: 0.3}\n"
+                                    "  - blinding: {at: 1.5, duration: 0.3, sector: [-30, 30]}\n"
+                                    "  - dust: {at: 2.0, duration: 0.3, points: 100, radius: 1.0}\n"
+                                    "  - packet_loss: {at: 2.5, duration: 0.3, burst: 0.01}\n");
+    size_t dropped = 0;
+    for (size_t k = 0; k < p.clean.size(); ++k) {
+      const auto &c = p.clean[k].frame, &f = p.faulty[k].frame;
+      const double t = c.stamp - p.clean[0].frame.t_start;
+      INFO("scan " << k << " at " << t);
+      CHECK(p.faulty[k].delivered == !in(t, 0.5, 0.8));
+      dropped += !p.faulty[k].delivered;
+      if (in(t, 1.0, 1.3)) {
+        CHECK(f.points.empty());
+      } else if (in(t, 1.5, 1.8)) {
+        for (const auto& q : f.points) CHECK(std::abs(std::atan2(q.y, q.x)) > 30 * M_PI / 180);
+        CHECK(f.points.size() > c.points.size() / 2);
+      } else if (in(t, 2.0, 2.3)) {
+        REQUIRE(f.points.size() == c.points.size() + 100);
+        for (size_t i = c.points.size(); i < f.points.size(); ++i) {
+          const auto& q = f.points[i];
+          const double r = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+          CHECK((r >= 0.1 && r <= 1.0));
+        }
+      } else if (in(t, 2.5, 2.8)) {
+        // One burst of 10 ms of firings gone: what is left is the scan less one span of times.
+        CHECK(f.points.size() < c.points.size());
+        CHECK(f.points.size() > c.points.size() * 8 / 10);
+      } else {
+        CHECK(f.points.size() == c.points.size());
+      }
+    }
+    CHECK(dropped == 3);
+  }
+  SECTION("the clock and the odometry") {
+    const auto p = frames("poses", "faults:\n  - time_jump: {at: 2.5, by: -0.5}\n"
+                                   "  - odometry_step: {at: 1.0, translation: [1.0, 0.0, 0.0], yaw: 10}\n"
+                                   "  - odometry_gap: {at: 0.4, duration: 0.3}\n"
+                                   "  - duplicate: {at: 2.0, duration: 0.1}\n"
+                                   "  - out_of_order: {at: 2.25, duration: 0.1}\n");
+    for (size_t k = 0; k < p.clean.size(); ++k) {
+      const auto &c = p.clean[k], &f = p.faulty[k];
+      const double t = c.frame.stamp - p.clean[0].frame.t_start;
+      INFO("scan " << k << " at " << t);
+      CHECK(f.stamp() == c.frame.stamp);  // the truth's time stays true
+      CHECK(f.frame.stamp == Approx(c.frame.stamp - (t >= 2.5 ? 0.5 : 0)).margin(1e-12));
+      // The truth is scored in the odometry's world: moved with the step (C), the true sensor too.
+      const detector::Pose C = f.frame.T_world_sensor * c.frame.T_world_sensor.inverse();
+      if (f.sensor_truth) CHECK((f.sensor_truth->matrix() - (C * c.frame.T_world_sensor).matrix()).norm() < 1e-9);
+      REQUIRE(f.truth.size() == c.truth.size());
+      for (size_t i = 0; i < c.truth.size(); ++i)
+        CHECK((f.truth[i].reference - C * c.truth[i].reference).norm() < 1e-9);
+      const Eigen::Vector3d d = f.frame.T_world_sensor.translation() - c.frame.T_world_sensor.translation();
+      if (t >= 1.0) {
+        CHECK((d - Eigen::Vector3d(1.0, 0, 0)).norm() < 1e-9);  // yawed about the sensor, then moved
+        const Eigen::Matrix3d R = c.frame.T_world_sensor.linear().transpose() * f.frame.T_world_sensor.linear();
+        CHECK(std::atan2(R(1, 0), R(0, 0)) * 180 / M_PI == Approx(10).margin(1e-9));
+      } else {
+        CHECK(d.norm() < 1e-12);  // a sensor at rest: the frozen pose is the pose
+      }
+      if (in(t, 2.0, 2.1)) {
+        REQUIRE(f.late.size() >= 1);
+        CHECK(f.late.front().stamp == f.frame.stamp);  // delivered twice
+      }
+    }
+    size_t held = 0, late = 0;
+    for (size_t k = 0; k < p.faulty.size(); ++k) {
+      const double t = p.clean[k].frame.stamp - p.clean[0].frame.t_start;
+      if (in(t, 2.25, 2.35)) {
+        ++held;
+        CHECK(!p.faulty[k].delivered);
+        REQUIRE(k + 1 < p.faulty.size());
+        REQUIRE(!p.faulty[k + 1].late.empty());
+        CHECK(p.faulty[k + 1].late.back().stamp < p.faulty[k + 1].frame.stamp);  // after a newer scan
+        ++late;
+      }
+    }
+    CHECK(held == 1);
+    CHECK(late == 1);
+  }
+}
+
+TEST_CASE("faults: the same scenario and seed give the same faults", "[faults]") {
+  const std::string faults = "faults:\n  - dust: {at: 0.5, duration: 1.0, points: 50}\n"
+                             "  - odometry_noise: {at: 0.5, duration: 1.0, sigma: 0.05, yaw_sigma: 1}\n"
+                             "  - scan_drop: {at: 1.5, duration: 1.0, probability: 0.5}\n";
+  const auto a = frames("same-a", faults, 2.5), b = frames("same-b", faults, 2.5);
+  size_t dropped = 0;
+  for (size_t k = 0; k < a.faulty.size(); ++k) {
+    const auto &x = a.faulty[k].frame, &y = b.faulty[k].frame;
+    REQUIRE(x.points.size() == y.points.size());
+    for (size_t i = 0; i < x.points.size(); ++i) CHECK((x.points[i].x == y.points[i].x && x.points[i].t == y.points[i].t));
+    CHECK(x.T_world_sensor.matrix() == y.T_world_sensor.matrix());
+    CHECK(a.faulty[k].delivered == b.faulty[k].delivered);
+    dropped += !a.faulty[k].delivered;
+  }
+  CHECK((dropped >= 1 && dropped <= 9));  // p = 0.5 over 10 scans
+}
+
+TEST_CASE("faults: every detector survives every fault, and each fault's cost is measured", "[faults][slow]") {
+  const std::string file = scenario_file(
+      "all", "faults:\n  - scan_drop: {at: 2.2, duration: 0.3}\n  - packet_loss: {at: 2.6, duration: 0.3}\n"
+             "  - duplicate: {at: 3.0, duration: 0.2}\n  - out_of_order: {at: 3.3, duration: 0.2}\n"
+             "  - time_jump: {at: 3.6, by: -0.3}\n  - odometry_gap: {at: 4.0, duration: 0.2}\n"
+             "  - odometry_step: {at: 4.3, translation: [0.3, 0.0, 0.0]}\n"
+             "  - odometry_drift: {at: 4.6, duration: 0.3, rate: [0.2, 0.0, 0.0]}\n"
+             "  - odometry_noise: {at: 5.0, duration: 0.2, sigma: 0.05}\n"
+             "  - blinding: {at: 5.3, duration: 0.2, sector: [-90, 90]}\n"
+             "  - dust: {at: 5.6, duration: 0.3, points: 200}\n");
+  SourceInfo info;
+  auto src = simulated_source(file, std::nullopt, 0, info);
+  const RunResult res = run_job(*src, info, detector_specs("storm,storm-ng,dynablox,lvdot-nc"), {});
+  REQUIRE(res.faults.size() == 11);
+  for (const auto& d : res.detectors) {
+    INFO(d.name);
+    for (const auto& f : d.detections)
+      for (const auto& t : f.tracks) CHECK((t.position.allFinite() && t.velocity.allFinite()));
+    // The clock stepping back 0.3 s: three scans with stamps not after the last one; the
+    // duplicates and the scan out of order: stamps not after the last one either.
+    CHECK(d.warnings.rejected_frames >= 3);
+  }
+  for (const auto& f : res.faults) {
+    INFO(f.type);
+    CHECK(f.scans >= 1);
+    REQUIRE(f.effects.size() == 4);
+    for (const auto& e : f.effects) CHECK(e.during.tp + e.during.fn > 0);  // the person was in view
+  }
+}
+
+TEST_CASE("faults: after an odometry step storm-ng's grid starts afresh instead of calling the room moving",
+          "[faults]") {
+  const std::string file = scenario_file("step", "faults:\n  - odometry_step: {at: 3.0, translation: [0.5, 0.0, 0.0], yaw: 5}\n");
+  const auto run = [&](double pose_jump) {
+    SourceInfo info;
+    auto src = simulated_source(file, std::nullopt, 0, info);
+    auto specs = detector_specs("storm-ng");
+    specs[0].config.mos.pose_jump = pose_jump;
+    return run_job(*src, info, specs, {});
+  };
+  const RunResult on = run(0.25), off = run(0);
+  REQUIRE(on.faults.size() == 1);
+  const auto &a = on.faults[0].effects[0], &b = off.faults[0].effects[0];
+  CHECK(on.detectors[0].warnings.pose_jumps == 1);
+  CHECK(off.detectors[0].warnings.pose_jumps == 0);
+  INFO("false-positive seconds in the 5 s after the step: " << a.fp_seconds << " afresh, " << b.fp_seconds << " not");
+  CHECK(a.fp_seconds <= 1.0);  // issue 37's bound: a pose step costs no more than 1 s of false positives
+  CHECK(b.fp_seconds > a.fp_seconds);
+}
