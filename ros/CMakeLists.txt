@@ -45,7 +45,7 @@ pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 find_package(ZLIB REQUIRED)
 add_library(storm_rosmsg STATIC bag_files.cpp wire.cpp msg_def.cpp clouds.cpp storm_msgs.cpp scan_frames.cpp
             pose_msgs.cpp cdr.cpp mcap_reader.cpp db3_reader.cpp rosbag2_store.cpp recording_source.cpp
-            marker_specs.cpp mcap_writer.cpp sim_mcap.cpp)
+            marker_specs.cpp mcap_writer.cpp sim_mcap.cpp sim_messages.cpp)
 add_library(storm::rosmsg ALIAS storm_rosmsg)
 target_include_directories(storm_rosmsg PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(storm_rosmsg PUBLIC storm::detector storm::harness fmt::fmt

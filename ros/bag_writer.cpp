@@ -16,6 +16,7 @@
 #include "common/errors.hpp"
 #include "ros/clouds.hpp"
 #include "ros/markers.hpp"
+#include "ros/sim_messages.hpp"
 #include "ros/storm_msgs.hpp"
 
 namespace storm::rosio {
@@ -91,11 +92,7 @@ SimBagWriter::~SimBagWriter() {
 void SimBagWriter::write(const sim::Scan& scan) {
   Impl& w = *impl_;
   const uint32_t seq = w.seq++;
-  std::vector<LivoxPoint> points;
-  points.reserve(scan.points.size());
-  for (const auto& p : scan.points)
-    points.push_back({p.x, p.y, p.z, p.intensity, 0, static_cast<uint8_t>(p.line),
-                      static_cast<uint32_t>(std::llround(static_cast<double>(p.t) * 1e9))});
+  const std::vector<LivoxPoint> points = livox_points(scan);
   if (w.o.livox_custom)
     write_shipped(w.bag, "/livox/lidar", scan.stamp, kLivoxCustomType,
                   encode_livox_custom(scan.t_start, seq, w.o.sensor_frame, points));
@@ -105,20 +102,17 @@ void SimBagWriter::write(const sim::Scan& scan) {
               ros::message_traits::Definition<sensor_msgs::PointCloud2>::value(),
               encode_livox_pointcloud2(scan.t_start, seq, w.o.sensor_frame, points));
   // Odometry (the estimate where the scenario has one) every 10th pose sample and at the stamp.
-  const auto& track = scan.odometry.poses.poses.empty() ? scan.sensor_poses : scan.odometry.poses;
-  const size_t n = track.poses.size();
-  std::vector<size_t> samples;
-  for (size_t j = 0; j + 1 < n; j += 10) samples.push_back(j);
-  if (n) samples.push_back(n - 1);
-  for (const size_t j : samples) {
-    const double t = track.t0 + track.dt * static_cast<double>(j);
+  for (const auto& o : odometry_samples(scan, w.o.world_frame, w.o.sensor_frame)) {
     nav_msgs::Odometry odom;
-    odom.header.stamp = ros_time(t);
-    odom.header.frame_id = w.o.world_frame;
-    odom.child_frame_id = w.o.sensor_frame;
-    odom.pose.pose = pose_msg(track.poses[j]);
-    const auto& v = scan.odometry.v_body;
-    const auto& om = scan.odometry.w_body;
+    odom.header.stamp = ros_time(o.stamp);
+    odom.header.frame_id = o.frame_id;
+    odom.child_frame_id = o.child_frame_id;
+    odom.pose.pose.position.x = o.position.x(), odom.pose.pose.position.y = o.position.y();
+    odom.pose.pose.position.z = o.position.z();
+    const auto& q = o.orientation;
+    odom.pose.pose.orientation.x = q.x(), odom.pose.pose.orientation.y = q.y(), odom.pose.pose.orientation.z = q.z();
+    odom.pose.pose.orientation.w = q.w();
+    const auto &v = o.v_body, &om = o.w_body;
     odom.twist.twist.linear.x = v.x(), odom.twist.twist.linear.y = v.y(), odom.twist.twist.linear.z = v.z();
     odom.twist.twist.angular.x = om.x(), odom.twist.twist.angular.y = om.y(), odom.twist.twist.angular.z = om.z();
     w.bag.write("/odom", odom.header.stamp, odom);
@@ -133,26 +127,7 @@ void SimBagWriter::write(const sim::Scan& scan) {
     tf.transforms.push_back(x);
     w.bag.write("/tf", odom.header.stamp, tf);
   }
-  TruthMessage truth;
-  truth.stamp = scan.stamp;
-  truth.scan_start = scan.t_start;
-  truth.scan_end = scan.stamp;
-  truth.frame_id = w.o.world_frame;
-  truth.sensor = scan.T_world_sensor;
-  for (const auto& a : scan.truth) {
-    harness::TruthObject o;
-    o.id = a.id;
-    o.kind = a.kind;
-    o.center = a.center;
-    o.reference = a.reference;
-    o.box_min = a.box.min;
-    o.box_max = a.box.max;
-    o.velocity = a.velocity;
-    o.returns = a.returns;
-    o.proximity = a.proximity;
-    truth.objects.push_back(o);
-    truth.names.push_back(a.name);
-  }
+  const TruthMessage truth = truth_message(scan, w.o.world_frame);
   write_shipped(w.bag, "/storm/truth", scan.stamp, kTruthType, encode_truth(truth, seq));
   w.bag.write("/storm/truth_markers", ros_time(scan.stamp),
               truth_markers(truth.objects, truth.names, ros_time(scan.stamp), w.o.world_frame));

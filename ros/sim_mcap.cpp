@@ -7,6 +7,7 @@
 #include "ros/marker_specs.hpp"
 #include "ros/mcap_writer.hpp"
 #include "ros/pose_msgs.hpp"
+#include "ros/sim_messages.hpp"
 #include "ros/storm_msgs.hpp"
 #include "ros/wire.hpp"
 
@@ -79,45 +80,21 @@ void SimMcapWriter::write(const sim::Scan& scan) {
                    encode_tf({transform(scan.t_start, "base_link", w.o.sensor_frame, detector::Pose::Identity())}));
     w.static_written = true;
   }
-  std::vector<LivoxPoint> points;
-  points.reserve(scan.points.size());
-  for (const auto& p : scan.points)
-    points.push_back({p.x, p.y, p.z, p.intensity, 0, static_cast<uint8_t>(p.line),
-                      static_cast<uint32_t>(std::llround(static_cast<double>(p.t) * 1e9))});
+  const std::vector<LivoxPoint> points = livox_points(scan);
   if (w.o.livox_custom)
     w.topics.write("/livox/lidar", kLivoxCustomType, scan.stamp, encode_livox_custom(scan.t_start, seq, w.o.sensor_frame, points));
   else
     w.topics.write("/livox/lidar", "sensor_msgs/PointCloud2", scan.stamp,
                    encode_livox_pointcloud2(scan.t_start, seq, w.o.sensor_frame, points));
-  // Odometry (the estimate where the scenario has one) every 10th pose sample and at the stamp,
-  // as the ROS 1 bag has it.
-  const auto& track = scan.odometry.poses.poses.empty() ? scan.sensor_poses : scan.odometry.poses;
-  const size_t n = track.poses.size();
-  std::vector<size_t> samples;
-  for (size_t j = 0; j + 1 < n; j += 10) samples.push_back(j);
-  if (n) samples.push_back(n - 1);
-  for (const size_t j : samples) {
-    OdometryMessage odom;
-    odom.stamp = track.t0 + track.dt * static_cast<double>(j);
-    odom.frame_id = w.o.world_frame, odom.child_frame_id = w.o.sensor_frame;
-    odom.position = track.poses[j].translation();
-    odom.orientation = Eigen::Quaterniond(track.poses[j].linear());
-    odom.v_body = scan.odometry.v_body, odom.w_body = scan.odometry.w_body;
+  // Odometry every 10th pose sample and at the stamp, as the ROS 1 bag has it.
+  for (const auto& odom : odometry_samples(scan, w.o.world_frame, w.o.sensor_frame)) {
     w.topics.write("/odom", "nav_msgs/Odometry", odom.stamp, encode_odometry(odom, 0));
-    w.topics.write("/tf", "tf2_msgs/TFMessage", odom.stamp,
-                   encode_tf({transform(odom.stamp, w.o.world_frame, "base_link", track.poses[j])}));
+    detector::Pose T = detector::Pose::Identity();
+    T.linear() = odom.orientation.toRotationMatrix();
+    T.translation() = odom.position;
+    w.topics.write("/tf", "tf2_msgs/TFMessage", odom.stamp, encode_tf({transform(odom.stamp, w.o.world_frame, "base_link", T)}));
   }
-  TruthMessage truth;
-  truth.stamp = scan.stamp, truth.scan_start = scan.t_start, truth.scan_end = scan.stamp;
-  truth.frame_id = w.o.world_frame;
-  truth.sensor = scan.T_world_sensor;
-  for (const auto& a : scan.truth) {
-    harness::TruthObject o;
-    o.id = a.id, o.kind = a.kind, o.center = a.center, o.reference = a.reference;
-    o.box_min = a.box.min, o.box_max = a.box.max, o.velocity = a.velocity, o.returns = a.returns, o.proximity = a.proximity;
-    truth.objects.push_back(o);
-    truth.names.push_back(a.name);
-  }
+  const TruthMessage truth = truth_message(scan, w.o.world_frame);
   w.topics.write("/storm/truth", kTruthType, scan.stamp, encode_truth(truth, seq));
   w.topics.write("/storm/truth_markers", "visualization_msgs/MarkerArray", scan.stamp,
                  encode_marker_array(truth_marker_specs(truth.objects, truth.names), scan.stamp, w.o.world_frame));

@@ -15,6 +15,7 @@
 #include "ros/recording_source.hpp"
 #include "ros/rosbag2_files.hpp"
 #include "ros/wire.hpp"
+#include "replay_helpers.hpp"
 #include "sim_helpers.hpp"
 
 using namespace storm;
@@ -113,7 +114,7 @@ TEST_CASE("rosbag2: CDR of either byte order reads as ROS 1, aligned as the spec
 
 TEST_CASE("rosbag2: clouds and odometry through CDR and back are the same ROS 1 bytes", "[rosbag2]") {
   std::vector<LivoxPoint> pts;
-  for (uint32_t k = 0; k < 50; ++k) pts.push_back({1.0f + 0.01f * k, -2.0f, 0.5f, 100.0f, 0, 3, 1000u * k});
+  for (uint32_t k = 0; k < 50; ++k) pts.push_back({1.0f + 0.01f * static_cast<float>(k), -2.0f, 0.5f, 100.0f, 0, 3, 1000u * k});
   const auto pc2 = encode_livox_pointcloud2(1700000000.5, 7, "livox_frame", pts);
   const CdrTranscoder cloud(ros2_builtin("sensor_msgs/msg/PointCloud2"));
   const auto cdr = cloud.from_ros1(pc2.data(), pc2.size());
@@ -200,28 +201,7 @@ TEST_CASE("rosbag2: a simulated MCAP replays into the frames the live run fed th
       auto live = harness::simulated_source(kSrc + "/scenarios/" + scenario + ".yaml", std::nullopt, 3, live_info);
       std::string summary;
       auto replay = recording_source(open_rosbag2({file}), "x", {}, info, summary);
-      REQUIRE(replay->frames() == live->frames());
-      REQUIRE(replay->has_truth());
-      for (uint64_t k = 0; k < live->frames(); ++k) {
-        const auto a = live->get(k), b = replay->get(k);
-        INFO("frame " << k);
-        CHECK(b.frame.stamp == Approx(a.frame.stamp).margin(1e-9));
-        CHECK(b.frame.t_start == Approx(a.frame.t_start).margin(1e-9));  // ROS time is whole ns
-        REQUIRE(b.frame.points.size() == a.frame.points.size());
-        double dt = 0, dxyz = 0, di = 0;
-        for (size_t i = 0; i < a.frame.points.size(); ++i) {
-          const auto &p = a.frame.points[i], &q = b.frame.points[i];
-          dt = std::max(dt, double(std::abs(p.t - q.t)));
-          dxyz = std::max({dxyz, double(std::abs(p.x - q.x)), double(std::abs(p.y - q.y)), double(std::abs(p.z - q.z))});
-          di = std::max(di, double(std::abs(p.intensity - q.intensity)));
-        }
-        CHECK(dxyz == 0);
-        CHECK(dt < 2e-9);
-        CHECK(di <= (*extra ? 0.5 : 0.0));  // CustomMsg's reflectivity is a uint8
-        CHECK((b.frame.T_world_sensor.matrix() - a.frame.T_world_sensor.matrix()).norm() < 1e-9);
-        CHECK((b.frame.v_body - a.frame.v_body).norm() < 1e-9);
-        CHECK(b.truth.size() == a.truth.size());
-      }
+      test::check_replayed_frames(*live, *replay, *extra != 0);
     }
   }
 }
