@@ -32,11 +32,12 @@ FaultSpec parse_fault(const Reader& r, const YAML::Node& item, const std::string
   if (!item.IsMap() || item.size() != 1)
     r.fail_at(item, fmt::format("{} must be one fault, a mapping of its type ({}) to its parameters", where,
                                 join(fault_types())));
-  const auto entry = item.begin();
+  // Copies: the iterator's key and value are temporaries (a reference to them dangles; ASan found it).
+  const YAML::Node key = item.begin()->first;
+  const YAML::Node n = item.begin()->second;
   FaultSpec f;
-  f.type = r.choice(entry->first, where, fault_types());
-  f.origin = r.at(entry->first);
-  const YAML::Node& n = entry->second;
+  f.type = r.choice(key, where, fault_types());
+  f.origin = r.at(key);
   const std::string at = where + "." + f.type;
   r.only_keys(n, keys_of(f.type), at);
   const YAML::Node when = Reader::get(n, "at");
