@@ -141,32 +141,13 @@ void write_run_bag(const std::string& dir, const RunResult& result) {
 }
 
 std::unique_ptr<ScanSink> mcap_sink(const std::string& dir, const std::string& name, bool livox_custom) {
-  class McapSink final : public ScanSink {
-   public:
-    McapSink(const fs::path& file, bool custom) : w_(file, rosio::SimBagOptions{custom}, library()) {}
-    void write(const sim::Scan& scan) override { w_.write(scan); }
-    void write_camera(const sim::CameraFrame& f) override { w_.write_camera(f); }
-    void finish() override { w_.finish(); }
-
-   private:
-    rosio::SimMcapWriter w_;
-  };
-  return std::make_unique<McapSink>(fs::path(dir) / (name + ".mcap"), livox_custom);
+  return std::make_unique<rosio::SimMcapWriter>(fs::path(dir) / (name + ".mcap"), rosio::SimBagOptions{livox_custom},
+                                                library());
 }
 
 std::unique_ptr<ScanSink> bag_sink(const std::string& dir, const std::string& name, bool livox_custom) {
 #ifdef STORM_HAVE_ROS
-  class BagSink final : public ScanSink {
-   public:
-    BagSink(const fs::path& file, bool custom) : w_(file, rosio::SimBagOptions{custom}) {}
-    void write(const sim::Scan& scan) override { w_.write(scan); }
-    void write_camera(const sim::CameraFrame& f) override { w_.write_camera(f); }
-    void finish() override { w_.finish(); }
-
-   private:
-    rosio::SimBagWriter w_;
-  };
-  return std::make_unique<BagSink>(fs::path(dir) / (name + ".bag"), livox_custom);
+  return std::make_unique<rosio::SimBagWriter>(fs::path(dir) / (name + ".bag"), rosio::SimBagOptions{livox_custom});
 #else
   (void)livox_custom;
   no_ros(fs::path(dir) / (name + ".bag"));

@@ -9,6 +9,8 @@
 
 #include <cxxopts.hpp>
 
+#include "ros/sim_messages.hpp"
+
 #include "harness/external.hpp"
 #include "harness/result.hpp"
 #include "harness/source.hpp"
@@ -36,14 +38,9 @@ bool have_ros();
 /// same, ROS 1) where this storm has ROS.
 void write_run_bag(const std::string& dir, const harness::RunResult& result);
 
-/// Where storm simulate --format rosbag puts its scans: DIR/NAME.bag (ros/bag_writer.hpp).
-class ScanSink {
- public:
-  virtual ~ScanSink() = default;
-  virtual void write(const sim::Scan& scan) = 0;
-  virtual void write_camera(const sim::CameraFrame& frame) = 0;
-  virtual void finish() = 0;
-};
+/// Where storm simulate --format rosbag or mcap puts its scans: DIR/NAME.bag (ros/bag_writer.hpp)
+/// or DIR/NAME.mcap (ros/sim_mcap.hpp).
+using ScanSink = rosio::SimRecorder;
 std::unique_ptr<ScanSink> bag_sink(const std::string& dir, const std::string& name, bool livox_custom);
 /// OUT/NAME.mcap (ROS 2; needs no ROS).
 std::unique_ptr<ScanSink> mcap_sink(const std::string& dir, const std::string& name, bool livox_custom);

@@ -18,22 +18,42 @@ std::pair<double, double> during_of(const FaultSpec& f) {
   return {f.at, is_instant(f) ? f.at + 1.0 : f.at + f.duration};
 }
 
-Counts sum(const std::vector<FrameCount>& frames, double a, double b, bool open_left = false) {
-  Counts c;
-  for (const auto& f : frames)
-    if ((open_left ? f.t > a + 1e-9 : f.t >= a - 1e-9) && f.t <= b + 1e-9) c += f.at50;
-  return c;
-}
+// The frames' counts summed over time windows: a prefix sum, so that each window costs two
+// binary searches however long the run (an hour: 36,000 frames, a window per frame of recovery).
+class Windows {
+ public:
+  explicit Windows(const std::vector<FrameCount>& frames) : frames_(frames), prefix_(frames.size() + 1) {
+    for (size_t i = 0; i < frames.size(); ++i) prefix_[i + 1] = prefix_[i], prefix_[i + 1] += frames[i].at50;
+  }
+  /// Frames with a <= t <= b (a < t <= b when open_left).
+  [[nodiscard]] Counts sum(double a, double b, bool open_left = false) const {
+    const auto lo = std::lower_bound(frames_.begin(), frames_.end(), a, [&](const FrameCount& f, double x) {
+      return open_left ? f.t <= x + 1e-9 : f.t < x - 1e-9;
+    });
+    const auto hi = std::upper_bound(frames_.begin(), frames_.end(), b, [](double x, const FrameCount& f) { return x + 1e-9 < f.t; });
+    const size_t i = static_cast<size_t>(lo - frames_.begin()), j = static_cast<size_t>(hi - frames_.begin());
+    if (j <= i) return {};
+    Counts c = prefix_[j];
+    c.tp -= prefix_[i].tp, c.fp -= prefix_[i].fp, c.fn -= prefix_[i].fn, c.hits -= prefix_[i].hits;
+    c.ignored -= prefix_[i].ignored, c.err_sum -= prefix_[i].err_sum;
+    return c;
+  }
+
+ private:
+  const std::vector<FrameCount>& frames_;
+  std::vector<Counts> prefix_;
+};
 
 double recall(const Counts& c) { return c.tp + c.fn ? static_cast<double>(c.tp) / double(c.tp + c.fn) : -1; }
 
 FaultEffect effect(const FaultSpec& f, const std::vector<FaultSpec>& all, const DetectorResult& d) {
   FaultEffect e;
   e.detector = d.name;
-  const auto& frames = d.frame_counts;
+  const auto& frames = d.frame_counts;  // in time order
+  const Windows w(frames);
   const auto [a, b] = during_of(f);
-  e.during = sum(frames, a, b);
-  e.after = sum(frames, b, b + 1.0, true);
+  e.during = w.sum(a, b);
+  e.after = w.sum(b, b + 1.0, true);
   // The fault-free frames: outside every fault's window and the time after it.
   const auto faulty = [&](double t) {
     for (const auto& g : all) {
@@ -55,7 +75,7 @@ FaultEffect effect(const FaultSpec& f, const std::vector<FaultSpec>& all, const 
   const double r0 = recall(base);
   if (r0 < 0 || frames.empty()) return e;
   for (double dt = 0; b + dt + 1.0 <= frames.back().t + 1e-9; dt += period) {
-    const double r = recall(sum(frames, b + dt, b + dt + 1.0));
+    const double r = recall(w.sum(b + dt, b + dt + 1.0));
     if (r >= 0 && r >= r0 - 0.05) {
       e.recovery = dt;
       break;

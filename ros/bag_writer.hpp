@@ -9,30 +9,26 @@
 #include "harness/result.hpp"
 #include "sim/camera.hpp"
 #include "sim/scan.hpp"
+#include "ros/sim_messages.hpp"
 
 namespace storm::rosio {
 
-struct SimBagOptions {
-  bool livox_custom = false;  // /livox/lidar as livox_ros_driver2/CustomMsg (xfer_format 1), else PointCloud2
-  std::string world_frame = "world";
-  std::string sensor_frame = "livox_frame";
-};
 
 /// Writes under a temporary name; finish() closes the bag and renames it, so a `.bag` that exists
 /// is complete. Destroyed unfinished (an error mid-run), the temporary file is removed.
-class SimBagWriter {
+class SimBagWriter final : public SimRecorder {
  public:
   SimBagWriter(std::filesystem::path file, SimBagOptions options);
-  ~SimBagWriter();
+  ~SimBagWriter() override;
   SimBagWriter(const SimBagWriter&) = delete;
   SimBagWriter& operator=(const SimBagWriter&) = delete;
   /// /livox/lidar, /odom and /tf over the scan (100 Hz), /storm/truth and /storm/truth_markers.
-  void write(const sim::Scan& scan);
+  void write(const sim::Scan& scan) override;
   /// A camera frame (storm simulate --camera): /camera/depth/image_rect_raw (16UC1, mm),
   /// /camera/depth/camera_info, /camera/color/image_raw (mono8: the grey image),
   /// /storm/camera_instances (16UC1 actor ids, ground truth), and the camera's pose on /tf.
-  void write_camera(const sim::CameraFrame& frame);
-  void finish();
+  void write_camera(const sim::CameraFrame& frame) override;
+  void finish() override;
 
  private:
   struct Impl;

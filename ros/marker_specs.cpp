@@ -41,7 +41,8 @@ void add_object(std::vector<MarkerSpec>& out, const std::string& ns, uint32_t id
 }
 
 std::vector<MarkerSpec> cleared() {
-  MarkerSpec clear;
+  MarkerSpec clear;  // as a default-constructed Marker: type 0, no colour
+  clear.type = MarkerSpec::arrow;
   clear.action = MarkerSpec::delete_all;
   return {clear};
 }

@@ -54,7 +54,7 @@ std::vector<TransformMessage> decode_tf(const uint8_t* data, size_t size) {
   std::vector<TransformMessage> out(n);
   for (auto& x : out) {
     const WireHeader h = read_header(r);
-    x.stamp = h.stamp, x.parent = h.frame_id;
+    x.stamp = h.stamp, x.seq = h.seq, x.parent = h.frame_id;
     x.child = r.string();
     x.translation = vec3(r);
     x.rotation = quaternion(r);
@@ -80,7 +80,7 @@ std::vector<uint8_t> encode_tf(const std::vector<TransformMessage>& transforms) 
   WireWriter w;
   w.put(static_cast<uint32_t>(transforms.size()));
   for (const auto& x : transforms) {
-    write_header(w, 0, x.stamp, x.parent);
+    write_header(w, x.seq, x.stamp, x.parent);
     w.string(x.child);
     put(w, x.translation);
     put(w, x.rotation);

@@ -19,6 +19,7 @@ struct OdometryMessage {
 
 struct TransformMessage {
   double stamp = 0;
+  uint32_t seq = 0;  // its header's
   std::string parent, child;
   detector::Vec3 translation = detector::Vec3::Zero();
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

@@ -188,10 +188,11 @@ class StoreSource final : public harness::FrameSource {
 };
 
 Cloud StoreSource::decode_next(StoreMessage& m) {
-  do {
+  for (;;) {  // to the next message kept
     if (!cursor_->next(m)) throw InputError(fmt::format("{}: topic {} ended early", s_->name(), topic_));
-  } while (!keep_.empty() && message_ < keep_.size() && !keep_[message_++]);
-  if (keep_.empty()) ++message_;
+    const size_t i = message_++;
+    if (keep_.empty() || i >= keep_.size() || keep_[i]) break;
+  }
   try {
     return custom_ ? decode_livox_custom(*custom_, m.bytes.data(), m.bytes.size())
                    : decode_pointcloud2(m.bytes.data(), m.bytes.size());

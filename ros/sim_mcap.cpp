@@ -15,48 +15,6 @@ namespace storm::rosio {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// sensor_msgs/Image, ROS 1 bytes.
-std::vector<uint8_t> image(double stamp, uint32_t seq, const std::string& frame, uint32_t w, uint32_t h,
-                           const std::string& encoding, uint32_t bytes_per_pixel, const std::vector<uint8_t>& data) {
-  WireWriter out;
-  write_header(out, seq, stamp, frame);
-  out.put(h), out.put(w);
-  out.string(encoding);
-  out.put(uint8_t{0});
-  out.put(w * bytes_per_pixel);
-  out.put(static_cast<uint32_t>(data.size()));
-  out.bytes(data.data(), data.size());
-  return out.take();
-}
-
-// sensor_msgs/CameraInfo of a pinhole camera without distortion, ROS 1 bytes.
-std::vector<uint8_t> camera_info(double stamp, uint32_t seq, const std::string& frame, const sim::CameraFrame& f) {
-  const auto& k = f.intrinsics;
-  WireWriter out;
-  write_header(out, seq, stamp, frame);
-  out.put(static_cast<uint32_t>(k.height)), out.put(static_cast<uint32_t>(k.width));
-  out.string("plumb_bob");
-  out.put(uint32_t{5});
-  for (int i = 0; i < 5; ++i) out.put(0.0);
-  for (double v : {k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0}) out.put(v);
-  for (double v : {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}) out.put(v);
-  for (double v : {k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0}) out.put(v);
-  out.put(uint32_t{0}), out.put(uint32_t{0});                                      // binning
-  out.put(uint32_t{0}), out.put(uint32_t{0}), out.put(uint32_t{0}), out.put(uint32_t{0}), out.put(uint8_t{0});  // roi
-  return out.take();
-}
-
-TransformMessage transform(double t, const std::string& parent, const std::string& child, const detector::Pose& T) {
-  TransformMessage x;
-  x.stamp = t, x.parent = parent, x.child = child;
-  x.translation = T.translation();
-  x.rotation = Eigen::Quaterniond(T.linear());
-  return x;
-}
-
-}  // namespace
 
 struct SimMcapWriter::Impl {
   McapWriter w;
@@ -89,10 +47,10 @@ void SimMcapWriter::write(const sim::Scan& scan) {
   // Odometry every 10th pose sample and at the stamp, as the ROS 1 bag has it.
   for (const auto& odom : odometry_samples(scan, w.o.world_frame, w.o.sensor_frame)) {
     w.topics.write("/odom", "nav_msgs/Odometry", odom.stamp, encode_odometry(odom, 0));
-    detector::Pose T = detector::Pose::Identity();
-    T.linear() = odom.orientation.toRotationMatrix();
-    T.translation() = odom.position;
-    w.topics.write("/tf", "tf2_msgs/TFMessage", odom.stamp, encode_tf({transform(odom.stamp, w.o.world_frame, "base_link", T)}));
+    TransformMessage x;
+    x.stamp = odom.stamp, x.parent = w.o.world_frame, x.child = "base_link";
+    x.translation = odom.position, x.rotation = odom.orientation;
+    w.topics.write("/tf", "tf2_msgs/TFMessage", odom.stamp, encode_tf({x}));
   }
   const TruthMessage truth = truth_message(scan, w.o.world_frame);
   w.topics.write("/storm/truth", kTruthType, scan.stamp, encode_truth(truth, seq));
@@ -102,23 +60,13 @@ void SimMcapWriter::write(const sim::Scan& scan) {
 
 void SimMcapWriter::write_camera(const sim::CameraFrame& f) {
   Impl& w = *impl_;
-  const auto& k = f.intrinsics;
-  const auto seq = static_cast<uint32_t>(f.index);
-  const std::string frame = "camera_depth_optical_frame";
-  const size_t n = f.depth.size();
-  std::vector<uint8_t> depth(2 * n), inst(2 * n), grey(n);
-  for (size_t i = 0; i < n; ++i) {
-    const auto mm = static_cast<uint16_t>(std::clamp(std::lround(f.depth[i] * 1000.0), 0L, 65535L));
-    depth[2 * i] = static_cast<uint8_t>(mm & 0xff), depth[2 * i + 1] = static_cast<uint8_t>(mm >> 8);
-    inst[2 * i] = static_cast<uint8_t>(f.instance[i] & 0xff), inst[2 * i + 1] = static_cast<uint8_t>(f.instance[i] >> 8);
-    grey[i] = f.shade[i];
-  }
-  const auto W = static_cast<uint32_t>(k.width), H = static_cast<uint32_t>(k.height);
-  w.topics.write("/camera/depth/image_rect_raw", "sensor_msgs/Image", f.stamp, image(f.stamp, seq, frame, W, H, "16UC1", 2, depth));
-  w.topics.write("/camera/depth/camera_info", "sensor_msgs/CameraInfo", f.stamp, camera_info(f.stamp, seq, frame, f));
-  w.topics.write("/camera/color/image_raw", "sensor_msgs/Image", f.stamp, image(f.stamp, seq, frame, W, H, "mono8", 1, grey));
-  w.topics.write("/storm/camera_instances", "sensor_msgs/Image", f.stamp, image(f.stamp, seq, frame, W, H, "16UC1", 2, inst));
-  w.topics.write("/tf", "tf2_msgs/TFMessage", f.stamp, encode_tf({transform(f.stamp, w.o.world_frame, frame, f.T_world_camera)}));
+  const CameraMessages m = camera_messages(f);
+  w.topics.write("/camera/depth/image_rect_raw", "sensor_msgs/Image", f.stamp, m.depth);
+  w.topics.write("/camera/depth/camera_info", "sensor_msgs/CameraInfo", f.stamp, m.info);
+  w.topics.write("/camera/color/image_raw", "sensor_msgs/Image", f.stamp, m.grey);
+  w.topics.write("/storm/camera_instances", "sensor_msgs/Image", f.stamp, m.instances);
+  w.topics.write("/tf", "tf2_msgs/TFMessage", f.stamp,
+                 encode_tf({transform(f.stamp, w.o.world_frame, kCameraFrame, f.T_world_camera, static_cast<uint32_t>(f.index))}));
 }
 
 void SimMcapWriter::finish() { impl_->w.finish(); }

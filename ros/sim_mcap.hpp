@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "harness/result.hpp"
-#include "ros/bag_writer.hpp"  // SimBagOptions (no ROS in that header)
+#include "ros/sim_messages.hpp"
 #include "sim/camera.hpp"
 #include "sim/scan.hpp"
 
@@ -14,15 +14,15 @@ namespace storm::rosio {
 
 /// The same topics as SimBagWriter's (ros/bag_writer.hpp), in ROS 2's types and CDR, and /tf as
 /// world -> base_link (the sensor's pose) with /tf_static base_link -> livox_frame (the mount).
-class SimMcapWriter {
+class SimMcapWriter final : public SimRecorder {
  public:
   SimMcapWriter(std::filesystem::path file, SimBagOptions options, const std::string& library);
-  ~SimMcapWriter();
+  ~SimMcapWriter() override;
   SimMcapWriter(const SimMcapWriter&) = delete;
   SimMcapWriter& operator=(const SimMcapWriter&) = delete;
-  void write(const sim::Scan& scan);
-  void write_camera(const sim::CameraFrame& frame);
-  void finish();
+  void write(const sim::Scan& scan) override;
+  void write_camera(const sim::CameraFrame& frame) override;
+  void finish() override;
 
  private:
   struct Impl;

@@ -7,8 +7,26 @@
 #include <cmath>
 
 #include "harness/source.hpp"
+#include "sim_helpers.hpp"
 
 namespace storm::test {
+
+/// `storm simulate scenarios/SCENARIO.yaml --seconds S --format FORMAT EXTRA` into a fresh temp
+/// folder `name`: the one file it wrote with extension `ext` (".bag", ".mcap").
+inline std::filesystem::path simulated_recording(const std::string& scenario, double seconds, const std::string& name,
+                                                 const std::string& format, const std::string& ext,
+                                                 const std::string& extra = "") {
+  const auto dir = temp_dir(name);
+  const auto [rc, out] = shell("simulate " + std::string(STORM_SOURCE_DIR) + "/scenarios/" + scenario +
+                               ".yaml --quiet --seconds " + std::to_string(seconds) + " --format " + format + " " +
+                               extra + " --out " + dir.string());
+  INFO(out);
+  REQUIRE(rc == 0);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ext) return e.path();
+  FAIL("no " << ext << " in " << dir);
+  return {};
+}
 
 /// Points identical, stamps within 1 ns (ROS time is whole ns), poses within 1 nm, the same truth;
 /// `byte_intensity`: the recording keeps intensity as a uint8 (CustomMsg's reflectivity).

@@ -31,15 +31,7 @@ const std::string kSrc = STORM_SOURCE_DIR;
 
 std::filesystem::path simulated_bag(const std::string& scenario, double seconds, const std::string& name,
                                     const std::string& extra = "") {
-  const auto dir = test::temp_dir(name);
-  const auto [rc, out] = test::shell("simulate " + kSrc + "/scenarios/" + scenario + ".yaml --quiet --seconds " +
-                                     std::to_string(seconds) + " --format rosbag " + extra + " --out " + dir.string());
-  INFO(out);
-  REQUIRE(rc == 0);
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".bag") return e.path();
-  FAIL("no bag in " << dir);
-  return {};
+  return test::simulated_recording(scenario, seconds, name, "rosbag", ".bag", extra);
 }
 }  // namespace
 

@@ -171,16 +171,8 @@ namespace {
 const std::string kSrc = STORM_SOURCE_DIR;
 
 std::filesystem::path simulated_mcap(const std::string& scenario, double seconds, const std::string& name,
-                                     const std::string& extra = "") {
-  const auto dir = test::temp_dir(name);
-  const auto [rc, out] = test::shell("simulate " + kSrc + "/scenarios/" + scenario + ".yaml --quiet --seconds " +
-                                     std::to_string(seconds) + " --format mcap " + extra + " --out " + dir.string());
-  INFO(out);
-  REQUIRE(rc == 0);
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".mcap") return e.path();
-  FAIL("no .mcap in " << dir);
-  return {};
+                                    const std::string& extra = "") {
+  return test::simulated_recording(scenario, seconds, name, "mcap", ".mcap", extra);
 }
 
 std::map<std::string, uint64_t> topic_counts(const std::filesystem::path& file) {
