@@ -44,8 +44,8 @@ class Detector {
 /// The full STORM's GridNet: where its weights are and how its grid becomes 2D detections.
 struct GridNetUse {
   std::string model = "models/gridnet.pt";  // relative: from the working folder, else the source tree
-  double threshold = 0.6;                   // dynamic probability of a cell (chosen on the val split)
-  int min_cells = 3;                        // cells of a component to make a 2D detection
+  double threshold = 0.5;                   // dynamic probability of a cell (chosen on the val split)
+  int min_cells = 2;                        // cells of a component to make a 2D detection
   double peak_radius = 0;                   // m: split components at peaks this far apart (0: never; storm: 0.5)
   int threads = 1;                          // LibTorch threads of the GridNet thread
 };

@@ -113,8 +113,8 @@ lvdot-nc:              # lvdot and lvdot-lidar read the same section: the origin
 storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus GridNet's
   gridnet:
     model: models/gridnet.pt   # relative: from the working folder, then the source tree
-    threshold: 0.6             # dynamic probability of a cell
-    min_cells: 3               # cells of a component to make a 2D detection
+    threshold: 0.5             # dynamic probability of a cell
+    min_cells: 2               # cells of a component to make a 2D detection
     peak_radius: 0.5           # m: components split at probability peaks this far apart (0: never)
     threads: 1                 # LibTorch threads of the GridNet thread
   tracker:
