@@ -48,6 +48,8 @@ static VerbOptions train_verb_options() {
   add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("2"));
   add("max-minutes", "stop after the epoch that passes this wall time", cxxopts::value<double>());
   add("resume", "continue from <out>.ckpt");
+  add("init", "start from this model's weights, not random ones (fine-tuning on new data; the flags must make "
+      "its network: --stride, --free-space, --unaligned)", cxxopts::value<std::string>());
   add("small-movers", "weigh the target cells of movers seen in fewer than N cells by N / cells (0: the paper's loss)",
       cxxopts::value<int>()->default_value("0"));
   add("small-weight", "the largest such weight", cxxopts::value<double>()->default_value("4"));
@@ -72,6 +74,10 @@ static models::TrainOptions train_options(const cxxopts::ParseResult& r, models:
   o.seed = r["seed"].as<uint64_t>();
   o.threads = r["threads"].as<int>();
   o.resume = r.count("resume") > 0;
+  if (r.count("init")) {
+    o.init = r["init"].as<std::string>();
+    if (!fs::is_regular_file(o.init)) throw InputError(fmt::format("--init {}: no such model file", o.init));
+  }
   if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
   if (r.count("unaligned")) config.aligned = 0;
   if (r.count("free-space")) config.bev.free_space = 1;

@@ -128,6 +128,13 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
           "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}): resume with "
           "the flags it was started with",
           ckpt, config_string(model.config()), small_cells, small_weight));
+  } else if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
+    GridNet start = GridNet::load(o.init);
+    if (config_string(start.config()) != config_string(config))
+      throw ModelError(fmt::format("{}: a network of {}, where this run's flags make {}: start from a model of the "
+                                   "same network (its stride, free-space and alignment flags)",
+                                   o.init, config_string(start.config()), config_string(config)));
+    model = std::move(start);
   }
   std::mt19937_64 rng(o.seed);
   size_t seen = 0;
@@ -161,7 +168,8 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
                                   o.epochs, v.iou, v.precision, v.recall,
                                   o.small_cells > 1 ? fmt::format("; small movers {} cells, weight <= {}",
                                                                   o.small_cells, o.small_weight)
-                                                    : ""));
+                                                    : "") +
+                                     (o.init.empty() ? "" : fmt::format("; from {}", fs::path(o.init).filename().string())));
     }
     model.save(ckpt, fmt::format("{} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight), true);
     if (o.log)

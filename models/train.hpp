@@ -17,6 +17,8 @@ struct TrainOptions {
   uint64_t seed = 1;
   int threads = 2;
   bool resume = false;                             // continue from <out>.ckpt
+  std::string init;                                // start from this model's weights (fine-tuning; its network
+                                                   // must be the one the flags make); a checkpoint to resume wins
   double max_minutes = 0;                          // > 0: stop after the epoch that passes it
   // Movers with few returns weigh more (models::small_mover_weights): a target cell of a component
   // of n cells weighs clamp(small_cells / n, 1, small_weight). small_cells 0: the paper's loss.

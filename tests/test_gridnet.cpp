@@ -317,6 +317,37 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   models::make_sample(c, s.scans, 9, 3, pil, vel);
   const auto batch = models::make_batch(c, {pil}, {vel});
   CHECK(ma.predict(batch) == mb.predict(batch));
+  // --init: fine-tuning starts from a trained model's weights. At a learning rate far below a float's
+  // step, an epoch from a keeps a's outputs, where the same epoch from random weights does not; a
+  // network of other flags is refused before any training.
+  const std::string f = (dir / "f.pt").string(), g = (dir / "g.pt").string();
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 1 --threads 1 --quiet --lr 1e-12 --init " + a +
+                                  " --out " + f);
+  REQUIRE(rc == 0);
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 1 --threads 1 --quiet --lr 1e-12 --out " + g);
+  REQUIRE(rc == 0);
+  auto m0 = models::GridNet::load(a), mf = models::GridNet::load(f), mg = models::GridNet::load(g);
+  CHECK(mf.card().find("from a.pt") != std::string::npos);
+  const auto p0 = m0.predict(batch), pf = mf.predict(batch), pg = mg.predict(batch);
+  REQUIRE(p0.size() == 1);
+  REQUIRE(pf.size() == 1);
+  REQUIRE(pf[0].size() == p0[0].size());
+  double kept = 0, random = 0;
+  for (size_t k = 0; k < p0[0].size(); ++k) {
+    kept = std::max(kept, static_cast<double>(std::abs(pf[0][k] - p0[0][k])));
+    random = std::max(random, static_cast<double>(std::abs(pg[0][k] - p0[0][k])));
+  }
+  INFO("from a: " << kept << ", from random weights: " << random);
+  CHECK(random > 0.01);  // two epochs on a tiny dataset moved the outputs this far
+  CHECK(kept < random / 100);
+  std::tie(rc, out) = test::shell("train " + data + " --epochs 1 --threads 1 --quiet --stride 2 --init " + a +
+                                  " --out " + (dir / "h.pt").string());
+  CHECK(rc == 2);
+  CHECK(out.find("start from a model of the same network") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "h.pt"));
+  std::tie(rc, out) = test::shell("train " + data + " --init " + (dir / "none.pt").string() + " --out " + f);
+  CHECK(rc == 2);
+  CHECK(out.find("none.pt: no such model file") != std::string::npos);
   // A seed in two splits would leak a layout from training into evaluation.
   test::write_text(dir / "leak.yaml", "seconds: 1.0\nsplits:\n  train:\n    - {scenario: " + src +
                                           "/scenarios/ci/human_04_short.yaml, seeds: [5]}\n  test:\n"
