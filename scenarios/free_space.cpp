@@ -117,7 +117,8 @@ std::optional<std::vector<Vec2>> FreeSpace::plan(const Vec2& a, const Vec2& b) c
   std::vector<Vec2> cells;
   for (int c = goal; c != start; c = parent[static_cast<size_t>(c)])
     cells.push_back(centre(c % nx_, c / nx_));
-  std::reverse(cells.begin(), cells.end());
+  cells.push_back(centre(ax, ay));  // a to its own cell's centre stays in that cell: a diagonal
+  std::reverse(cells.begin(), cells.end());  // first step from a off-centre start may cut a blocked corner
   // Line of sight: from each kept point, jump to the farthest cell still visible.
   std::vector<Vec2> path{a};
   cells.push_back(b);
@@ -125,7 +126,7 @@ std::optional<std::vector<Vec2>> FreeSpace::plan(const Vec2& a, const Vec2& b) c
   while (i < cells.size()) {
     size_t j = cells.size() - 1;
     while (j > i && !segment_free(path.back(), cells[j])) --j;
-    if (!segment_free(path.back(), cells[j])) return std::nullopt;  // cannot happen on a grid path
+    if (!segment_free(path.back(), cells[j])) return std::nullopt;  // cannot happen: neighbours' centres see each other
     path.push_back(cells[j]);
     i = j + 1;
   }

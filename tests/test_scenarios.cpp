@@ -383,3 +383,58 @@ TEST_CASE("squeeze: scenario keys, ranges and errors", "[scenarios][human][error
                     Catch::Contains("squeeze.speed") && Catch::Contains("0.05"));
   CHECK_THROWS_WITH(parse(head + "squeeze: {within: 1.5, speed: 0.5, pace: 1}}\n"), Catch::Contains("pace"));
 }
+
+TEST_CASE("free space: any two random free points are joined by a free route, as random_free promises",
+          "[scenarios][paths]") {
+  // A* runs over 5 cm cells and its route starts at the exact point: a diagonal first step from a
+  // start near its cell's corner could cut a blocked corner, and plan() found no route between
+  // two points of one region (a 0.5 m box on a random path among 16 obstacles, seed 2112, was an
+  // error). The route now leaves through its start cell's centre.
+  const auto built = scenarios::build_scenario(
+      scenarios::load_scenario((kScenarios / "training/train_31_rest.yaml").string()));
+  for (const double clearance : {0.26, 0.37}) {
+    const scenarios::FreeSpace space(10.0, 10.0, built.obstacles, clearance);
+    sim::Rng rng(11, 3);
+    int failed = 0;
+    for (int k = 0; k < 400; ++k) {
+      const auto a = space.random_free(rng), b = space.random_free(rng);
+      REQUIRE(a);
+      REQUIRE(b);
+      const auto route = space.plan(*a, *b);
+      if (!route) {
+        ++failed;
+        continue;
+      }
+      REQUIRE(route->size() >= 2);
+      CHECK((route->front() - *a).norm() == 0.0);
+      CHECK((route->back() - *b).norm() == 0.0);
+      for (size_t j = 1; j < route->size(); ++j) CHECK(space.segment_free((*route)[j - 1], (*route)[j]));
+    }
+    INFO("clearance " << clearance);
+    CHECK(failed == 0);
+  }
+}
+
+TEST_CASE("a box on a random path among obstacles: every goal reachable, the box never in an obstacle",
+          "[scenarios][box]") {
+  auto spec = scenarios::load_scenario((kScenarios / "training/train_16_rest.yaml").string());
+  const auto box = parse("name: b\nactors:\n  - {kind: box, size: [0.5, 0.4, 0.4], speed: 3.0, path: {type: random, "
+                         "goals: 60}}\n")
+                       .actors;
+  spec.actors.push_back(box.front());  // beside the world's two walkers: actors[2], as it failed
+  spec.seed = 2112;
+  const auto built = scenarios::build_scenario(spec);
+  REQUIRE(built.world.bodies().size() == 3);
+  const sim::Body& body = built.world.body(3);
+  REQUIRE(body.kind == "box");
+  double closest = 1e9, travelled = 0;
+  sim::Vec3 last = body.parts[0].trajectory->pose(0.0).translation();
+  for (double t = 0; t <= spec.duration; t += 0.05) {
+    INFO("t = " << t);
+    REQUIRE_FALSE(body_hits_obstacle(body, built.obstacles, t, closest));
+    const sim::Vec3 p = body.parts[0].trajectory->pose(t).translation();
+    travelled += (p - last).head<2>().norm();
+    last = p;
+  }
+  CHECK(travelled > 0.9 * 3.0 * spec.duration);  // at its speed all along: 60 goals outlast the run
+}
