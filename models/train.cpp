@@ -91,6 +91,37 @@ CellScores score(const GridNetConfig& c, GridNet& model, const Loaded& l, int ba
   return s;
 }
 
+// The network a run starts from: a checkpoint to resume (with the epochs it has done and its best
+// validation IoU), else the model to fine-tune (--init), else random weights.
+GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const std::string& ckpt, int& first_epoch,
+                       double& best_iou) {
+  if (o.resume && fs::exists(ckpt)) {
+    GridNet model = GridNet::load(ckpt);
+    std::istringstream card(model.card());
+    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight>]".
+    int small_cells = 0;
+    double small_weight = 1;
+    card >> first_epoch >> best_iou >> small_cells >> small_weight;
+    const bool same_loss = (small_cells > 1 ? small_cells : 0) == (o.small_cells > 1 ? o.small_cells : 0) &&
+                           (o.small_cells <= 1 || small_weight == o.small_weight);
+    if (config_string(model.config()) != config_string(config) || !same_loss)
+      throw ModelError(fmt::format(
+          "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}): resume with "
+          "the flags it was started with",
+          ckpt, config_string(model.config()), small_cells, small_weight));
+    return model;
+  }
+  if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
+    GridNet model = GridNet::load(o.init);
+    if (config_string(model.config()) != config_string(config))
+      throw ModelError(fmt::format("{}: a network of {}, where this run's flags make {}: start from a model of the "
+                                   "same network (its stride, free-space and alignment flags)",
+                                   o.init, config_string(model.config()), config_string(config)));
+    return model;
+  }
+  return GridNet(config, o.seed);
+}
+
 }  // namespace
 
 CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch) {
@@ -108,34 +139,12 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
   const Loaded val = load_split(root / "val", config);
   if (train.samples.empty())
     throw DatasetError(fmt::format("{}/train: no complete sequences", dataset));
-  GridNet model(config, o.seed);
   TrainReport rep;
-  rep.parameters = model.parameters();
   int first_epoch = 0;
-  const std::string ckpt = out + ".ckpt";
   double best_iou = -1;
-  if (o.resume && fs::exists(ckpt)) {
-    model = GridNet::load(ckpt);
-    std::istringstream card(model.card());
-    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight>]".
-    int small_cells = 0;
-    double small_weight = 1;
-    card >> first_epoch >> best_iou >> small_cells >> small_weight;
-    const bool same_loss = (small_cells > 1 ? small_cells : 0) == (o.small_cells > 1 ? o.small_cells : 0) &&
-                           (o.small_cells <= 1 || small_weight == o.small_weight);
-    if (config_string(model.config()) != config_string(config) || !same_loss)
-      throw ModelError(fmt::format(
-          "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}): resume with "
-          "the flags it was started with",
-          ckpt, config_string(model.config()), small_cells, small_weight));
-  } else if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
-    GridNet start = GridNet::load(o.init);
-    if (config_string(start.config()) != config_string(config))
-      throw ModelError(fmt::format("{}: a network of {}, where this run's flags make {}: start from a model of the "
-                                   "same network (its stride, free-space and alignment flags)",
-                                   o.init, config_string(start.config()), config_string(config)));
-    model = std::move(start);
-  }
+  const std::string ckpt = out + ".ckpt";
+  GridNet model = starting_model(o, config, ckpt, first_epoch, best_iou);
+  rep.parameters = model.parameters();
   std::mt19937_64 rng(o.seed);
   size_t seen = 0;
   double train_s = 0;
