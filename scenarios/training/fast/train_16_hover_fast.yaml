@@ -1,0 +1,22 @@
+name: train_16_hover_fast
+description: >-
+  GridNet's training worlds with fast floor movers (an experiment, issue 35: models/recipe-fast.yaml): 3 people walk among 16 obstacles, the sensor's quadcopter holding position at 1 m (5 cm RMS wander).
+seed: 17
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 16, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 1.2}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 1.0], rpy: [0, 0, 0]}
+  keep_out: 1.0
+  motion: {type: flight, hover: 0.05}
+actors:
+  - {kind: human, height: 1.64, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.62, speed: 1.2, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.74, speed: 1.1, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: box, size: [0.5, 0.4, 0.4], speed: 3.0, path: {type: random, goals: 60}, start: 1.0}
+  - {kind: box, size: [0.3, 0.3, 0.3], speed: 5.0, path: {type: random, goals: 100}, start: 3.0}

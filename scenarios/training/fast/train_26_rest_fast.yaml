@@ -1,0 +1,22 @@
+name: train_26_rest_fast
+description: >-
+  GridNet's training worlds with fast floor movers (an experiment, issue 35: models/recipe-fast.yaml): 4 people walk among 26 obstacles, the sensor resting on a quadcopter at the room centre (the paper's setting).
+seed: 27
+duration: 40.0
+burn_in: 2.0
+room:
+  size: [10.0, 10.0, 3.0]
+obstacles:
+  random: {count: 26, kinds: [table, pillar, panel], layout: lab, group: 0.5, surround: 1.0,
+           min_gap: 0.5, keep_clear: 0.8}
+sensor:
+  model: mid360
+  mount: {at: [0.0, 0.0, 0.5], rpy: [0, 0, 0]}
+  motion: {type: static}
+actors:
+  - {kind: human, height: 1.76, speed: 0.9, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}}
+  - {kind: human, height: 1.62, speed: 0.8, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 2.0}
+  - {kind: human, height: 1.6, speed: 0.6, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 4.0}
+  - {kind: human, height: 1.62, speed: 1.4, squeeze: {within: 1.5, speed: 0.2}, path: {type: roam}, start: 6.0}
+  - {kind: box, size: [0.5, 0.4, 0.4], speed: 3.0, path: {type: random, goals: 60}, start: 1.0}
+  - {kind: box, size: [0.3, 0.3, 0.3], speed: 5.0, path: {type: random, goals: 100}, start: 3.0}
