@@ -151,13 +151,9 @@ void add_box(BuiltScenario& b, size_t i, const std::vector<Obstacle>& keep_out, 
   if (a.path.type == "waypoints") {
     std::tie(points, origins) = floor_waypoints(space, a, who);
   } else {
-    for (int k = 0; k <= a.path.goals; ++k) {  // each goal free and reachable from the one before
-      std::optional<Vec2> p;
-      for (int attempt = 0; attempt < 200 && !p; ++attempt) {
-        p = space.random_free(rng);
-        if (p && !points.empty() && !space.plan(points.back(), *p)) p.reset();
-      }
-      if (!p) fail(a.path.origin, who + ": no reachable free goal found (the room is too full for the box)");
+    for (int k = 0; k <= a.path.goals; ++k) {  // any two random_free points reach each other
+      const auto p = space.random_free(rng);
+      if (!p) fail(a.path.origin, who + ": no free goal found");
       points.push_back(*p);
       origins.push_back(a.path.origin);
     }
