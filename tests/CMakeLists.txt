@@ -20,6 +20,7 @@ add_executable(storm_tests
   test_fault_points.cpp
   test_fault_recordings.cpp
   test_gridnet.cpp
+  test_gridnet_shipped.cpp
   test_bev_blobs.cpp
   test_gridnet_input.cpp
   test_gridnet_free_space.cpp
@@ -33,6 +34,7 @@ add_executable(storm_tests
   test_report.cpp
   test_motion_segmenter.cpp
   test_scenarios.cpp
+  test_walkers.cpp
   test_storm_ng.cpp
   test_simulator.cpp
   test_slurm.cpp
