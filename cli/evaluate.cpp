@@ -1,13 +1,17 @@
 // storm evaluate: GridNet measured where it matters (issue 17): cell scores against the dataset's
 // targets, blobs and false blobs per scan, and the share of storm-ng's missed visible movers that
 // a GridNet blob would recover, on the validation and test splits of a dataset.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 #include <filesystem>
 
 #include <fmt/format.h>
 #include <cxxopts.hpp>
 
 #include "detector/detector.hpp"
+#include "common/atomic_file.hpp"
 #include "cli/cli.hpp"
 #include "cli/options.hpp"
 #include "harness/progress.hpp"
@@ -30,7 +34,18 @@ struct EvalCounts {
   size_t far_blobs = 0;                      // false and more than 1 m from every actor, moving or not
   size_t visible = 0, ng_missed = 0, recovered = 0, ng_hit = 0;
   size_t few_missed = 0, few_recovered = 0;  // of the misses, movers with fewer than kFewReturns returns
+  // --peaks: storm-ng's misses by GridNet's highest cell within the gate (bins of kPeakBins), the
+  // misses with a cell at the threshold within kNear but none within the gate, and for those the
+  // offset of the nearest such cell along the mover's motion (m; < 0: behind it).
+  std::array<size_t, 5> peak_bins{};
+  size_t displaced = 0;
+  std::vector<double> offsets;
+  std::string rows;  // --frames: one CSV row per visible mover and scan
   EvalCounts& operator+=(const EvalCounts& o) {
+    for (size_t b = 0; b < peak_bins.size(); ++b) peak_bins[b] += o.peak_bins[b];
+    displaced += o.displaced;
+    offsets.insert(offsets.end(), o.offsets.begin(), o.offsets.end());
+    rows += o.rows;
     scans += o.scans, tp += o.tp, fp += o.fp, fn += o.fn, blobs += o.blobs, false_blobs += o.false_blobs;
     far_blobs += o.far_blobs, visible += o.visible, ng_missed += o.ng_missed, recovered += o.recovered;
     ng_hit += o.ng_hit, few_missed += o.few_missed, few_recovered += o.few_recovered;
@@ -41,13 +56,43 @@ struct EvalCounts {
 // A mover seen by fewer returns than this is a "few" miss: under the occupancy grid's clusters,
 // and one or two cells in GridNet's grid.
 constexpr int kFewReturns = 10;
+// --peaks' bins of the highest cell probability within the gate: [0, 0.1), [0.1, 0.3), [0.3, 0.5),
+// [0.5, the threshold), at or over the threshold (a blob under --min-cells, or one the gate misses).
+constexpr std::array<double, 4> kPeakEdges{0.1, 0.3, 0.5};
+constexpr double kNear = 1.5;  // m: a cell at the threshold this near a miss, outside the gate, is displaced
+
+// GridNet's answer around one missed mover: its peak within the gate, and whether (and where
+// along the motion) a cell at the threshold lies within kNear but outside the gate.
+double peak_near_miss(const models::BevConfig& bev, const Eigen::Vector2d& center, const std::vector<float>& prob,
+                      const TruthObject& t, double threshold, double gate, EvalCounts& n) {
+  const Eigen::Vector2d at = t.center.head<2>();
+  double peak = 0, nearest = kNear;
+  Eigen::Vector2d nearest_at = at;
+  for (size_t c = 0; c < prob.size(); ++c) {
+    const Eigen::Vector2d q = models::cell_center(bev, center, static_cast<int64_t>(c));
+    const double d = (q - at).norm();
+    if (d > kNear) continue;
+    if (d <= gate) peak = std::max(peak, static_cast<double>(prob[c]));
+    if (prob[c] >= static_cast<float>(threshold) && d < nearest) nearest = d, nearest_at = q;
+  }
+  size_t bin = 0;
+  while (bin < 3 && peak >= kPeakEdges[bin]) ++bin;
+  if (bin == 3 && peak >= threshold) bin = 4;
+  ++n.peak_bins[bin];
+  if (nearest > gate && nearest < kNear) {
+    ++n.displaced;
+    const Eigen::Vector2d v = t.velocity.head<2>();
+    n.offsets.push_back(v.norm() > 0 ? (nearest_at - at).dot(v.normalized()) : 0.0);
+  }
+  return peak;
+}
 
 double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
 
 // One sequence: storm-ng and GridNet side by side on its frames (the first `skip` frames are the
 // maps' warm-up and are not counted).
 void evaluate_sequence(const fs::path& dir, models::GridNet& net, double threshold, int min_cells,
-                       double gate, uint64_t skip, EvalCounts& n) {
+                       double gate, uint64_t skip, bool peaks, bool frames, EvalCounts& n) {
   SourceInfo info;
   auto src = recorded_source(dir, info);
   if (!src->has_truth()) throw InputError(fmt::format("{}: no truth.csv: not a dataset sequence", dir.string()));
@@ -86,15 +131,20 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
     for (const auto* t : moving) {
       if (t->returns == 0) continue;  // hidden: nobody's miss
       ++n.visible;
-      bool hit = false;
+      bool hit = false, rec = false;
       for (const auto& tr : tracks) hit = hit || xy_dist(t->center, tr.position.head<2>()) <= gate;
+      for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
+      EvalCounts scratch;  // a hit's peak is written to --frames, not counted in --peaks
+      const double peak = peaks || frames ? peak_near_miss(bev, center, prob, *t, threshold, gate, hit ? scratch : n) : 0;
+      if (frames)
+        n.rows += fmt::format("{},{},{:.6f},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.3f},{}\n", dir.filename().string(), k,
+                              f.frame.stamp, t->id, t->kind, t->center.x(), t->center.y(), t->center.z(),
+                              t->velocity.norm(), t->returns, hit ? 1 : 0, peak, rec ? 1 : 0);
       if (hit) {
         ++n.ng_hit;
         continue;
       }
       ++n.ng_missed;
-      bool rec = false;
-      for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
       n.recovered += rec;
       if (t->returns < kFewReturns) ++n.few_missed, n.few_recovered += rec;
     }
@@ -102,6 +152,28 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
 }
 
 double ratio(size_t a, size_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+// --peaks: where GridNet's answer stands at storm-ng's misses, per split (and sequence).
+void peak_table(const std::string& split, std::vector<std::pair<std::string, EvalCounts>>& each, EvalCounts& all,
+                double threshold, bool per_sequence) {
+  fmt::print("  storm-ng's misses by GridNet's highest cell within the gate; displaced: a cell at {} within 1.5 m, "
+             "none within the gate\n", threshold);
+  fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>10} {:>14}\n", "", "misses", "<0.1", "0.1-0.3",
+             "0.3-0.5", "0.5-thr", ">=thr", "displaced", "offset median");
+  const auto line = [](const std::string& what, EvalCounts& n) {
+    std::string median = "-";
+    if (!n.offsets.empty()) {
+      auto mid = n.offsets.begin() + static_cast<std::ptrdiff_t>(n.offsets.size() / 2);
+      std::nth_element(n.offsets.begin(), mid, n.offsets.end());
+      median = fmt::format("{:+.2f} m", *mid);
+    }
+    fmt::print("  {:<22} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>10} {:>14}\n", what.substr(0, 22), n.ng_missed,
+               n.peak_bins[0], n.peak_bins[1], n.peak_bins[2], n.peak_bins[3], n.peak_bins[4], n.displaced, median);
+  };
+  if (per_sequence)
+    for (auto& [name, one] : each) line(name, one);
+  line(split, all);
+}
 
 }  // namespace
 
@@ -126,6 +198,12 @@ static VerbOptions evaluate_verb_options() {
   add("skip", "first frames of each sequence left out (the maps' warm-up)", cxxopts::value<uint64_t>()->default_value("20"));
   add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
   add("per-sequence", "a row per sequence too");
+  add("peaks", "a second table: storm-ng's misses by GridNet's highest cell within --gate, and the\n"
+      "misses with a cell at --threshold within 1.5 m but outside the gate (displaced), with the\n"
+      "median offset of that cell along the mover's motion (< 0: behind it)");
+  add("frames", "write a CSV here: per scan and visible mover, storm-ng's hit (a track within --gate), "
+      "GridNet's\nhighest cell within the gate and whether a blob is within it",
+      cxxopts::value<std::string>());
   add("quiet", "no progress bar");
   add("dataset", "dataset folder", cxxopts::value<std::vector<std::string>>());
   opts.positional("dataset", "DATASET");
@@ -148,7 +226,8 @@ int cmd_evaluate(int argc, char** argv) {
   const std::vector<std::string> splits = split_list(r["splits"].as<std::string>());
   fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);
-  const bool per_sequence = r.count("per-sequence") > 0;
+  const bool per_sequence = r.count("per-sequence") > 0, peaks = r.count("peaks") > 0, frames = r.count("frames") > 0;
+  std::string csv = "sequence,frame,stamp,truth_id,kind,x,y,z,speed,returns,ng_hit,peak,blob\n";
   const auto row = [](const std::string& what, const EvalCounts& n) {
     fmt::print(
         "{:<24} {:>6} {:>6.3f} {:>6.3f} {:>6.3f} {:>8.2f} {:>8.2f} {:>6.2f} {:>8} {:>8} {:>5} {:>4.0f}% {:>6} {:>5}\n",
@@ -166,7 +245,7 @@ int cmd_evaluate(int argc, char** argv) {
     std::vector<std::pair<std::string, EvalCounts>> each;
     for (const auto& dir : seqs) {
       EvalCounts one;
-      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), one);
+      evaluate_sequence(dir, net, threshold, min_cells, gate, r["skip"].as<uint64_t>(), peaks, frames, one);
       n += one;
       each.emplace_back(dir.filename().string(), one);
       bar.advance();
@@ -175,6 +254,13 @@ int cmd_evaluate(int argc, char** argv) {
     if (per_sequence)
       for (const auto& [name, one] : each) row("  " + name, one);
     row(split, n);
+    if (peaks) peak_table(split, each, n, threshold, per_sequence);
+    csv += n.rows;
+  }
+  if (frames) {
+    const fs::path out = r["frames"].as<std::string>();
+    common::write_file_atomic(out, csv);
+    fmt::print("per scan and mover: {}\n", out.string());
   }
   return 0;
 }

@@ -2,6 +2,11 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "detector/detector.hpp"
 #include "harness/frame_from_scan.hpp"
@@ -80,4 +85,70 @@ TEST_CASE("storm, the full detector, tracks a walker with the shipped model and 
   }
   CHECK(double(found) >= 0.85 * double(scored));
   CHECK(grid_ms > 0);  // GridNet ran, in its thread, every frame
+}
+
+// storm evaluate --peaks --frames: the peak table's bins partition storm-ng's misses, and the
+// per-mover CSV is the same count, scan by scan (a quadcopter among obstacles: storm-ng, keeping
+// clusters of 20 points, misses it often).
+TEST_CASE("storm evaluate --peaks and --frames account for every missed mover", "[gridnet][shipped][cli]") {
+  const auto dir = test::temp_dir("evaluate_peaks");
+  test::write_text(dir / "recipe.yaml", "name: peaks\nseconds: 8.0\nsplits:\n  val:\n    - {scenario: " +
+                                            std::string(STORM_SOURCE_DIR) +
+                                            "/scenarios/ci/quad_11_short.yaml, seeds: [3]}\n");
+  const std::string data = (dir / "data").string(), csv = (dir / "frames.csv").string();
+  REQUIRE(test::shell(fmt::format("dataset {} --quiet --out {}", (dir / "recipe.yaml").string(), data)).first == 0);
+  const auto [rc, out] = test::shell(fmt::format(
+      "evaluate {} --model {} --splits val --threshold 0.5 --min-cells 2 --skip 10 --peaks --frames {} --quiet", data,
+      kModel, csv));
+  INFO(out);
+  REQUIRE(rc == 0);
+  // The first table's row: split scans IoU P R blobs/s false/s far/s visible "ng miss" recovered ...
+  const auto row = [&out](const std::string& head) {
+    std::istringstream lines(out);
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string first;
+      words >> first;
+      if (first != head) continue;
+      std::vector<std::string> cells;
+      for (std::string w; words >> w;) cells.push_back(w);
+      return cells;
+    }
+    return std::vector<std::string>{};
+  };
+  const auto first = row("val");  // the first "val" line is the counts' row, the second the peaks'
+  REQUIRE(first.size() >= 10);
+  const long visible = std::stol(first[7]), missed = std::stol(first[8]);
+  std::istringstream lines(out);
+  std::string line;
+  std::vector<long> peaks;
+  for (int seen = 0; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string head;
+    words >> head;
+    if (head == "val" && ++seen == 2)
+      for (std::string w; words >> w && peaks.size() < 7;) peaks.push_back(std::stol(w));
+  }
+  REQUIRE(peaks.size() == 7);  // misses, five bins, displaced
+  CHECK(peaks[0] == missed);
+  CHECK(peaks[1] + peaks[2] + peaks[3] + peaks[4] + peaks[5] == missed);
+  CHECK(peaks[4] == 0);  // [0.5, the threshold) is empty at threshold 0.5
+  CHECK(missed > 0);
+  // The CSV: a row per visible mover and scan; its misses and their peaks are the tables' counts.
+  std::istringstream rows(test::read_file(csv));
+  REQUIRE(std::getline(rows, line));
+  CHECK(line == "sequence,frame,stamp,truth_id,kind,x,y,z,speed,returns,ng_hit,peak,blob");
+  long n = 0, misses = 0, over = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    REQUIRE(f.size() == 13);
+    ++n;
+    if (f[10] == "0") ++misses, over += std::stod(f[11]) >= 0.5;
+  }
+  CHECK(n == visible);
+  CHECK(misses == missed);
+  CHECK(over == peaks[5]);
 }
