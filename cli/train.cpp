@@ -53,6 +53,8 @@ static VerbOptions train_verb_options() {
   add("small-movers", "weigh the target cells of movers seen in fewer than N cells by N / cells (0: the paper's loss)",
       cxxopts::value<int>()->default_value("0"));
   add("small-weight", "the largest such weight", cxxopts::value<double>()->default_value("4"));
+  add("thin-movers", "in this share of the training samples every actor keeps only 5-40 % of its returns "
+      "(sparse movers: far, hidden, dark); 0: off", cxxopts::value<double>()->default_value("0"));
   add("unaligned", "each scan of the history in the grid of its own sensor position, not the current one's "
       "(the comparison for the ego-aligned input; a model file says which it takes)");
   add("stride", "scans between two of GridNet's T = 3 (1: the last three; 3: 0.6 s of history at 10 Hz)",
@@ -90,6 +92,9 @@ static models::TrainOptions train_options(const cxxopts::ParseResult& r, models:
     throw UsageError(fmt::format("--small-movers {}: allowed 0 (off) .. 1000 cells", o.small_cells));
   if (!(o.small_weight >= 1 && o.small_weight <= 100))
     throw UsageError(fmt::format("--small-weight {}: allowed 1 .. 100", o.small_weight));
+  o.thin_movers = r["thin-movers"].as<double>();
+  if (!(o.thin_movers >= 0 && o.thin_movers <= 1))
+    throw UsageError(fmt::format("--thin-movers {}: allowed 0 (off) .. 1 (every sample)", o.thin_movers));
   if (o.epochs < 1 || o.epochs > 1000)
     throw UsageError(fmt::format("--epochs {}: allowed 1 .. 1000", o.epochs));
   if (o.batch < 1 || o.batch > 256) throw UsageError(fmt::format("--batch {}: allowed 1 .. 256", o.batch));

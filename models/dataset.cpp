@@ -52,6 +52,15 @@ std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k) {
   return pts;
 }
 
+std::vector<uint32_t> read_labels(const Sequence& s, size_t k) {
+  const fs::path f = s.dir / "labels" / fmt::format("{:06d}.label", k);
+  const std::string bin = read_all(f);
+  if (bin.size() % 4) throw DatasetError(fmt::format("{}: not whole uint32 labels", f.string()));
+  std::vector<uint32_t> labels(bin.size() / 4);
+  std::memcpy(labels.data(), bin.data(), bin.size());
+  return labels;
+}
+
 Sequence load_sequence(const fs::path& dir, const BevConfig& c, bool points) {
   Sequence s;
   s.name = dir.filename().string();

@@ -31,6 +31,9 @@ struct Sequence {
 Sequence load_sequence(const std::filesystem::path& dir, const BevConfig& config, bool points = true);
 /// Scan k's points (velodyne/NNNNNN.bin, intensity scaled back to 0..255).
 std::vector<std::array<float, 4>> read_points(const Sequence& s, size_t k);
+/// Scan k's point labels (labels/NNNNNN.label): SemanticKITTI's class in the low 16 bits (251
+/// an actor's return), the actor's id in the high 16 bits.
+std::vector<uint32_t> read_labels(const Sequence& s, size_t k);
 /// The complete sequences under `split_dir` (sub-folders with poses.txt), in name order.
 std::vector<std::filesystem::path> list_sequences(const std::filesystem::path& split_dir);
 

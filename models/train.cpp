@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -34,26 +35,52 @@ Loaded load_split(const fs::path& dir, const GridNetConfig& c) {
   return l;
 }
 
+// TrainOptions::thin_movers on one sample's window, its labels read from the dataset.
+std::vector<Eigen::Vector3d> thin_actors(const Loaded& l, size_t s, const std::vector<size_t>& scans,
+                                         std::vector<ScanInput>& window, std::mt19937_64& rng) {
+  std::vector<std::vector<uint32_t>> labels;
+  for (size_t w = 0; w < scans.size(); ++w) {
+    labels.push_back(read_labels(l.seqs[s], scans[w]));
+    if (labels.back().size() != window[w].points.size())
+      throw DatasetError(fmt::format("{}: scan {} has {} labels for {} points", l.seqs[s].dir.string(), scans[w],
+                                     labels.back().size(), window[w].points.size()));
+  }
+  return thin_actor_returns(window, labels, rng);
+}
+
+// The samples `which` as a batch. With options (training), their small-mover weights and, when
+// thin_movers is on, thinned movers drawn from `draw_seed`.
 Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::pair<size_t, size_t>>& which,
-               const TrainOptions* weights = nullptr) {
+               const TrainOptions* weights = nullptr, uint64_t draw_seed = 0) {
   std::vector<std::vector<Pillars>> pil(which.size());
   std::vector<std::vector<Eigen::Vector3d>> vel(which.size());
+  std::vector<std::vector<uint8_t>> targets;
   for (size_t i = 0; i < which.size(); ++i) {
     // The sample's window of T scans (stride apart) with their points, read from disk (scan 0
     // repeated before the start, as make_sample does).
     const auto& [s, k] = which[i];
     std::vector<ScanInput> window;
+    std::vector<size_t> scans;
     for (int t = c.history - 1; t >= 0; --t) {
       const size_t j = history_scan(k, t, c.stride);
+      scans.push_back(j);
       window.push_back(l.seqs[s].scans[j]);
       window.back().points = read_points(l.seqs[s], j);
+    }
+    targets.push_back(l.seqs[s].targets[k]);
+    std::mt19937_64 rng(draw_seed + 0x9E3779B97F4A7C15ull * (i + 1));
+    if (weights && weights->thin_movers > 0 && std::uniform_real_distribution<double>(0, 1)(rng) < weights->thin_movers) {
+      const ScanInput& now = window.back();
+      const auto kept = thin_actors(l, s, scans, window, rng);
+      const auto seen = visible_target_grid(c.bev, grid_center(c.bev, now.T_world_sensor.translation()),
+                                            now.T_world_sensor.translation(), kept);
+      for (size_t cell = 0; cell < seen.size(); ++cell) targets.back()[cell] &= seen[cell];
     }
     make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i], c.aligned == 1);
   }
   Batch b = make_batch(c.bev, pil, vel);
   b.target.clear();
-  for (const auto& [s, k] : which) {
-    const auto& t = l.seqs[s].targets[k];
+  for (const auto& t : targets) {
     b.target.insert(b.target.end(), t.begin(), t.end());
     if (weights && weights->small_cells > 1) {
       const auto w = small_mover_weights(c.bev, t, weights->small_cells, weights->small_weight);
@@ -98,17 +125,17 @@ GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const
   if (o.resume && fs::exists(ckpt)) {
     GridNet model = GridNet::load(ckpt);
     std::istringstream card(model.card());
-    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight>]".
+    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight> [<thin movers>]]".
     int small_cells = 0;
-    double small_weight = 1;
-    card >> first_epoch >> best_iou >> small_cells >> small_weight;
+    double small_weight = 1, thin = 0;
+    card >> first_epoch >> best_iou >> small_cells >> small_weight >> thin;
     const bool same_loss = (small_cells > 1 ? small_cells : 0) == (o.small_cells > 1 ? o.small_cells : 0) &&
-                           (o.small_cells <= 1 || small_weight == o.small_weight);
+                           (o.small_cells <= 1 || small_weight == o.small_weight) && thin == o.thin_movers;
     if (config_string(model.config()) != config_string(config) || !same_loss)
       throw ModelError(fmt::format(
-          "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}): resume with "
-          "the flags it was started with",
-          ckpt, config_string(model.config()), small_cells, small_weight));
+          "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}; thinned movers "
+          "{}): resume with the flags it was started with",
+          ckpt, config_string(model.config()), small_cells, small_weight, thin));
     return model;
   }
   if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
@@ -123,6 +150,32 @@ GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> thin_actor_returns(std::vector<ScanInput>& window,
+                                                const std::vector<std::vector<uint32_t>>& labels, std::mt19937_64& rng) {
+  constexpr uint32_t kActorClass = 251;  // SemanticKITTI's moving class: an actor's return (dataset labels)
+  std::map<uint32_t, double> keep;       // actor id -> its share, drawn in id order
+  for (const auto& scan : labels)
+    for (const uint32_t lab : scan)
+      if ((lab & 0xFFFFu) == kActorClass) keep.emplace(lab >> 16, 0.0);
+  std::uniform_real_distribution<double> share(kThinKeepMin, kThinKeepMax), draw(0.0, 1.0);
+  for (auto& [id, u] : keep) u = share(rng);
+  std::vector<Eigen::Vector3d> last;
+  for (size_t w = 0; w < window.size(); ++w) {
+    auto& pts = window[w].points;
+    size_t n = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const uint32_t lab = labels[w][i];
+      const bool actor = (lab & 0xFFFFu) == kActorClass;
+      if (actor && draw(rng) >= keep[lab >> 16]) continue;
+      if (actor && w + 1 == window.size())
+        last.push_back(window[w].T_world_sensor * Eigen::Vector3d(pts[i][0], pts[i][1], pts[i][2]));
+      pts[n++] = pts[i];
+    }
+    pts.resize(n);
+  }
+  return last;
+}
 
 CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch) {
   return score(model.config(), model, load_split(split_dir, model.config()), batch);
@@ -161,7 +214,9 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
       for (int i = 0; i < o.batch; ++i)
         which.push_back(train.samples[order[static_cast<size_t>(st * o.batch + i)]]);
       const double lr = o.learning_rate * (epoch + 1 == o.epochs ? 0.3 : 1.0);  // a cooler last epoch
-      const TrainStats ts = model.train_step(batch_of(config, train, which, &o), lr);
+      const uint64_t draw_seed = o.seed * 1000003ull + static_cast<uint64_t>(epoch) * 100000007ull +
+                                 static_cast<uint64_t>(st) * 8191ull;
+      const TrainStats ts = model.train_step(batch_of(config, train, which, &o, draw_seed), lr);
       sum += ts.loss;
       seen += which.size();
       if (o.progress) o.progress(st + 1, steps, sum / (st + 1));
@@ -178,9 +233,11 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
                                   o.small_cells > 1 ? fmt::format("; small movers {} cells, weight <= {}",
                                                                   o.small_cells, o.small_weight)
                                                     : "") +
+                                     (o.thin_movers > 0 ? fmt::format("; thinned movers in {} of the samples", o.thin_movers) : "") +
                                      (o.init.empty() ? "" : fmt::format("; from {}", fs::path(o.init).filename().string())));
     }
-    model.save(ckpt, fmt::format("{} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight), true);
+    model.save(ckpt, fmt::format("{} {} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight, o.thin_movers),
+               true);
     if (o.log)
       o.log(fmt::format("epoch {}/{}: train loss {:.4f}; val IoU {:.3f} precision {:.3f} recall {:.3f}{}",
                         epoch + 1, o.epochs, sum / std::max(1, steps), v.iou, v.precision, v.recall,

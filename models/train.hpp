@@ -4,6 +4,8 @@
 // kept, resumable from the last finished epoch, deterministic for a seed and thread count.
 #include <cstdint>
 #include <functional>
+#include <random>
+#include <vector>
 #include <string>
 
 #include "models/gridnet.hpp"
@@ -24,6 +26,11 @@ struct TrainOptions {
   // of n cells weighs clamp(small_cells / n, 1, small_weight). small_cells 0: the paper's loss.
   int small_cells = 0;
   double small_weight = 1;
+  // Sparse movers: in this share of the training samples every actor keeps only a random 5-40 % of
+  // its returns, in each scan of the window, and the target keeps the cells that still hold one (a
+  // person far away, mostly hidden, or in dark clothes; drawn per epoch and sample from the seed, so
+  // a resumed run draws the same). 0: off. Validation is never thinned.
+  double thin_movers = 0;
   std::function<void(const std::string&)> log;     // one line per epoch
   std::function<void(int, int, double)> progress;  // step, steps of the epoch, loss
 };
@@ -43,6 +50,14 @@ struct TrainReport {
 /// Trains and writes the best model to `out` (and <out>.ckpt after every epoch, for --resume).
 TrainReport train_gridnet(const std::string& dataset, const std::string& out, const TrainOptions& options,
                           const GridNetConfig& config = {});
+
+/// TrainOptions::thin_movers on one sample's window of scans (`labels`: each scan's dataset labels,
+/// read_labels): every actor (class 251, its id in the high 16 bits) keeps a share drawn from
+/// kThinKeepMin .. kThinKeepMax of its returns, one draw per return, in every scan; other points stay.
+/// Returns the kept actor returns of the last scan, world frame (by its pose), for its target.
+inline constexpr double kThinKeepMin = 0.05, kThinKeepMax = 0.4;
+std::vector<Eigen::Vector3d> thin_actor_returns(std::vector<ScanInput>& window,
+                                                const std::vector<std::vector<uint32_t>>& labels, std::mt19937_64& rng);
 
 /// Cell scores of `model` on every sample of the sequences under `split_dir`, threshold 0.5.
 CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch = 8);

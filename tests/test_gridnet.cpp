@@ -13,6 +13,7 @@
 #include "models/bev.hpp"
 #include "models/dataset.hpp"
 #include "models/gridnet.hpp"
+#include "models/train.hpp"
 #include "scenarios/builder.hpp"
 #include "scenarios/loader.hpp"
 #include "gridnet_helpers.hpp"
@@ -344,4 +345,46 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   std::tie(rc, out) = test::shell("dataset " + (dir / "bad.yaml").string() + " --out " + (dir / "w").string());
   CHECK(rc == 2);
   CHECK(out.find("target 'boxes': allowed footprint") != std::string::npos);
+}
+
+TEST_CASE("thinned movers: each actor keeps 5-40 % of its returns in every scan, the rest stays",
+          "[gridnet][train]") {
+  // Three scans of 200 static points and two actors of 1,000 returns each, the last scan 1 m along x.
+  std::vector<models::ScanInput> window(3);
+  std::vector<std::vector<uint32_t>> labels(3);
+  for (size_t w = 0; w < 3; ++w) {
+    window[w].T_world_sensor.translation() = Vector3d(w == 2 ? 1.0 : 0.0, 0, 0);
+    for (int i = 0; i < 2200; ++i) {
+      window[w].points.push_back({0.001f * static_cast<float>(i), 2.f, 1.f, 50.f});
+      labels[w].push_back(i < 200 ? 9u : (251u | (i < 1200 ? 1u : 2u) << 16));
+    }
+  }
+  const auto original = window;
+  std::mt19937_64 rng(5);
+  const auto last = models::thin_actor_returns(window, labels, rng);
+  std::vector<std::array<size_t, 2>> kept(3, {0, 0});
+  for (size_t w = 0; w < 3; ++w) {
+    size_t statics = 0;
+    for (const auto& p : window[w].points) {
+      const auto i = static_cast<size_t>(std::lround(p[0] / 0.001f));  // the point's index in the scan
+      if (i < 200) ++statics;
+      else ++kept[w][i < 1200 ? 0 : 1];
+    }
+    CHECK(statics == 200);  // static points all stay, in order
+    CHECK(window[w].points.front() == original[w].points.front());
+    for (size_t a = 0; a < 2; ++a) {
+      CHECK(kept[w][a] >= 0.8 * models::kThinKeepMin * 1000);
+      CHECK(kept[w][a] <= 1.2 * models::kThinKeepMax * 1000);
+    }
+  }
+  for (size_t a = 0; a < 2; ++a)  // one share per actor, drawn once for the whole window
+    CHECK(std::abs(double(kept[0][a]) - double(kept[2][a])) < 0.08 * 1000);
+  // The last scan's kept actor returns, in the world: its pose's 1 m along x.
+  REQUIRE(last.size() == kept[2][0] + kept[2][1]);
+  for (const auto& p : last) CHECK(p.x() >= 1.2 - 1e-6);
+  // The same draw from the same seed.
+  auto again = original;
+  std::mt19937_64 rng2(5);
+  CHECK(models::thin_actor_returns(again, labels, rng2).size() == last.size());
+  CHECK(again[1].points == window[1].points);
 }
