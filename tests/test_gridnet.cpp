@@ -373,8 +373,8 @@ TEST_CASE("thinned movers: each actor keeps 5-40 % of its returns in every scan,
     CHECK(statics == 200);  // static points all stay, in order
     CHECK(window[w].points.front() == original[w].points.front());
     for (size_t a = 0; a < 2; ++a) {
-      CHECK(kept[w][a] >= 0.8 * models::kThinKeepMin * 1000);
-      CHECK(kept[w][a] <= 1.2 * models::kThinKeepMax * 1000);
+      CHECK(double(kept[w][a]) >= 0.8 * models::kThinKeepMin * 1000);
+      CHECK(double(kept[w][a]) <= 1.2 * models::kThinKeepMax * 1000);
     }
   }
   for (size_t a = 0; a < 2; ++a)  // one share per actor, drawn once for the whole window

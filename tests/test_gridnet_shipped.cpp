@@ -97,9 +97,11 @@ TEST_CASE("storm evaluate --peaks and --frames account for every missed mover", 
                                             "/scenarios/ci/quad_11_short.yaml, seeds: [3]}\n");
   const std::string data = (dir / "data").string(), csv = (dir / "frames.csv").string();
   REQUIRE(test::shell(fmt::format("dataset {} --quiet --out {}", (dir / "recipe.yaml").string(), data)).first == 0);
-  const auto [rc, out] = test::shell(fmt::format(
+  const auto run = test::shell(fmt::format(
       "evaluate {} --model {} --splits val --threshold 0.5 --min-cells 2 --skip 10 --peaks --frames {} --quiet", data,
       kModel, csv));
+  const int rc = run.first;
+  const std::string out = run.second;  // a named variable: lambdas cannot capture structured bindings in C++17
   INFO(out);
   REQUIRE(rc == 0);
   // The first table's row: split scans IoU P R blobs/s false/s far/s visible "ng miss" recovered ...
