@@ -56,38 +56,46 @@ struct EvalCounts {
 // A mover seen by fewer returns than this is a "few" miss: under the occupancy grid's clusters,
 // and one or two cells in GridNet's grid.
 constexpr int kFewReturns = 10;
+double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
+
 // --peaks' bins of the highest cell probability within the gate: [0, 0.1), [0.1, 0.3), [0.3, 0.5),
 // [0.5, the threshold), at or over the threshold (a blob under --min-cells, or one the gate misses).
-constexpr std::array<double, 4> kPeakEdges{0.1, 0.3, 0.5};
+constexpr std::array<double, 3> kPeakEdges{0.1, 0.3, 0.5};
 constexpr double kNear = 1.5;  // m: a cell at the threshold this near a miss, outside the gate, is displaced
 
-// GridNet's answer around one missed mover: its peak within the gate, and whether (and where
-// along the motion) a cell at the threshold lies within kNear but outside the gate.
-double peak_near_miss(const models::BevConfig& bev, const Eigen::Vector2d& center, const std::vector<float>& prob,
-                      const TruthObject& t, double threshold, double gate, EvalCounts& n) {
+// GridNet's answer around one mover: its peak within the gate, and the nearest cell at the
+// threshold within kNear (its distance, kNear when none, and its offset along the motion).
+struct NearMover {
+  double peak = 0, nearest = kNear, offset = 0;
+};
+NearMover near_mover(const models::BevConfig& bev, const Eigen::Vector2d& center, const std::vector<float>& prob,
+                     const TruthObject& t, double threshold, double gate) {
   const Eigen::Vector2d at = t.center.head<2>();
-  double peak = 0, nearest = kNear;
+  NearMover m;
   Eigen::Vector2d nearest_at = at;
   for (size_t c = 0; c < prob.size(); ++c) {
     const Eigen::Vector2d q = models::cell_center(bev, center, static_cast<int64_t>(c));
     const double d = (q - at).norm();
     if (d > kNear) continue;
-    if (d <= gate) peak = std::max(peak, static_cast<double>(prob[c]));
-    if (prob[c] >= static_cast<float>(threshold) && d < nearest) nearest = d, nearest_at = q;
+    if (d <= gate) m.peak = std::max(m.peak, static_cast<double>(prob[c]));
+    if (prob[c] >= static_cast<float>(threshold) && d < m.nearest) m.nearest = d, nearest_at = q;
   }
-  size_t bin = 0;
-  while (bin < 3 && peak >= kPeakEdges[bin]) ++bin;
-  if (bin == 3 && peak >= threshold) bin = 4;
-  ++n.peak_bins[bin];
-  if (nearest > gate && nearest < kNear) {
-    ++n.displaced;
-    const Eigen::Vector2d v = t.velocity.head<2>();
-    n.offsets.push_back(v.norm() > 0 ? (nearest_at - at).dot(v.normalized()) : 0.0);
-  }
-  return peak;
+  const Eigen::Vector2d v = t.velocity.head<2>();
+  if (v.norm() > 0) m.offset = (nearest_at - at).dot(v.normalized());
+  return m;
 }
 
-double xy_dist(const Eigen::Vector3d& a, const Eigen::Vector2d& b) { return (a.head<2>() - b).norm(); }
+// A miss into --peaks' counts.
+void count_peak(const NearMover& m, double threshold, double gate, EvalCounts& n) {
+  size_t bin = 0;
+  while (bin < kPeakEdges.size() && m.peak >= kPeakEdges[bin]) ++bin;
+  if (bin == kPeakEdges.size() && m.peak >= threshold) ++bin;
+  ++n.peak_bins[bin];
+  if (m.nearest > gate && m.nearest < kNear) {
+    ++n.displaced;
+    n.offsets.push_back(m.offset);
+  }
+}
 
 // One sequence: storm-ng and GridNet side by side on its frames (the first `skip` frames are the
 // maps' warm-up and are not counted).
@@ -134,8 +142,8 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
       bool hit = false, rec = false;
       for (const auto& tr : tracks) hit = hit || xy_dist(t->center, tr.position.head<2>()) <= gate;
       for (const auto& b : blobs) rec = rec || xy_dist(t->center, b) <= gate;
-      EvalCounts scratch;  // a hit's peak is written to --frames, not counted in --peaks
-      const double peak = peaks || frames ? peak_near_miss(bev, center, prob, *t, threshold, gate, hit ? scratch : n) : 0;
+      const NearMover near = peaks || frames ? near_mover(bev, center, prob, *t, threshold, gate) : NearMover{};
+      const double peak = near.peak;
       if (frames)
         n.rows += fmt::format("{},{},{:.6f},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.3f},{}\n", dir.filename().string(), k,
                               f.frame.stamp, t->id, t->kind, t->center.x(), t->center.y(), t->center.z(),
@@ -147,6 +155,7 @@ void evaluate_sequence(const fs::path& dir, models::GridNet& net, double thresho
       ++n.ng_missed;
       n.recovered += rec;
       if (t->returns < kFewReturns) ++n.few_missed, n.few_recovered += rec;
+      if (peaks) count_peak(near, threshold, gate, n);
     }
   }
 }
