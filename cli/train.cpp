@@ -55,6 +55,9 @@ static VerbOptions train_verb_options() {
   add("small-weight", "the largest such weight", cxxopts::value<double>()->default_value("4"));
   add("thin-movers", "in this share of the training samples every actor keeps only 5-40 % of its returns "
       "(sparse movers: far, hidden, dark); 0: off", cxxopts::value<double>()->default_value("0"));
+  add("shift-grid", "centre each training sample's grid up to this far (m, whole cells) from its sensor, the "
+      "target moved with it, so the points' grid position stops telling their range; 0: off",
+      cxxopts::value<double>()->default_value("0"));
   add("unaligned", "each scan of the history in the grid of its own sensor position, not the current one's "
       "(the comparison for the ego-aligned input; a model file says which it takes)");
   add("stride", "scans between two of GridNet's T = 3 (1: the last three; 3: 0.6 s of history at 10 Hz)",
@@ -95,6 +98,9 @@ static models::TrainOptions train_options(const cxxopts::ParseResult& r, models:
   o.thin_movers = r["thin-movers"].as<double>();
   if (!(o.thin_movers >= 0 && o.thin_movers <= 1))
     throw UsageError(fmt::format("--thin-movers {}: allowed 0 (off) .. 1 (every sample)", o.thin_movers));
+  o.shift_grid = r["shift-grid"].as<double>();
+  if (!(o.shift_grid >= 0 && o.shift_grid <= models::kShiftGridMax))
+    throw UsageError(fmt::format("--shift-grid {}: allowed 0 (off) .. {} m", o.shift_grid, models::kShiftGridMax));
   if (o.epochs < 1 || o.epochs > 1000)
     throw UsageError(fmt::format("--epochs {}: allowed 1 .. 1000", o.epochs));
   if (o.batch < 1 || o.batch > 256) throw UsageError(fmt::format("--batch {}: allowed 1 .. 256", o.batch));

@@ -103,14 +103,14 @@ Sequence load_sequence(const fs::path& dir, const BevConfig& c, bool points) {
 
 void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
                  std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities, bool aligned,
-                 int stride) {
+                 int stride, const Eigen::Vector2d& shift) {
   pillars.clear();
   velocities.clear();
-  const Eigen::Vector2d center = grid_center(c, scans[k].T_world_sensor.translation());
+  const Eigen::Vector2d center = grid_center(c, scans[k].T_world_sensor.translation()) + shift;
   for (int t = history - 1; t >= 0; --t) {
     const size_t j = history_scan(k, t, stride);
     pillars.push_back(
-        pillarize(c, scans[j], aligned ? center : grid_center(c, scans[j].T_world_sensor.translation())));
+        pillarize(c, scans[j], aligned ? center : grid_center(c, scans[j].T_world_sensor.translation()) + shift));
     velocities.push_back(scans[j].v_body);
   }
 }

@@ -45,10 +45,11 @@ inline size_t history_scan(size_t k, int t, int stride) {
 
 /// Sample k of a scan sequence: scans k-(T-1)s .. k-s, k (stride s; scan 0 repeated before the
 /// start) pillarised into scan k's grid (`aligned`), or each into the grid centred on its own
-/// sensor position.
+/// sensor position. `shift` moves every grid's centre by that much (whole cells: training's
+/// TrainOptions::shift_grid), so that the points' grid coordinates stop telling their range.
 void make_sample(const BevConfig& c, const std::vector<ScanInput>& scans, size_t k, int history,
                  std::vector<Pillars>& pillars, std::vector<Eigen::Vector3d>& velocities, bool aligned = true,
-                 int stride = 1);
+                 int stride = 1, const Eigen::Vector2d& shift = Eigen::Vector2d::Zero());
 
 /// Encodes / decodes a target grid file.
 std::string encode_target(const std::vector<uint8_t>& grid);

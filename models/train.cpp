@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -76,7 +77,15 @@ Batch batch_of(const GridNetConfig& c, const Loaded& l, const std::vector<std::p
                                             now.T_world_sensor.translation(), kept);
       for (size_t cell = 0; cell < seen.size(); ++cell) targets.back()[cell] &= seen[cell];
     }
-    make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i], c.aligned == 1);
+    Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+    if (weights && weights->shift_grid > 0) {
+      const int reach = static_cast<int>(std::floor(weights->shift_grid / c.bev.resolution + 1e-9));
+      std::uniform_int_distribution<int> cells(-reach, reach);
+      const int dx = cells(rng), dy = cells(rng);
+      targets.back() = shift_target(targets.back(), c.bev.cells, dx, dy);
+      shift = Eigen::Vector2d(dx, dy) * c.bev.resolution;
+    }
+    make_sample(c.bev, window, window.size() - 1, c.history, pil[i], vel[i], c.aligned == 1, 1, shift);
   }
   Batch b = make_batch(c.bev, pil, vel);
   b.target.clear();
@@ -125,17 +134,19 @@ GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const
   if (o.resume && fs::exists(ckpt)) {
     GridNet model = GridNet::load(ckpt);
     std::istringstream card(model.card());
-    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight> [<thin movers>]]".
+    // The checkpoint's card: "<epochs done> <best IoU> [<small cells> <small weight> [<thin movers>
+    // [<shift grid>]]]".
     int small_cells = 0;
-    double small_weight = 1, thin = 0;
-    card >> first_epoch >> best_iou >> small_cells >> small_weight >> thin;
+    double small_weight = 1, thin = 0, shift = 0;
+    card >> first_epoch >> best_iou >> small_cells >> small_weight >> thin >> shift;
     const bool same_loss = (small_cells > 1 ? small_cells : 0) == (o.small_cells > 1 ? o.small_cells : 0) &&
-                           (o.small_cells <= 1 || small_weight == o.small_weight) && thin == o.thin_movers;
+                           (o.small_cells <= 1 || small_weight == o.small_weight) && thin == o.thin_movers &&
+                           shift == o.shift_grid;
     if (config_string(model.config()) != config_string(config) || !same_loss)
       throw ModelError(fmt::format(
           "{}: a checkpoint of another network or loss ({}; small movers {} cells, weight {}; thinned movers "
-          "{}): resume with the flags it was started with",
-          ckpt, config_string(model.config()), small_cells, small_weight, thin));
+          "{}; grids shifted {} m): resume with the flags it was started with",
+          ckpt, config_string(model.config()), small_cells, small_weight, thin, shift));
     return model;
   }
   if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
@@ -150,6 +161,18 @@ GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const
 }
 
 }  // namespace
+
+std::vector<uint8_t> shift_target(const std::vector<uint8_t>& grid, int cells, int dx, int dy) {
+  std::vector<uint8_t> out(grid.size(), 0);
+  for (int row = 0; row < cells; ++row)
+    for (int col = 0; col < cells; ++col) {
+      const int r = row + dy, k = col + dx;
+      if (r >= 0 && k >= 0 && r < cells && k < cells)
+        out[static_cast<size_t>(row) * static_cast<size_t>(cells) + static_cast<size_t>(col)] =
+            grid[static_cast<size_t>(r) * static_cast<size_t>(cells) + static_cast<size_t>(k)];
+    }
+  return out;
+}
 
 std::vector<Eigen::Vector3d> thin_actor_returns(std::vector<ScanInput>& window,
                                                 const std::vector<std::vector<uint32_t>>& labels, std::mt19937_64& rng) {
@@ -234,9 +257,11 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
                                                                   o.small_cells, o.small_weight)
                                                     : "") +
                                      (o.thin_movers > 0 ? fmt::format("; thinned movers in {} of the samples", o.thin_movers) : "") +
+                                     (o.shift_grid > 0 ? fmt::format("; grids shifted up to {} m", o.shift_grid) : "") +
                                      (o.init.empty() ? "" : fmt::format("; from {}", fs::path(o.init).filename().string())));
     }
-    model.save(ckpt, fmt::format("{} {} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight, o.thin_movers),
+    model.save(ckpt, fmt::format("{} {} {} {} {} {}", epoch + 1, best_iou, o.small_cells, o.small_weight, o.thin_movers,
+                                 o.shift_grid),
                true);
     if (o.log)
       o.log(fmt::format("epoch {}/{}: train loss {:.4f}; val IoU {:.3f} precision {:.3f} recall {:.3f}{}",

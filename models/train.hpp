@@ -31,6 +31,13 @@ struct TrainOptions {
   // person far away, mostly hidden, or in dark clothes; drawn per epoch and sample from the seed, so
   // a resumed run draws the same). 0: off. Validation is never thinned.
   double thin_movers = 0;
+  // Shifted grids: every training sample's grid is centred up to this far (m, whole cells, uniform
+  // per axis, drawn like thin_movers) from its sensor instead of on it, its target moved with it.
+  // The points' features carry their position in the grid (PointPillars' x, y), so a network
+  // trained on sensor-centred grids can learn a prior on range (the quadcopter beyond 4 m,
+  // models/README.md); shifted grids make that prior unlearnable. Inference stays sensor-centred.
+  // 0: off. Validation is never shifted.
+  double shift_grid = 0;
   std::function<void(const std::string&)> log;     // one line per epoch
   std::function<void(int, int, double)> progress;  // step, steps of the epoch, loss
 };
@@ -58,6 +65,11 @@ TrainReport train_gridnet(const std::string& dataset, const std::string& out, co
 inline constexpr double kThinKeepMin = 0.05, kThinKeepMax = 0.4;
 std::vector<Eigen::Vector3d> thin_actor_returns(std::vector<ScanInput>& window,
                                                 const std::vector<std::vector<uint32_t>>& labels, std::mt19937_64& rng);
+
+/// A target grid (cells x cells, row-major) as seen from a grid whose centre is `dx`, `dy` cells
+/// further along x, y: cell (row, col) takes the old (row + dy, col + dx), 0 beyond the old grid.
+inline constexpr double kShiftGridMax = 5.0;  // m: --shift-grid's largest value
+std::vector<uint8_t> shift_target(const std::vector<uint8_t>& grid, int cells, int dx, int dy);
 
 /// Cell scores of `model` on every sample of the sequences under `split_dir`, threshold 0.5.
 CellScores evaluate_gridnet(GridNet& model, const std::string& split_dir, int batch = 8);

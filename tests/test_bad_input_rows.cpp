@@ -82,6 +82,7 @@ TEST_CASE("bad input rows: CLI flags", "[bad-input]") {
   expect("train " + out.string() + " --out " + m + " --small-movers -1", 2, "--small-movers -1: allowed 0 (off)");
   expect("train " + out.string() + " --out " + m + " --small-weight 0.5", 2, "--small-weight 0.5: allowed 1 .. 100");
   expect("train " + out.string() + " --out " + m + " --thin-movers 1.5", 2, "--thin-movers 1.5: allowed 0 (off) .. 1");
+  expect("train " + out.string() + " --out " + m + " --shift-grid 6", 2, "--shift-grid 6: allowed 0 (off) .. 5 m");
   CHECK_FALSE(fs::exists(m));
 }
 

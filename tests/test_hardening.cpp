@@ -114,13 +114,13 @@ TEST_CASE("storm dataset and storm train killed and resumed end with the uninter
     require_same(test::tree(out), expected);
   }
   // Training: 3 epochs straight, or killed and resumed (the checkpoint after each epoch), with thinned
-  // movers (--thin-movers), whose draws a resumed run must make again.
+  // movers (--thin-movers) and shifted grids (--shift-grid), whose draws a resumed run must make again.
   const std::string model = (dir / "ref.pt").string();
-  REQUIRE(test::shell(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --quiet --out {}", ref, model)).first == 0);
+  REQUIRE(test::shell(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --shift-grid 1 --quiet --out {}", ref, model)).first == 0);
   for (const double at : {1.5, 4.0}) {
     const std::string out = (dir / fmt::format("m{}.pt", at)).string();
-    test::kill_after(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --quiet --out {}", ref, out), at);
-    const auto [rc, log] = test::shell(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --quiet --resume --out {}", ref, out));
+    test::kill_after(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --shift-grid 1 --quiet --out {}", ref, out), at);
+    const auto [rc, log] = test::shell(fmt::format("train {} --epochs 3 --threads 1 --thin-movers 0.5 --shift-grid 1 --quiet --resume --out {}", ref, out));
     INFO(at << " s: " << log);
     REQUIRE(rc == 0);
     CHECK(test::read_file(out) == test::read_file(model));
