@@ -20,6 +20,7 @@ add_executable(storm_tests
   test_fault_points.cpp
   test_fault_recordings.cpp
   test_gridnet.cpp
+  test_gridnet_train.cpp
   test_gridnet_shipped.cpp
   test_bev_blobs.cpp
   test_gridnet_input.cpp
