@@ -80,6 +80,8 @@ VerbOptions bench_gridnet_verb_options() {
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
   add("png", "also write each scan's grid as DIR/NNNNNN.png (probability in grey, truth boxes in red)",
       cxxopts::value<std::string>());
+  add("z-min", "m above the floor: the lowest point the network takes (default: storm's gridnet.z_min, 0.1)",
+      cxxopts::value<double>());
   add("no-prepare", "no work between scans (GridNet::prepare, as storm does it): every re-encoding in the answer");
   return opts;
 }
@@ -95,6 +97,8 @@ int bench_gridnet(int argc, char** argv) {
   if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
   if (steps < 0 || steps > 1000) throw UsageError(fmt::format("--steps {}: allowed 0 .. 1000", steps));
   if (threads < 1 || threads > 64) throw UsageError(fmt::format("--threads {}: allowed 1 .. 64", threads));
+  const double z_min = r.count("z-min") ? r["z-min"].as<double>() : detector::GridNetUse{}.z_min;
+  if (!(z_min >= -5 && z_min <= 2)) throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", z_min));
   pin_to_core(r["cpu"].as<int>());
   models::set_torch_threads(threads);
   const bool prepare = r.count("no-prepare") == 0;
@@ -111,6 +115,7 @@ int bench_gridnet(int argc, char** argv) {
   }
   models::GridNet net = r.count("model") ? models::GridNet::load(r["model"].as<std::string>())
                                          : models::GridNet(models::GridNetConfig{}, 1);
+  net.set_z_min(z_min);  // as storm runs it
   std::vector<double> ms, between_ms;
   int encoded_between = 0, reencoding = 0;  // scans whose answer re-encoded kept scans
   Eigen::Vector2d center;

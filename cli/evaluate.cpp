@@ -206,6 +206,8 @@ static VerbOptions evaluate_verb_options() {
   add("gate", "m, xy: a blob or track this near a mover's centre is on it", cxxopts::value<double>()->default_value("0.5"));
   add("skip", "first frames of each sequence left out (the maps' warm-up)", cxxopts::value<uint64_t>()->default_value("20"));
   add("threads", "LibTorch threads", cxxopts::value<int>()->default_value("1"));
+  add("z-min", "m above the floor: the lowest point the network takes (default: the model's band; storm's "
+      "gridnet.z_min is 0.1)", cxxopts::value<double>());
   add("per-sequence", "a row per sequence too");
   add("peaks", "a second table: storm-ng's misses by GridNet's highest cell within --gate, and the\n"
       "misses with a cell at --threshold within 1.5 m but outside the gate (displaced), with the\n"
@@ -232,6 +234,11 @@ int cmd_evaluate(int argc, char** argv) {
   if (min_cells < 1 || min_cells > 1000) throw UsageError(fmt::format("--min-cells {}: allowed 1 .. 1000", min_cells));
   models::set_torch_threads(r["threads"].as<int>());
   models::GridNet net = models::GridNet::load(detector::model_path(r["model"].as<std::string>()));
+  if (r.count("z-min")) {
+    const double z = r["z-min"].as<double>();
+    if (!(z >= -5 && z <= 2)) throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", z));
+    net.set_z_min(z);
+  }
   const std::vector<std::string> splits = split_list(r["splits"].as<std::string>());
   fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);

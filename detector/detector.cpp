@@ -91,6 +91,12 @@ std::string resolve_model(const std::string& path) {
 class StormDetector final : public Detector {
  public:
   explicit StormDetector(const DetectorConfig& c) : cfg_(c.gridnet), impl_(c), net_(load(c.gridnet)) {
+    net_.set_floor(cfg_.floor);
+    try {
+      net_.set_z_min(cfg_.z_min);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("gridnet.z_min = {}: {}", cfg_.z_min, e.what()));
+    }
     if (!(cfg_.threshold > 0 && cfg_.threshold < 1))
       throw std::invalid_argument(fmt::format("gridnet.threshold = {}: allowed (0, 1)", cfg_.threshold));
     models::set_torch_threads(cfg_.threads);

@@ -181,7 +181,7 @@ void parse_dynablox(const Reader& r, const YAML::Node& sec, const std::string& w
 void parse_gridnet(const Reader& r, const YAML::Node& m, const std::string& w, const std::string& file,
                    detector::DetectorConfig& c) {
   const std::string p = w + ".gridnet";
-  r.only_keys(m, {"model", "threshold", "min_cells", "threads", "peak_radius"}, p);
+  r.only_keys(m, {"model", "threshold", "min_cells", "threads", "peak_radius", "floor", "z_min"}, p);
   auto& o = c.gridnet;
   if (const auto n = Reader::get(m, "model")) {
     o.model = r.string(n, p + ".model");
@@ -195,6 +195,8 @@ void parse_gridnet(const Reader& r, const YAML::Node& m, const std::string& w, c
   if (const auto n = Reader::get(m, "min_cells"))
     o.min_cells = static_cast<int>(r.integer(n, p + ".min_cells", 1, 10000));
   o.peak_radius = r.number(m, "peak_radius", p + ".peak_radius", o.peak_radius, 0.0, 5.0, "m");
+  o.floor = r.number(m, "floor", p + ".floor", o.floor, -100.0, 100.0, "m");
+  o.z_min = r.number(m, "z_min", p + ".z_min", o.z_min, -5.0, 2.0, "m");
   if (const auto n = Reader::get(m, "threads"))
     o.threads = static_cast<int>(r.integer(n, p + ".threads", 1, 64));
 }

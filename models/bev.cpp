@@ -45,10 +45,11 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
     const double r = ps.norm();
     if (!std::isfinite(r) || r < c.min_range) continue;
     const Eigen::Vector3d w = scan.T_world_sensor * ps;
-    if (w.z() < c.z_min || w.z() > c.z_max) continue;
+    const double h = w.z() - c.floor;  // height above the floor
+    if (h < c.z_min || h > c.z_max) continue;
     const int64_t cell = cell_of(c, center, w.head<2>());
     if (cell < 0) continue;
-    q.push_back({cell, w.x() - center.x(), w.y() - center.y(), w.z(), std::isfinite(p[3]) ? p[3] : 0.f});
+    q.push_back({cell, w.x() - center.x(), w.y() - center.y(), h, std::isfinite(p[3]) ? p[3] : 0.f});
   }
   std::stable_sort(q.begin(), q.end(), [](const Q& a, const Q& b) { return a.cell < b.cell; });
   size_t P = 0;
@@ -131,7 +132,7 @@ FreeSpaceCounts free_space_counts(const BevConfig& c, const ScanInput& scan, con
     double t0 = 0;
     for (int64_t s = 0; s < steps; ++s) {
       const double t1 = std::min(tu, tv);
-      const double z = o.z() + 0.5 * (t0 + t1) * dz;
+      const double z = o.z() - c.floor + 0.5 * (t0 + t1) * dz;
       if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < f.cols && cv < f.rows)
         f.n[static_cast<size_t>(cv) * static_cast<size_t>(f.cols) + static_cast<size_t>(cu)] += 1.f;
       if (tu < tv) {
@@ -194,7 +195,8 @@ std::vector<uint8_t> visible_target_grid(const BevConfig& c, const Eigen::Vector
                                          const std::vector<Eigen::Vector3d>& returns) {
   std::vector<uint8_t> g(static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells), 0);
   for (const auto& p : returns) {
-    if (p.z() < c.z_min || p.z() > c.z_max || (p - sensor_position).norm() < c.min_range) continue;
+    const double h = p.z() - c.floor;
+    if (h < c.z_min || h > c.z_max || (p - sensor_position).norm() < c.min_range) continue;
     const int64_t cell = cell_of(c, center, p.head<2>());
     if (cell >= 0) g[static_cast<size_t>(cell)] = 1;
   }

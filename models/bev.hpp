@@ -20,7 +20,11 @@ struct BevConfig {
   double resolution = 0.2;           // m per cell (the detector's voxel)
   int cells = 112;                   // per side: 22.4 m, covering the 11 m radius
   int max_points = 16;               // per pillar (PointPillars' N); more are dropped, deterministically
-  double z_min = -0.5, z_max = 3.5;  // m, world z of the points kept
+  double z_min = -0.5, z_max = 3.5;  // m, height above the floor of the points kept
+  // m, world z of the floor, from which z_min, z_max, the points' z feature and the free space's
+  // body height are measured. A property of the recording (0 in every simulated world; a sensor
+  // 0.5 m up at a world origin: -0.5), not of the model: not in the model file (storm.gridnet.floor).
+  double floor = 0.0;
   double min_range = 0.3;            // m from the sensor: its own platform
   double radius = 11.0;              // m: cells beyond are outside the loss and the output
   // 1: each scan also gives one canvas channel of the free space its rays cross at body height
@@ -68,7 +72,7 @@ struct FreeSpaceCounts;
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
                   const FreeSpaceCounts* counts);
 
-/// World z between which a ray's crossing counts as free space: a person's body, above the floor
+/// Heights above the floor between which a ray's crossing counts as free space: a person's body, above the floor
 /// returns' own cells and below the ceiling.
 inline constexpr double kFreeZLow = 0.3, kFreeZHigh = 2.0;
 

@@ -163,6 +163,21 @@ GridNet& GridNet::operator=(GridNet&&) noexcept = default;
 
 const GridNetConfig& GridNet::config() const { return impl_->cfg; }
 const std::string& GridNet::card() const { return impl_->card; }
+void GridNet::set_floor(double floor) {
+  if (!std::isfinite(floor)) throw std::invalid_argument("gridnet: the floor's z is not finite");
+  impl_->cfg.bev.floor = floor;
+  reset_cache();
+}
+void GridNet::set_z_min(double z_min) {
+  GridNetConfig c = impl_->cfg;
+  c.bev.z_min = z_min;
+  if (!(z_min <= c.bev.z_max - c.bev.resolution))
+    throw std::invalid_argument(fmt::format("gridnet: z_min {} m: must lie a cell or more under z_max {} m", z_min,
+                                            c.bev.z_max));
+  c.validate();
+  impl_->cfg = c;
+  reset_cache();
+}
 int64_t GridNet::parameters() const {
   int64_t n = 0;
   for (const auto& p : impl_->net->parameters()) n += p.numel();

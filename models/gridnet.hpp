@@ -86,6 +86,12 @@ class GridNet {
   [[nodiscard]] const GridNetConfig& config() const;
   [[nodiscard]] int64_t parameters() const;
   [[nodiscard]] const std::string& card() const;
+  /// Sets the lowest world z of the points the network takes (BevConfig::z_min): an input filter,
+  /// not the network's shape, so a fine-tune (storm train --init --z-min) may change it. Throws
+  /// std::invalid_argument unless it lies a cell or more under z_max.
+  void set_z_min(double z_min);
+  /// Sets the world z of the floor (BevConfig::floor) for the recording the network will see.
+  void set_floor(double floor);
 
   /// Dynamic probability per cell for each sample of the batch: [B][cells^2].
   std::vector<std::vector<float>> predict(const Batch& batch);
@@ -124,6 +130,10 @@ double bev_loss(const std::vector<float>& logits, const std::vector<float>& targ
 
 /// LibTorch's intra-op threads for this process.
 void set_torch_threads(int threads);
+
+/// A model file's configuration (its header, checked as GridNet::load checks it), without loading
+/// its weights; throws ModelError naming the file.
+GridNetConfig model_config(const std::string& path);
 
 /// The BLAS and threads LibTorch uses (at::show_config()), for logs.
 std::string torch_config();

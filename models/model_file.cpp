@@ -77,4 +77,6 @@ CheckedFile checked_file(const std::string& path) {
   return {config, std::move(archive)};
 }
 
+GridNetConfig model_config(const std::string& path) { return parse_config(checked_file(path).config, path); }
+
 }  // namespace storm::models

@@ -151,10 +151,13 @@ GridNet starting_model(const TrainOptions& o, const GridNetConfig& config, const
   }
   if (!o.init.empty()) {  // fine-tuning: the weights of a trained model, a fresh optimizer
     GridNet model = GridNet::load(o.init);
-    if (config_string(model.config()) != config_string(config))
+    GridNetConfig same = model.config();
+    same.bev.z_min = config.bev.z_min;  // the points' lowest z is an input filter (--z-min), not the network
+    if (config_string(same) != config_string(config))
       throw ModelError(fmt::format("{}: a network of {}, where this run's flags make {}: start from a model of the "
                                    "same network (its stride, free-space and alignment flags)",
                                    o.init, config_string(model.config()), config_string(config)));
+    model.set_z_min(config.bev.z_min);
     return model;
   }
   return GridNet(config, o.seed);

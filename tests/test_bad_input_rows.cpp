@@ -83,6 +83,8 @@ TEST_CASE("bad input rows: CLI flags", "[bad-input]") {
   expect("train " + out.string() + " --out " + m + " --small-weight 0.5", 2, "--small-weight 0.5: allowed 1 .. 100");
   expect("train " + out.string() + " --out " + m + " --thin-movers 1.5", 2, "--thin-movers 1.5: allowed 0 (off) .. 1");
   expect("train " + out.string() + " --out " + m + " --shift-grid 6", 2, "--shift-grid 6: allowed 0 (off) .. 5 m");
+  expect("train " + out.string() + " --out " + m + " --z-min 3", 2, "--z-min 3: allowed -5 .. 2 m (above the floor)");
+  expect("bench gridnet --z-min -6", 2, "--z-min -6: allowed -5 .. 2 m (above the floor)");
   CHECK_FALSE(fs::exists(m));
 }
 

@@ -43,6 +43,16 @@ TEST_CASE("detector config: defaults per variant, overrides, errors with file:li
   CHECK_THROWS_WITH(
       harness::parse_detector_config("storm-ng:\n  grow: true\n  mos:\n    z_min: 2.0\n    z_max: 1.0\n", "c.yaml", "storm-ng"),
       Catch::Contains("c.yaml:4: storm-ng.mos: ") && Catch::Contains("z_max"));
+  // GridNet's floor: the recording's world z of the floor (0 unless given).
+  CHECK(harness::parse_detector_config("", "c.yaml", "storm").gridnet.floor == 0.0);
+  CHECK(harness::parse_detector_config("storm:\n  gridnet: {floor: -0.5}\n", "c.yaml", "storm").gridnet.floor == -0.5);
+  CHECK_THROWS_WITH(harness::parse_detector_config("storm:\n  gridnet: {floor: low}\n", "c.yaml", "storm"),
+                    Catch::Contains("c.yaml:2: storm.gridnet.floor = 'low': expected a number"));
+  // and the lowest point it takes, above the floor: 0.1, the floor's returns left out.
+  CHECK(harness::parse_detector_config("", "c.yaml", "storm").gridnet.z_min == 0.1);
+  CHECK(harness::parse_detector_config("storm:\n  gridnet: {z_min: -0.5}\n", "c.yaml", "storm").gridnet.z_min == -0.5);
+  CHECK_THROWS_WITH(harness::parse_detector_config("storm:\n  gridnet: {z_min: 3}\n", "c.yaml", "storm"),
+                    Catch::Contains("storm.gridnet.z_min = 3"));
   // The shipped example loads for every detector.
   for (const auto& name : detector::available_detectors())
     CHECK_NOTHROW(harness::load_detector_config(

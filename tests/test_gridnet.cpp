@@ -305,6 +305,17 @@ TEST_CASE("storm dataset writes the SemanticKITTI-MOS layout with BEV targets, a
   CHECK(rc == 2);
   CHECK(out.find("start from a model of the same network") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "h.pt"));
+  // The points' lowest z is an input filter, not the network: a fine-tune may leave the floor out
+  // (--z-min 0.1), and a fine-tune of that model without --z-min keeps it out.
+  const std::string fl = (dir / "fl.pt").string(), fl2 = (dir / "fl2.pt").string();
+  REQUIRE(test::shell("train " + data + " --epochs 1 --threads 1 --quiet --lr 1e-12 --z-min 0.1 --init " + a +
+                      " --out " + fl).first == 0);
+  REQUIRE(test::shell("train " + data + " --epochs 1 --threads 1 --quiet --lr 1e-12 --init " + fl + " --out " + fl2)
+              .first == 0);
+  CHECK(models::GridNet::load(fl).config().bev.z_min == 0.1);
+  CHECK(models::model_config(fl2).bev.z_min == 0.1);
+  CHECK(models::GridNet::load(a).config().bev.z_min == -0.5);
+  CHECK_THROWS_WITH(mf.set_z_min(3.5), Catch::Contains("must lie a cell or more under z_max"));
   std::tie(rc, out) = test::shell("train " + data + " --init " + (dir / "none.pt").string() + " --out " + f);
   CHECK(rc == 2);
   CHECK(out.find("none.pt: no such model file") != std::string::npos);

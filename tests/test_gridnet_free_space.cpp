@@ -42,6 +42,36 @@ std::vector<int> range(int a, int b) {
 
 }  // namespace
 
+TEST_CASE("bev: heights are measured from the floor (BevConfig::floor), the floor's returns left out by z_min",
+          "[gridnet]") {
+  // A sensor 1 m above the floor, seeing a return 2 m ahead at body height (0.4 m under the
+  // sensor), one on the floor 3 m ahead and one 2.3 m above the floor: in a world whose floor is
+  // at 0, and the same scan with the world's origin at the sensor (floor at -1).
+  const std::vector<std::array<float, 4>> pts = {{2.f, 0.f, -0.4f, 50.f}, {3.f, 0.f, -1.f, 80.f}, {1.f, 0.f, 1.3f, 9.f}};
+  models::BevConfig a;
+  a.free_space = 1;
+  models::BevConfig b = a;
+  b.floor = -1.0;
+  const auto pa = models::pillarize(a, scan_at(1.0, pts), Vector2d(0, 0));
+  const auto pb = models::pillarize(b, scan_at(0.0, pts), Vector2d(0, 0));
+  REQUIRE(pa.pillars == 3);
+  REQUIRE(pb.pillars == 3);
+  CHECK(pa.cells == pb.cells);
+  for (size_t k = 0; k < pa.features.size(); ++k) CHECK(pa.features[k] == Approx(pb.features[k]).margin(1e-6));
+  CHECK(pa.features[2 * 16 * 3 + 1] == Approx(0.5 * 0.6));  // feature z: 0.6 m above the floor, scaled 0.5
+  CHECK(pa.free == pb.free);
+  CHECK(free_columns(pa.free) == range(56, 66));  // the floor ray is at body height (>= 0.3 m) for 2.1 m
+  // z_min 0.1 leaves the floor's return out and keeps the others, in both worlds.
+  a.z_min = b.z_min = 0.1;
+  CHECK(models::pillarize(a, scan_at(1.0, pts), Vector2d(0, 0)).pillars == 2);
+  CHECK(models::pillarize(b, scan_at(0.0, pts), Vector2d(0, 0)).cells == models::pillarize(a, scan_at(1.0, pts), Vector2d(0, 0)).cells);
+  const auto v = models::visible_target_grid(b, Vector2d(0, 0), Vector3d(0.05, 0.05, 0.0),
+                                             {Vector3d(2.05, 0.05, -1.0), Vector3d(1.05, 0.05, -0.3)});
+  size_t on = 0;
+  for (auto x : v) on += x;
+  CHECK(on == 1);  // the return on the floor is no target cell
+}
+
 TEST_CASE("free space: a ray at body height frees the cells from the sensor's to the one before its return",
           "[gridnet]") {
   const models::BevConfig c;  // 0.2 m cells, 112 x 112, centred on (0, 0): the sensor in cell (56, 56)
