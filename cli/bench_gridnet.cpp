@@ -97,8 +97,7 @@ int bench_gridnet(int argc, char** argv) {
   if (scans < 1 || scans > 10000) throw UsageError(fmt::format("--scans {}: allowed 1 .. 10000", scans));
   if (steps < 0 || steps > 1000) throw UsageError(fmt::format("--steps {}: allowed 0 .. 1000", steps));
   if (threads < 1 || threads > 64) throw UsageError(fmt::format("--threads {}: allowed 1 .. 64", threads));
-  const double z_min = r.count("z-min") ? r["z-min"].as<double>() : detector::GridNetUse{}.z_min;
-  if (!(z_min >= -5 && z_min <= 2)) throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", z_min));
+  const double z_min = z_min_flag(r).value_or(detector::GridNetUse{}.z_min);
   pin_to_core(r["cpu"].as<int>());
   models::set_torch_threads(threads);
   const bool prepare = r.count("no-prepare") == 0;

@@ -234,11 +234,7 @@ int cmd_evaluate(int argc, char** argv) {
   if (min_cells < 1 || min_cells > 1000) throw UsageError(fmt::format("--min-cells {}: allowed 1 .. 1000", min_cells));
   models::set_torch_threads(r["threads"].as<int>());
   models::GridNet net = models::GridNet::load(detector::model_path(r["model"].as<std::string>()));
-  if (r.count("z-min")) {
-    const double z = r["z-min"].as<double>();
-    if (!(z >= -5 && z <= 2)) throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", z));
-    net.set_z_min(z);
-  }
+  if (const auto z = z_min_flag(r)) net.set_z_min(*z);
   const std::vector<std::string> splits = split_list(r["splits"].as<std::string>());
   fmt::print("storm evaluate {} on {}: threshold {}, blobs of >= {} cells, gate {} m\n",
              r["model"].as<std::string>(), dataset.string(), threshold, min_cells, gate);

@@ -59,6 +59,13 @@ std::optional<uint64_t> seed_flag(const cxxopts::ParseResult& r) {
   return std::nullopt;
 }
 
+std::optional<double> z_min_flag(const cxxopts::ParseResult& r) {
+  if (!r.count("z-min")) return std::nullopt;
+  const double z = r["z-min"].as<double>();
+  if (!(z >= -5 && z <= 2)) throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", z));
+  return z;
+}
+
 harness::SpecOptions spec_options(const cxxopts::ParseResult& r) {
   harness::SpecOptions so;
   if (r.count("detector-config")) so.config_file = r["detector-config"].as<std::string>();

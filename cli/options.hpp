@@ -47,6 +47,9 @@ double seconds_or_scenario(const cxxopts::ParseResult& r);
 std::vector<uint64_t> seeds_flag(const std::string& list);
 /// --seed when given.
 std::optional<uint64_t> seed_flag(const cxxopts::ParseResult& r);
+/// --z-min (m above the floor: GridNet's lowest point) when given, checked (-5 .. 2 m); throws
+/// UsageError otherwise.
+std::optional<double> z_min_flag(const cxxopts::ParseResult& r);
 /// --detector-config and --exec-timeout (where the verb has them) as detector_specs' options.
 harness::SpecOptions spec_options(const cxxopts::ParseResult& r);
 

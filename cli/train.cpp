@@ -58,10 +58,10 @@ static VerbOptions train_verb_options() {
   add("shift-grid", "centre each training sample's grid up to this far (m, whole cells) from its sensor, the "
       "target moved with it, so the points' grid position stops telling their range; 0: off",
       cxxopts::value<double>()->default_value("0"));
-  add("z-min", "m above the floor: the lowest point GridNet takes (-0.5: all; 0.1: the floor's returns left out, "
-      "which a Mid-360 at 0.5 m sees beyond 4 m in every cell; the model file records it, storm's gridnet.z_min "
-      "overrides it)",
-      cxxopts::value<double>()->default_value("-0.5"));
+  add("z-min", "m above the floor: the lowest point GridNet takes (default -0.5, all, or the --init model's; "
+      "0.1: the floor's returns left out, which a Mid-360 at 0.5 m sees beyond 4 m in every cell; the model file "
+      "records it, storm's gridnet.z_min overrides it)",
+      cxxopts::value<double>());
   add("unaligned", "each scan of the history in the grid of its own sensor position, not the current one's "
       "(the comparison for the ego-aligned input; a model file says which it takes)");
   add("stride", "scans between two of GridNet's T = 3 (1: the last three; 3: 0.6 s of history at 10 Hz)",
@@ -90,11 +90,8 @@ static models::TrainOptions train_options(const cxxopts::ParseResult& r, models:
   if (r.count("max-minutes")) o.max_minutes = r["max-minutes"].as<double>();
   if (r.count("unaligned")) config.aligned = 0;
   if (r.count("free-space")) config.bev.free_space = 1;
-  // Fine-tuning keeps the model's lowest z unless --z-min names another.
-  config.bev.z_min = r.count("z-min") || o.init.empty() ? r["z-min"].as<double>()
-                                                        : models::model_config(o.init).bev.z_min;
-  if (!(config.bev.z_min >= -5 && config.bev.z_min <= 2))
-    throw UsageError(fmt::format("--z-min {}: allowed -5 .. 2 m (above the floor)", config.bev.z_min));
+  // Fine-tuning keeps the model's lowest point unless --z-min names another.
+  config.bev.z_min = z_min_flag(r).value_or(o.init.empty() ? config.bev.z_min : models::model_config(o.init).bev.z_min);
   config.stride = r["stride"].as<int>();
   if (config.stride < 1 || config.stride > 10)
     throw UsageError(fmt::format("--stride {}: allowed 1 .. 10 scans", config.stride));

@@ -86,7 +86,7 @@ class GridNet {
   [[nodiscard]] const GridNetConfig& config() const;
   [[nodiscard]] int64_t parameters() const;
   [[nodiscard]] const std::string& card() const;
-  /// Sets the lowest world z of the points the network takes (BevConfig::z_min): an input filter,
+  /// Sets the lowest height above the floor of the points the network takes (BevConfig::z_min): an input filter,
   /// not the network's shape, so a fine-tune (storm train --init --z-min) may change it. Throws
   /// std::invalid_argument unless it lies a cell or more under z_max.
   void set_z_min(double z_min);
