@@ -171,10 +171,7 @@ void GridNet::set_floor(double floor) {
 void GridNet::set_z_min(double z_min) {
   GridNetConfig c = impl_->cfg;
   c.bev.z_min = z_min;
-  if (!(z_min <= c.bev.z_max - c.bev.resolution))
-    throw std::invalid_argument(fmt::format("gridnet: z_min {} m: must lie a cell or more under z_max {} m", z_min,
-                                            c.bev.z_max));
-  c.validate();
+  c.validate();  // the z band among the rest
   impl_->cfg = c;
   reset_cache();
 }

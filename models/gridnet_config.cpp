@@ -16,6 +16,9 @@ void GridNetConfig::validate() const {
         fmt::format("gridnet: cells = {}: allowed a multiple of 8 in 16 .. 1024", bev.cells));
   if (!(bev.resolution > 0.01 && bev.resolution <= 2))
     throw std::invalid_argument(fmt::format("gridnet: resolution = {}: allowed 0.01 .. 2 m", bev.resolution));
+  if (!(bev.z_min <= bev.z_max - bev.resolution))  // NaN fails too
+    throw std::invalid_argument(fmt::format("gridnet: z_min {} m: must lie a cell or more under z_max {} m",
+                                            bev.z_min, bev.z_max));
   if (history < 1 || history > 16)
     throw std::invalid_argument(fmt::format("gridnet: history = {}: allowed 1 .. 16 scans", history));
   if (bev.max_points < 1 || bev.max_points > 256)
