@@ -90,10 +90,9 @@ std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dy
                                           const ClusterConfig& config, ClusterStats* stats) {
   config.validate();
   ClusterStats st;
-  const auto clusters = cluster_indices(dynamic, config.voxel);
-  // Static points near any cluster, for the nearest-neighbour check.
+  // Static points near any dynamic point, for the nearest-neighbour check.
   std::unordered_map<Key, std::vector<Eigen::Vector3d>> static_cells;
-  if (config.nn_check && !clusters.empty()) {
+  if (config.nn_check && !dynamic.empty()) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
     for (const auto& p : dynamic) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     lo.array() -= config.nn_radius;
@@ -114,6 +113,17 @@ std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dy
         }
     return false;
   };
+  // Subtracting: the points touching static ones leave before clustering.
+  std::vector<Eigen::Vector3d> kept;
+  const bool subtract = config.nn_check && config.nn_subtract;
+  if (subtract) {
+    kept.reserve(dynamic.size());
+    for (const auto& p : dynamic)
+      if (!touches_static(p)) kept.push_back(p);
+      else ++st.subtracted;
+  }
+  const std::vector<Eigen::Vector3d>& pts = subtract ? kept : dynamic;
+  const auto clusters = cluster_indices(pts, config.voxel);
   std::vector<Detection> out;
   for (const auto& members : clusters) {
     ++st.clusters;
@@ -125,9 +135,9 @@ std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dy
     d.min = Eigen::Vector3d::Constant(1e300);
     d.max = -d.min;
     for (const size_t i : members) {
-      d.centroid += dynamic[i];
-      d.min = d.min.cwiseMin(dynamic[i]);
-      d.max = d.max.cwiseMax(dynamic[i]);
+      d.centroid += pts[i];
+      d.min = d.min.cwiseMin(pts[i]);
+      d.max = d.max.cwiseMax(pts[i]);
     }
     d.points = static_cast<int>(members.size());
     d.centroid /= static_cast<double>(members.size());
@@ -136,9 +146,9 @@ std::vector<Detection> cluster_detections(const std::vector<Eigen::Vector3d>& dy
       ++st.too_sparse;
       continue;
     }
-    if (config.nn_check) {
+    if (config.nn_check && !subtract) {
       size_t touching = 0;
-      for (const size_t i : members) touching += touches_static(dynamic[i]);
+      for (const size_t i : members) touching += touches_static(pts[i]);
       if (static_cast<double>(touching) > config.max_touching * static_cast<double>(members.size())) {
         ++st.touching_static;
         continue;

@@ -17,6 +17,11 @@ struct ClusterConfig {
   double nn_radius = 0.2;     // m: a point this close to a static point counts as "touching"
   double max_touching = 0.6;  // a cluster with a larger share of touching points is dropped
   bool nn_check = true;
+  // How the check acts: false drops a cluster whose touching share exceeds max_touching; true
+  // subtracts each touching point before clustering ("nearest neighbor checks can subtract dynamic
+  // points from a moving obstacle when in proximity to a static one", paper Sec. IV-A), so a
+  // cluster beside static structure keeps only its free points and may fall under min_points.
+  bool nn_subtract = false;
   void validate() const;
 };
 
@@ -27,7 +32,7 @@ struct Detection {
 };
 
 struct ClusterStats {
-  int clusters = 0, too_small = 0, too_sparse = 0, touching_static = 0;
+  int clusters = 0, too_small = 0, too_sparse = 0, touching_static = 0, subtracted = 0;  // subtracted: points
 };
 
 /// Voxel-connectivity clusters of `points` (26-neighbours at `voxel`), as lists of point

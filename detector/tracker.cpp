@@ -92,8 +92,11 @@ std::vector<Track> Tracker::step(double stamp, const std::vector<Detection>& det
   for (auto& k : tracks_) {
     if (!k.assigned) advance(k);
     if (stamp - k.last_measured <= config_.max_coast + 1e-9 &&
-        stamp - k.last_3d <= config_.max_2d_only + 1e-9)
+        stamp - k.last_3d <= config_.max_2d_only + 1e-9) {
+      if (!k.assigned && config_.report_coasting && k.hits >= config_.confirm_hits)
+        out.push_back({k.id, k.ekf.position(), k.ekf.velocity(), k.box_min, k.box_max, Source::predicted});
       kept.push_back(std::move(k));
+    }
   }
   tracks_ = std::move(kept);
   for (size_t i = 0; i < det3.size(); ++i) {

@@ -24,10 +24,14 @@ struct TrackerConfig {
   double min_speed_2d = 0.3;  // m/s: a track that does not move is not recovered by 2D cells
   bool explained_2d = false;  // a 2D cell near a 3D detection recovers nothing (storm: true)
   double explain_radius = 0;  // m: how near "near" is (0: the gate; storm: 0.55)
+  // A confirmed estimate that no detection measured in this step is reported at its prediction
+  // while it coasts (max_coast): Algorithm 1 returns the whole set K, and "the EKF module ...
+  // propagates position estimates between timesteps in the absence of measurements" (Sec. IV-A).
+  bool report_coasting = false;
   void validate() const;
 };
 
-enum class Source : uint8_t { detection_3d, recovered_2d };
+enum class Source : uint8_t { detection_3d, recovered_2d, predicted };
 
 struct Track {
   uint32_t id = 0;

@@ -236,7 +236,7 @@ void parse_mos(const Reader& r, const YAML::Node& m, const std::string& w, detec
 
 void parse_cluster(const Reader& r, const YAML::Node& m, const std::string& w, detector::DetectorConfig& c) {
   const std::string p = w + ".cluster";
-  r.only_keys(m, {"voxel", "min_points", "min_density", "nn_radius", "max_touching", "nn_check"}, p);
+  r.only_keys(m, {"voxel", "min_points", "min_density", "nn_radius", "max_touching", "nn_check", "nn_subtract"}, p);
   auto& o = c.cluster;
   o.voxel = r.number(m, "voxel", p + ".voxel", o.voxel, 0.02, 2.0, "m");
   if (const auto n = Reader::get(m, "min_points"))
@@ -245,6 +245,7 @@ void parse_cluster(const Reader& r, const YAML::Node& m, const std::string& w, d
   o.nn_radius = r.number(m, "nn_radius", p + ".nn_radius", o.nn_radius, 0.0, 2.0, "m", true);
   o.max_touching = r.number(m, "max_touching", p + ".max_touching", o.max_touching, 0.0, 1.0, "");
   if (const auto b = Reader::get(m, "nn_check")) o.nn_check = r.boolean(b, p + ".nn_check");
+  if (const auto b = Reader::get(m, "nn_subtract")) o.nn_subtract = r.boolean(b, p + ".nn_subtract");
   validated(r, m, o, p);
 }
 
@@ -252,7 +253,7 @@ void parse_tracker(const Reader& r, const YAML::Node& m, const std::string& w, d
   const std::string p = w + ".tracker";
   r.only_keys(m,
               {"gate", "confirm_hits", "max_coast", "max_2d_only", "min_speed_2d", "explained_2d", "explain_radius",
-               "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
+               "report_coasting", "sigma_meas", "sigma_accel", "sigma_turn", "sigma_climb"},
               p);
   auto& o = c.tracker;
   o.gate = r.number(m, "gate", p + ".gate", o.gate, 0.0, 5.0, "m", true);
@@ -263,6 +264,7 @@ void parse_tracker(const Reader& r, const YAML::Node& m, const std::string& w, d
   o.min_speed_2d = r.number(m, "min_speed_2d", p + ".min_speed_2d", o.min_speed_2d, 0.0, 100.0, "m/s");
   if (const auto b = Reader::get(m, "explained_2d")) o.explained_2d = r.boolean(b, p + ".explained_2d");
   o.explain_radius = r.number(m, "explain_radius", p + ".explain_radius", o.explain_radius, 0.0, 5.0, "m");
+  if (const auto b = Reader::get(m, "report_coasting")) o.report_coasting = r.boolean(b, p + ".report_coasting");
   o.ekf.sigma_meas = r.number(m, "sigma_meas", p + ".sigma_meas", o.ekf.sigma_meas, 0.0, 100.0, "m", true);
   o.ekf.sigma_accel =
       r.number(m, "sigma_accel", p + ".sigma_accel", o.ekf.sigma_accel, 0.0, 100.0, "m/s^2", true);

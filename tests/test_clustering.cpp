@@ -75,3 +75,42 @@ TEST_CASE("clustering: sparse noise and clusters hugging static points are dropp
   cfg.nn_check = false;
   CHECK(detector::cluster_detections(on_wall, wall, cfg).size() == 1);
 }
+
+TEST_CASE("clustering: nn_subtract takes the points beside static ones out of a cluster, not the cluster",
+          "[cluster]") {
+  // A 25-point column 1 m from a wall's plane, its lowest 10 points at x = 4.9 .. 5.0 beside the
+  // wall (x = 5.1, within 0.2 m), the other 15 at x = 4.5 (0.6 m off).
+  std::vector<Vector3d> wall, column;
+  for (int i = 0; i < 30; ++i)
+    for (int k = 0; k < 20; ++k) wall.emplace_back(5.1, -1 + 0.07 * i, 0.1 * k);
+  for (int k = 0; k < 10; ++k) column.emplace_back(4.95, 0.0, 0.5 + 0.02 * k);
+  for (int k = 0; k < 15; ++k) column.emplace_back(4.75, 0.0, 0.7 + 0.02 * k);
+  detector::ClusterConfig cfg;
+  cfg.min_points = 3;
+  cfg.min_density = 0;
+  detector::ClusterStats st;
+  // Dropping (the default): 10 of 25 touch, under max_touching 0.6, so the whole cluster stays.
+  auto dropped = detector::cluster_detections(column, wall, cfg, &st);
+  REQUIRE(dropped.size() == 1);
+  CHECK(dropped[0].points == 25);
+  CHECK(st.subtracted == 0);
+  // Subtracting: the 10 touching points leave; the detection is the 15 free ones, at their centroid.
+  cfg.nn_subtract = true;
+  auto kept = detector::cluster_detections(column, wall, cfg, &st);
+  REQUIRE(kept.size() == 1);
+  CHECK(kept[0].points == 15);
+  CHECK(st.subtracted == 10);
+  CHECK(kept[0].centroid.x() == Approx(4.75));
+  CHECK(kept[0].centroid.z() == Approx(0.7 + 0.02 * 7));
+  CHECK(kept[0].min.z() == Approx(0.7));
+  // With a point floor over what is left, the cluster is lost beside the wall.
+  cfg.min_points = 20;
+  CHECK(detector::cluster_detections(column, wall, cfg, &st).empty());
+  CHECK(st.too_small == 1);
+  cfg.nn_subtract = false;
+  CHECK(detector::cluster_detections(column, wall, cfg).size() == 1);
+  // nn_check off: nothing is subtracted either.
+  cfg.nn_subtract = true;
+  cfg.nn_check = false;
+  CHECK(detector::cluster_detections(column, wall, cfg).size() == 1);
+}

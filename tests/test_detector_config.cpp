@@ -53,6 +53,15 @@ TEST_CASE("detector config: defaults per variant, overrides, errors with file:li
   CHECK(harness::parse_detector_config("storm:\n  gridnet: {z_min: -0.5}\n", "c.yaml", "storm").gridnet.z_min == -0.5);
   CHECK_THROWS_WITH(harness::parse_detector_config("storm:\n  gridnet: {z_min: 3}\n", "c.yaml", "storm"),
                     Catch::Contains("storm.gridnet.z_min = 3"));
+  // The two readings of the paper's text that were measured and not shipped (detector/README.md).
+  const auto both = harness::parse_detector_config(
+      "storm-ng:\n  cluster: {nn_subtract: true}\n  tracker: {report_coasting: true}\n", "c.yaml", "storm-ng");
+  CHECK(both.cluster.nn_subtract);
+  CHECK(both.tracker.report_coasting);
+  CHECK_FALSE(harness::parse_detector_config("", "c.yaml", "storm-ng").cluster.nn_subtract);
+  CHECK_FALSE(harness::parse_detector_config("", "c.yaml", "storm-ng").tracker.report_coasting);
+  CHECK_THROWS_WITH(harness::parse_detector_config("storm-ng:\n  tracker: {report_coasting: 2}\n", "c.yaml", "storm-ng"),
+                    Catch::Contains("c.yaml:2: storm-ng.tracker.report_coasting"));
   // The shipped example loads for every detector.
   for (const auto& name : detector::available_detectors())
     CHECK_NOTHROW(harness::load_detector_config(

@@ -259,3 +259,36 @@ TEST_CASE("fusion: explain_radius frees a second person's blob beside another's 
   cfg.explain_radius = -0.1;
   CHECK_THROWS_WITH(detector::Tracker(cfg), Catch::Contains("tracker.explain_radius"));
 }
+
+TEST_CASE("tracker: report_coasting reports a confirmed estimate at its prediction while it coasts",
+          "[tracker]") {
+  const auto det = box_detection;
+  for (const bool coasting : {false, true}) {
+    detector::TrackerConfig cfg;  // confirm_hits 3, max_coast 0.5 s
+    cfg.report_coasting = coasting;
+    detector::Tracker tr(cfg);
+    // 1 m/s along x, measured at 10 Hz: unconfirmed for two steps, reported from the third.
+    CHECK(tr.step(0.0, {det(0.0, 0, 1)}).empty());
+    CHECK(tr.step(0.1, {det(0.1, 0, 1)}).empty());
+    for (int k = 2; k <= 10; ++k) REQUIRE(tr.step(0.1 * k, {det(0.1 * k, 0, 1)}).size() == 1);
+    // No detection at 1.1 s: reported at its prediction (about 1.1 m) only with report_coasting.
+    const auto coast = tr.step(1.1, {});
+    if (!coasting) {
+      CHECK(coast.empty());
+      continue;
+    }
+    REQUIRE(coast.size() == 1);
+    CHECK(coast[0].source == detector::Source::predicted);
+    CHECK(coast[0].position.x() == Approx(1.1).margin(0.05));
+    CHECK(coast[0].velocity.x() == Approx(1.0).margin(0.2));
+    CHECK(tr.step(1.5, {}).size() == 1);  // 0.5 s since its last measurement: still coasting
+    CHECK(tr.step(1.6, {}).empty());      // past max_coast: dropped
+    CHECK(tr.live_tracks() == 0);
+  }
+  // A tentative estimate (fewer than confirm_hits) is never reported by coasting.
+  detector::TrackerConfig cfg;
+  cfg.report_coasting = true;
+  detector::Tracker tr(cfg);
+  tr.step(0.0, {det(0, 0, 1)});
+  CHECK(tr.step(0.1, {}).empty());
+}

@@ -28,6 +28,7 @@ storm-ng:
     nn_radius: 0.2      # m
     max_touching: 0.6   # share of points within nn_radius of a static point
     nn_check: true
+    nn_subtract: false  # true: touching points leave the cluster instead of the cluster going (measured, not shipped)
   tracker:
     gate: 0.75          # m, Algorithm 1's distance tolerance
     confirm_hits: 3
@@ -36,6 +37,7 @@ storm-ng:
     min_speed_2d: 0.3   # m/s: slower tracks are not recovered by 2D cells (storm)
     explained_2d: false # true: a 2D cell near a 3D detection recovers nothing (storm)
     explain_radius: 0   # m, how near (0: the gate; storm: 0.55)
+    report_coasting: false  # true: confirmed tracks reported at their prediction while they coast (measured, not shipped)
     sigma_meas: 0.08    # m
     sigma_accel: 4.0    # m/s^2
     sigma_turn: 2.0     # rad/s
