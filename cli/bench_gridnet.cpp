@@ -117,6 +117,7 @@ int bench_gridnet(int argc, char** argv) {
   net.set_z_min(z_min);  // as storm runs it
   std::vector<double> ms, between_ms;
   int encoded_between = 0, reencoding = 0;  // scans whose answer re-encoded kept scans
+  int recurring = 0;                        // answers that ran the older scans' LSTM steps
   Eigen::Vector2d center;
   for (int k = 0; k < scans + 5; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -127,6 +128,7 @@ int bench_gridnet(int argc, char** argv) {
     const auto t2 = std::chrono::steady_clock::now();
     if (k >= 5) {
       reencoding += net.last_encoded() > 1;
+      recurring += net.last_recurred();
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       between_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
       encoded_between += e;
@@ -142,8 +144,9 @@ int bench_gridnet(int argc, char** argv) {
   fmt::print("storm bench gridnet: {} parameters, {} threads, scans of {}\n", net.parameters(), threads,
              bw.what);
   fmt::print("  inference, cached   mean {:.2f} ms  median {:.2f}  p95 {:.2f} per scan (the answer's latency; "
-             "{:.1f} % of the answers re-encoded kept scans)\n",
-             mean_ms, percentile(ms, 0.5), percentile(ms, 0.95), 100.0 * reencoding / scans);
+             "{:.1f} % of the answers re-encoded kept scans, {:.1f} % ran the LSTM over the older ones)\n",
+             mean_ms, percentile(ms, 0.5), percentile(ms, 0.95), 100.0 * reencoding / scans,
+             100.0 * recurring / scans);
   if (prepare) {
     const double mean_between =
         std::accumulate(between_ms.begin(), between_ms.end(), 0.0) / static_cast<double>(between_ms.size());

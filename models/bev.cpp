@@ -127,12 +127,36 @@ FreeSpaceCounts free_space_counts(const BevConfig& c, const ScanInput& scan, con
     double tu = du != 0 ? (su > 0 ? static_cast<double>(u0 + 1) - ou : ou - static_cast<double>(u0)) * tdu : inf;
     double tv = dv != 0 ? (sv > 0 ? static_cast<double>(v0 + 1) - ov : ov - static_cast<double>(v0)) * tdv : inf;
     int64_t cu = u0 - f.col0, cv = v0 - f.row0;  // window coordinates
-    const int64_t steps = std::abs(static_cast<int64_t>(std::floor(ou + du)) - u0) +
-                          std::abs(static_cast<int64_t>(std::floor(ov + dv)) - v0);
+    const int64_t eu = static_cast<int64_t>(std::floor(ou + du)) - f.col0,
+                  ev = static_cast<int64_t>(std::floor(ov + dv)) - f.row0;
+    const int64_t steps = std::abs(eu - cu) + std::abs(ev - cv);
+    const double z_sensor = o.z() - c.floor;
+    // The walk moves monotonically from the sensor's cell to the return's: when both lie in the
+    // window, every cell does, and no step needs the bounds (the usual case: the window is the grid
+    // and 24 cells around). The step itself is chosen without a branch: which axis comes next is a
+    // coin toss to the branch predictor, and the ray walk was a tenth of GridNet's time.
+    const bool inside = std::min(cu, eu) >= 0 && std::min(cv, ev) >= 0 && std::max(cu, eu) < f.cols &&
+                        std::max(cv, ev) < f.rows;
     double t0 = 0;
+    if (inside) {
+      float* n = f.n.data();
+      int64_t at = cv * f.cols + cu;
+      const int64_t step_u = su, step_v = sv * static_cast<int64_t>(f.cols);
+      for (int64_t s = 0; s < steps; ++s) {
+        const double t1 = std::min(tu, tv);
+        const double z = z_sensor + 0.5 * (t0 + t1) * dz;
+        n[at] += (z >= kFreeZLow && z <= kFreeZHigh) ? 1.f : 0.f;
+        const bool along_u = tu < tv;
+        at += along_u ? step_u : step_v;
+        tu = along_u ? tu + tdu : tu;
+        tv = along_u ? tv : tv + tdv;
+        t0 = t1;
+      }
+      continue;
+    }
     for (int64_t s = 0; s < steps; ++s) {
       const double t1 = std::min(tu, tv);
-      const double z = o.z() - c.floor + 0.5 * (t0 + t1) * dz;
+      const double z = z_sensor + 0.5 * (t0 + t1) * dz;
       if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < f.cols && cv < f.rows)
         f.n[static_cast<size_t>(cv) * static_cast<size_t>(f.cols) + static_cast<size_t>(cu)] += 1.f;
       if (tu < tv) {

@@ -90,7 +90,33 @@ struct GridNet::Impl {
   // re-encoding it in a moved grid windows them instead of walking its rays again
   std::deque<FreeSpaceCounts> free;
   int last_encoded = 0;  // encoder passes of the last infer
+  bool last_recurred = false;  // the last infer ran the older scans' LSTM steps itself
   static constexpr int kFreeMargin = 24;  // 4.8 m: the history's 0.6 s at 8 m/s
+  // Each kept scan's number (scans since the cache was reset), and the LSTM over the next answer's
+  // T - 1 older scans, run by prepare between scans: valid for the answer whose oldest scan is
+  // `first` in the grid centred on `center` (then its encodings are the ones it was run on).
+  std::deque<uint64_t> seq;
+  uint64_t next_seq = 0;
+  struct Prefix {
+    bool valid = false;
+    uint64_t first = 0;
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();
+    net::LstmState state;
+  } prefix;
+  // The LSTM over the kept scans at `slots` (their encodings as they are now).
+  net::LstmState recur(const std::vector<size_t>& slots) {
+    std::vector<Tensor> z, v;
+    for (const size_t t : slots) {
+      z.push_back(enc[t].z);
+      v.push_back(velocity(raw[t]));
+    }
+    return net->recur(z, v);
+  }
+  static Tensor velocity(const ScanInput& s) {
+    const std::vector<float> v{static_cast<float>(s.v_body.x()), static_cast<float>(s.v_body.y()),
+                               static_cast<float>(s.v_body.z())};
+    return from(v, {1, 3});
+  }
 
   // One scan encoded in the grid centred on `at`, its free space windowed from `counts` where
   // they cover that grid (empty counts: walked anew).
@@ -304,9 +330,13 @@ void GridNet::reset_cache() {
   impl_->enc.clear();
   impl_->enc_center.clear();
   impl_->free.clear();
+  impl_->seq.clear();
+  impl_->next_seq = 0;
+  impl_->prefix.valid = false;
 }
 
 int GridNet::last_encoded() const { return impl_->last_encoded; }
+bool GridNet::last_recurred() const { return impl_->last_recurred; }
 
 int GridNet::prepare() {
   torch::NoGradGuard ng;
@@ -321,12 +351,15 @@ int GridNet::prepare() {
   // kept ones at 1, 1 + stride, ... (0, stride, ... while the history fills).
   const size_t first = m.raw.size() == span ? 1 : 0;
   int encoded = 0;
+  std::vector<size_t> slots;  // the next answer's T - 1 older scans
   for (size_t t = first; t < m.raw.size(); t += static_cast<size_t>(m.cfg.stride)) {
+    slots.push_back(t);
     if (m.enc_center[t] == next) continue;
     m.enc[t] = m.encode(m.raw[t], next, m.free[t]);
     m.enc_center[t] = next;
     ++encoded;
   }
+  if (m.net->steps()) m.prefix = {true, m.seq[first], next, m.recur(slots)};
   return encoded;
 }
 
@@ -341,13 +374,16 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   };
 
   m.last_encoded = 1;
+  m.last_recurred = false;
   m.raw.push_back(scan);
   m.free.push_back(c.free_space == 1 && aligned ? free_space_counts(c, scan, center, Impl::kFreeMargin)
                                                 : FreeSpaceCounts{});
   m.enc.push_back(encode_one(scan, m.free.back()));
   m.enc_center.push_back(center);
+  m.seq.push_back(m.next_seq++);
   const size_t span = static_cast<size_t>((m.cfg.history - 1) * m.cfg.stride + 1);  // scans kept
-  while (m.raw.size() > span) m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front(), m.free.pop_front();
+  while (m.raw.size() > span)
+    m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front(), m.free.pop_front(), m.seq.pop_front();
   if (m.raw.size() < span) return {};
   net::Enc e;
   std::vector<Tensor> cv, a, b2, z;
@@ -368,9 +404,24 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   }
   e.canvas = torch::cat(cv, 0);
   e.a = torch::cat(a, 0);
-  e.b = torch::cat(b2, 0);
-  e.z = torch::cat(z, 0);
-  const Tensor p = torch::sigmoid(m.net->decode(e, from(vel, {1, m.cfg.history, 3}), 1)).contiguous();
+  Tensor logits;
+  if (m.net->steps()) {
+    // The LSTM over the older scans, as prepare ran it between scans when it foresaw this grid
+    // (the same calls on the same encodings: the same bytes), else now.
+    if (!(m.prefix.valid && m.prefix.first == m.seq.front() && m.prefix.center == center)) {
+      std::vector<size_t> slots;
+      for (size_t t = 0; t + 1 < m.enc.size(); t += static_cast<size_t>(m.cfg.stride)) slots.push_back(t);
+      m.prefix = {true, m.seq.front(), center, m.recur(slots)};
+      m.last_recurred = true;
+    }
+    logits = m.net->finish(m.prefix.state, e, m.enc.back().z, Impl::velocity(m.raw.back()));
+    m.prefix.valid = false;
+  } else {
+    e.b = torch::cat(b2, 0);
+    e.z = torch::cat(z, 0);
+    logits = m.net->decode(e, from(vel, {1, m.cfg.history, 3}), 1);
+  }
+  const Tensor p = torch::sigmoid(logits).contiguous();
   return std::vector<float>(p.data_ptr<float>(), p.data_ptr<float>() + p.numel());
 }
 

@@ -112,10 +112,15 @@ class GridNet {
   /// infer will use are re-encoded now in the grid it will most likely use (the sensor's position
   /// one scan ahead at its last scan-to-scan displacement), so that a sensor crossing a cell costs
   /// the next scan one encoder pass, not T. Changes no output: infer re-encodes whatever is not in
-  /// its grid. Returns how many scans it encoded.
+  /// its grid. With the convolutional LSTM it also runs the LSTM's steps over those T - 1 older
+  /// scans, so that the answer runs one step and the decoder (the same calls on the same inputs: the
+  /// same bytes). Returns how many scans it encoded.
   int prepare();
   /// Encoder passes the last infer ran (1, or more when kept scans were re-encoded in a moved grid).
   [[nodiscard]] int last_encoded() const;
+  /// Whether the last infer ran the LSTM over the older scans itself (no prepare had foreseen its
+  /// grid), rather than taking prepare's.
+  [[nodiscard]] bool last_recurred() const;
   void reset_cache();
 
  private:

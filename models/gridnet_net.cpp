@@ -119,7 +119,7 @@ struct ConvLstmNet : Base {
     return e;
   }
   Tensor decode(const Enc& e, const Tensor& vel, int64_t B) override {
-    const int64_t T = c.history, W = c.width, g2 = g / 2, g4 = g / 4;
+    const int64_t T = c.history, g4 = g / 4;
     const Tensor gxs = e.z.view({B, T, 4 * H, g4, g4});
     const Tensor v = vel2->forward(torch::relu(vel1->forward(vel)));  // [B, T, 4H]
     Tensor h = torch::zeros({B, H, g4, g4}, e.z.options()), cell = torch::zeros_like(h);
@@ -130,15 +130,49 @@ struct ConvLstmNet : Base {
       cell = torch::sigmoid(q[1]) * cell + torch::sigmoid(q[0]) * torch::tanh(q[3]);
       h = torch::sigmoid(q[2]) * torch::tanh(cell);
     }
+    return up(h, e, B);
+  }
+  // The decoder: the hidden state up to the full grid, with the skips of every scan.
+  Tensor up(const Tensor& h, const Enc& e, int64_t B) {
+    const int64_t T = c.history, W = c.width, g2 = g / 2;
     Tensor x = torch::relu(up2->forward(h));
     x = torch::relu(mix->forward(torch::cat({x, e.a.reshape({B, T * W, g2, g2})}, 1)));
     x = torch::relu(up1->forward(x));
     x = torch::relu(fuse->forward(torch::cat({x, e.canvas.reshape({B, -1, g, g})}, 1)));
     return head->forward(x).view({B, static_cast<int64_t>(g) * g});
   }
+
+  [[nodiscard]] bool steps() const override { return true; }
+  // One step of decode's loop for one sample, its velocity's gates computed alone.
+  LstmState step(const LstmState& s, const Tensor& z, const Tensor& vel) {
+    Tensor gates = z + vel2->forward(torch::relu(vel1->forward(vel))).view({1, 4 * H, 1, 1});
+    if (s.gh.defined()) gates = gates + s.gh;
+    const auto q = gates.chunk(4, 1);
+    LstmState o;
+    o.cell = torch::sigmoid(q[1]) * s.cell + torch::sigmoid(q[0]) * torch::tanh(q[3]);
+    o.h = torch::sigmoid(q[2]) * torch::tanh(o.cell);
+    return o;
+  }
+  LstmState recur(const std::vector<Tensor>& z, const std::vector<Tensor>& vel) override {
+    LstmState s;
+    s.cell = torch::zeros({1, H, g / 4, g / 4});
+    for (size_t t = 0; t < z.size(); ++t) s = step(s, z[t], vel[t]);
+    if (s.h.defined()) s.gh = gh->forward(s.h);
+    return s;
+  }
+  Tensor finish(const LstmState& s, const Enc& e, const Tensor& z_last, const Tensor& vel_last) override {
+    return up(step(s, z_last, vel_last).h, e, 1);
+  }
 };
 
 }  // namespace
+
+LstmState Base::recur(const std::vector<Tensor>&, const std::vector<Tensor>&) {
+  throw std::logic_error("gridnet: this network's temporal part does not run step by step");
+}
+Tensor Base::finish(const LstmState&, const Enc&, const Tensor&, const Tensor&) {
+  throw std::logic_error("gridnet: this network's temporal part does not run step by step");
+}
 
 std::shared_ptr<Base> make(const GridNetConfig& c) {
   if (c.temporal == 0) return std::make_shared<LstmNet>(c);

@@ -22,6 +22,14 @@ struct Enc {
   torch::Tensor z;       // lstm: [n, L, g/8, g/8]; convlstm: the input half of the gates [n, 4H, g/4, g/4]
 };
 
+/// The convolutional LSTM's state after some scans of a history (inference only): the cell, the
+/// hidden state, and the hidden state's half of the next step's gates, gh(h) (undefined before the
+/// first scan). Every scan but the newest is known before the newest arrives, so GridNet::prepare
+/// runs those steps between scans and the answer runs only the last one and the decoder.
+struct LstmState {
+  torch::Tensor cell, h, gh;
+};
+
 struct Base : torch::nn::Module {
   /// feats [n, 9, N, P], mask [n, 1, N, P], cells [n, P] (g*g = padding), free [n, 1, g, g] (free_space
   /// 1; else undefined): one more canvas channel.
@@ -30,6 +38,16 @@ struct Base : torch::nn::Module {
   /// Encodings of B samples x T scans (scan-major within a sample), velocities [B, T, 3] ->
   /// logits [B, g*g].
   virtual torch::Tensor decode(const Enc& e, const torch::Tensor& vel, int64_t B) = 0;
+  /// Whether the temporal part runs step by step (recur, then finish); else decode only.
+  [[nodiscard]] virtual bool steps() const { return false; }
+  /// One sample's LSTM over the scans `z` (each [1, 4H, g/4, g/4], oldest first) with their
+  /// velocities (each [1, 3]), from the zero state; the state's gh is computed for the next step.
+  virtual LstmState recur(const std::vector<torch::Tensor>& z, const std::vector<torch::Tensor>& vel);
+  /// The last step from `state` with the newest scan's z and velocity, then the decoder with the
+  /// skips of all T scans in `e` (one sample): logits [1, g*g]. recur(T - 1 scans) then finish
+  /// gives decode's answer to float rounding (1e-6; the velocity MLP runs per scan, not batched).
+  virtual torch::Tensor finish(const LstmState& state, const Enc& e, const torch::Tensor& z_last,
+                               const torch::Tensor& vel_last);
 };
 
 /// The network of a configuration (its `temporal` picks the kind).

@@ -185,6 +185,38 @@ TEST_CASE("free space counted once on the lattice: every grid it covers gets fre
     cf.free_space = 1;
     CHECK(models::pillarize(cf, s, center, &counts).free == direct);
   }
+  // Against a plain walk (every step checked, the axis chosen by a branch): the same counts, for a
+  // window holding most rays whole and one cut short by the rays beyond it.
+  for (const int margin : {24, 0}) {
+    const auto fast = models::free_space_counts(c, s, own, margin);
+    std::vector<float> ref(fast.n.size(), 0.f);
+    const Vector3d o = s.T_world_sensor.translation();
+    const double ou = o.x() / c.resolution, ov = o.y() / c.resolution;
+    const int64_t u0 = static_cast<int64_t>(std::floor(ou)), v0 = static_cast<int64_t>(std::floor(ov));
+    for (const auto& p : s.points) {
+      const Vector3d ps(p[0], p[1], p[2]);
+      const Vector3d w = s.T_world_sensor * ps;
+      const double du = (w.x() - o.x()) / c.resolution, dv = (w.y() - o.y()) / c.resolution, dz = w.z() - o.z();
+      const int su = du > 0 ? 1 : -1, sv = dv > 0 ? 1 : -1;
+      const double tdu = std::abs(1.0 / du), tdv = std::abs(1.0 / dv);
+      double tu = (su > 0 ? static_cast<double>(u0 + 1) - ou : ou - static_cast<double>(u0)) * tdu;
+      double tv = (sv > 0 ? static_cast<double>(v0 + 1) - ov : ov - static_cast<double>(v0)) * tdv;
+      int64_t cu = u0 - fast.col0, cv = v0 - fast.row0;
+      const int64_t steps = std::abs(static_cast<int64_t>(std::floor(ou + du)) - u0) +
+                            std::abs(static_cast<int64_t>(std::floor(ov + dv)) - v0);
+      double t0 = 0;
+      for (int64_t k = 0; k < steps; ++k) {
+        const double t1 = std::min(tu, tv), z = o.z() - c.floor + 0.5 * (t0 + t1) * dz;
+        if (z >= models::kFreeZLow && z <= models::kFreeZHigh && cu >= 0 && cv >= 0 && cu < fast.cols &&
+            cv < fast.rows)
+          ref[static_cast<size_t>(cv * fast.cols + cu)] += 1.f;
+        if (tu < tv) cu += su, tu += tdu;
+        else cv += sv, tv += tdv;
+        t0 = t1;
+      }
+    }
+    CHECK(fast.n == ref);
+  }
   // Six cells away the margin of five does not cover the grid: refused, and pillarize walks anew.
   const Vector2d far = models::grid_center(c, Vector3d(own.x() + 1.2, own.y(), 0));
   std::vector<float> out{1.f};
@@ -218,7 +250,9 @@ TEST_CASE("GridNet::prepare re-encodes the history for the next grid between sca
     const auto a = plain.infer(scans[k], c1);
     const auto b = prepared.infer(scans[k], c2);
     CHECK(c1 == c2);
-    CHECK(a == b);  // bit for bit: the same encodings, computed earlier
+    CHECK(a == b);  // bit for bit: the same encodings and LSTM steps, computed earlier
+    if (!a.empty()) CHECK(plain.last_recurred());  // without prepare each answer runs the older scans' steps
+    if (k >= 11) CHECK_FALSE(prepared.last_recurred());  // at rest prepare foresaw the grid: one step left
     const int e = prepared.prepare();
     if (k < 8) moving += e;
     if (k >= 11) resting += e;
