@@ -31,8 +31,9 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
 
 Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector2d& center,
                   const FreeSpaceCounts* counts) {
-  // Points of each cell, in scan order, at most max_points: one stable sort by cell (a map of
-  // vectors cost as much as the training step's convolutions).
+  // Points of each cell, in scan order, at most max_points: one stable counting sort by cell (a
+  // map of vectors cost as much as the training step's convolutions; std::stable_sort, the same
+  // order, was 0.1 of GridNet's answer).
   struct Q {
     int64_t cell;
     double x, y, z;  // grid frame
@@ -51,7 +52,15 @@ Pillars pillarize(const BevConfig& c, const ScanInput& scan, const Eigen::Vector
     if (cell < 0) continue;
     q.push_back({cell, w.x() - center.x(), w.y() - center.y(), h, std::isfinite(p[3]) ? p[3] : 0.f});
   }
-  std::stable_sort(q.begin(), q.end(), [](const Q& a, const Q& b) { return a.cell < b.cell; });
+  {
+    const size_t cells = static_cast<size_t>(c.cells) * static_cast<size_t>(c.cells);
+    std::vector<uint32_t> first(cells + 1, 0);
+    for (const Q& x : q) ++first[static_cast<size_t>(x.cell) + 1];
+    for (size_t k = 0; k < cells; ++k) first[k + 1] += first[k];
+    std::vector<Q> sorted(q.size());
+    for (const Q& x : q) sorted[first[static_cast<size_t>(x.cell)]++] = x;
+    q = std::move(sorted);
+  }
   size_t P = 0;
   for (size_t i = 0; i < q.size(); ++i) P += i == 0 || q[i].cell != q[i - 1].cell;
   Pillars out;

@@ -105,12 +105,13 @@ struct GridNet::Impl {
   } prefix;
   // The LSTM over the kept scans at `slots` (their encodings as they are now).
   net::LstmState recur(const std::vector<size_t>& slots) {
-    std::vector<Tensor> z, v;
+    std::vector<const net::Enc*> older;
+    std::vector<Tensor> v;
     for (const size_t t : slots) {
-      z.push_back(enc[t].z);
+      older.push_back(&enc[t]);
       v.push_back(velocity(raw[t]));
     }
-    return net->recur(z, v);
+    return net->recur(older, v);
   }
   static Tensor velocity(const ScanInput& s) {
     const std::vector<float> v{static_cast<float>(s.v_body.x()), static_cast<float>(s.v_body.y()),
@@ -385,9 +386,6 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
   while (m.raw.size() > span)
     m.raw.pop_front(), m.enc.pop_front(), m.enc_center.pop_front(), m.free.pop_front(), m.seq.pop_front();
   if (m.raw.size() < span) return {};
-  net::Enc e;
-  std::vector<Tensor> cv, a, b2, z;
-  std::vector<float> vel;
   for (size_t t = 0; t < m.enc.size(); t += static_cast<size_t>(m.cfg.stride)) {
     // The grid moved a cell since this scan was encoded: re-encoded in the current one, only the T
     // scans used (with a stride, the kept scans in between wait until they are used).
@@ -396,14 +394,7 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
       ++m.last_encoded;
       m.enc_center[t] = center;
     }
-    cv.push_back(m.enc[t].canvas);
-    a.push_back(m.enc[t].a);
-    b2.push_back(m.enc[t].b);
-    z.push_back(m.enc[t].z);
-    for (int k = 0; k < 3; ++k) vel.push_back(static_cast<float>(m.raw[t].v_body[k]));
   }
-  e.canvas = torch::cat(cv, 0);
-  e.a = torch::cat(a, 0);
   Tensor logits;
   if (m.net->steps()) {
     // The LSTM over the older scans, as prepare ran it between scans when it foresaw this grid
@@ -414,9 +405,21 @@ std::vector<float> GridNet::infer(const ScanInput& scan, Eigen::Vector2d& center
       m.prefix = {true, m.seq.front(), center, m.recur(slots)};
       m.last_recurred = true;
     }
-    logits = m.net->finish(m.prefix.state, e, m.enc.back().z, Impl::velocity(m.raw.back()));
+    logits = m.net->finish(m.prefix.state, m.enc.back(), Impl::velocity(m.raw.back()));
     m.prefix.valid = false;
   } else {
+    net::Enc e;
+    std::vector<Tensor> cv, a, b2, z;
+    std::vector<float> vel;
+    for (size_t t = 0; t < m.enc.size(); t += static_cast<size_t>(m.cfg.stride)) {
+      cv.push_back(m.enc[t].canvas);
+      a.push_back(m.enc[t].a);
+      b2.push_back(m.enc[t].b);
+      z.push_back(m.enc[t].z);
+      for (int k = 0; k < 3; ++k) vel.push_back(static_cast<float>(m.raw[t].v_body[k]));
+    }
+    e.canvas = torch::cat(cv, 0);
+    e.a = torch::cat(a, 0);
     e.b = torch::cat(b2, 0);
     e.z = torch::cat(z, 0);
     logits = m.net->decode(e, from(vel, {1, m.cfg.history, 3}), 1);

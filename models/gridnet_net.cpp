@@ -153,24 +153,51 @@ struct ConvLstmNet : Base {
     o.h = torch::sigmoid(q[2]) * torch::tanh(o.cell);
     return o;
   }
-  LstmState recur(const std::vector<Tensor>& z, const std::vector<Tensor>& vel) override {
+  // A 1x1 convolution's weights [out, in, 1, 1] split by input channel: the first `head` channels
+  // with the last `tail` (the newest scan's share), and the ones between (the older scans').
+  static Tensor newest_weights(const Tensor& w, int64_t head, int64_t tail) {
+    return torch::cat({w.narrow(1, 0, head), w.narrow(1, w.size(1) - tail, tail)}, 1);
+  }
+  static Tensor older_weights(const Tensor& w, int64_t head, int64_t tail) {
+    return w.narrow(1, head, w.size(1) - head - tail);
+  }
+  static Tensor older_share(nn::Conv2d& conv, int64_t head, int64_t tail, const std::vector<Tensor>& maps) {
+    if (maps.empty()) return conv->bias.view({1, -1, 1, 1});
+    return torch::conv2d(torch::cat(maps, 1), older_weights(conv->weight, head, tail), conv->bias);
+  }
+  LstmState recur(const std::vector<const Enc*>& older, const std::vector<Tensor>& vel) override {
+    const int64_t W = c.width, C = c.pfn_channels + c.bev.free_space;
     LstmState s;
     s.cell = torch::zeros({1, H, g / 4, g / 4});
-    for (size_t t = 0; t < z.size(); ++t) s = step(s, z[t], vel[t]);
+    std::vector<Tensor> a, canvas;
+    for (size_t t = 0; t < older.size(); ++t) {
+      s = step(s, older[t]->z, vel[t]);
+      a.push_back(older[t]->a);
+      canvas.push_back(older[t]->canvas);
+    }
     if (s.h.defined()) s.gh = gh->forward(s.h);
+    s.mix_old = older_share(mix, W, W, a);
+    s.fuse_old = older_share(fuse, W / 2, C, canvas);
     return s;
   }
-  Tensor finish(const LstmState& s, const Enc& e, const Tensor& z_last, const Tensor& vel_last) override {
-    return up(step(s, z_last, vel_last).h, e, 1);
+  Tensor finish(const LstmState& s, const Enc& newest, const Tensor& vel_last) override {
+    const int64_t W = c.width, C = c.pfn_channels + c.bev.free_space;
+    const Tensor h = step(s, newest.z, vel_last).h;
+    Tensor x = torch::relu(up2->forward(h));
+    x = torch::relu(torch::conv2d(torch::cat({x, newest.a}, 1), newest_weights(mix->weight, W, W)) + s.mix_old);
+    x = torch::relu(up1->forward(x));
+    x = torch::relu(torch::conv2d(torch::cat({x, newest.canvas}, 1), newest_weights(fuse->weight, W / 2, C)) +
+                    s.fuse_old);
+    return head->forward(x).view({1, static_cast<int64_t>(g) * g});
   }
 };
 
 }  // namespace
 
-LstmState Base::recur(const std::vector<Tensor>&, const std::vector<Tensor>&) {
+LstmState Base::recur(const std::vector<const Enc*>&, const std::vector<Tensor>&) {
   throw std::logic_error("gridnet: this network's temporal part does not run step by step");
 }
-Tensor Base::finish(const LstmState&, const Enc&, const Tensor&, const Tensor&) {
+Tensor Base::finish(const LstmState&, const Enc&, const Tensor&) {
   throw std::logic_error("gridnet: this network's temporal part does not run step by step");
 }
 

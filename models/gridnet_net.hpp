@@ -28,6 +28,9 @@ struct Enc {
 /// runs those steps between scans and the answer runs only the last one and the decoder.
 struct LstmState {
   torch::Tensor cell, h, gh;
+  // The decoder's skips from the older scans, with the biases: their share of the 1x1 mixing
+  // convolutions at half and full resolution (mix, fuse), which are sums over input channels.
+  torch::Tensor mix_old, fuse_old;
 };
 
 struct Base : torch::nn::Module {
@@ -40,14 +43,14 @@ struct Base : torch::nn::Module {
   virtual torch::Tensor decode(const Enc& e, const torch::Tensor& vel, int64_t B) = 0;
   /// Whether the temporal part runs step by step (recur, then finish); else decode only.
   [[nodiscard]] virtual bool steps() const { return false; }
-  /// One sample's LSTM over the scans `z` (each [1, 4H, g/4, g/4], oldest first) with their
-  /// velocities (each [1, 3]), from the zero state; the state's gh is computed for the next step.
-  virtual LstmState recur(const std::vector<torch::Tensor>& z, const std::vector<torch::Tensor>& vel);
-  /// The last step from `state` with the newest scan's z and velocity, then the decoder with the
-  /// skips of all T scans in `e` (one sample): logits [1, g*g]. recur(T - 1 scans) then finish
-  /// gives decode's answer to float rounding (1e-6; the velocity MLP runs per scan, not batched).
-  virtual torch::Tensor finish(const LstmState& state, const Enc& e, const torch::Tensor& z_last,
-                               const torch::Tensor& vel_last);
+  /// One sample's LSTM over the T - 1 older scans' encodings (oldest first) with their velocities
+  /// (each [1, 3]), from the zero state; the state's gh is computed for the next step, and the
+  /// older scans' shares of the decoder's skips.
+  virtual LstmState recur(const std::vector<const Enc*>& older, const std::vector<torch::Tensor>& vel);
+  /// The last step from `state` with the newest scan's encoding and velocity, then the decoder:
+  /// logits [1, g*g]. recur then finish gives decode's answer to float rounding (1e-6: the
+  /// velocity MLP runs per scan, the skips' convolutions in two sums).
+  virtual torch::Tensor finish(const LstmState& state, const Enc& newest, const torch::Tensor& vel_last);
 };
 
 /// The network of a configuration (its `temporal` picks the kind).
