@@ -56,8 +56,8 @@ MotionSegmenter::MotionSegmenter(const MosConfig& config) : config_(config) { co
 
 void MotionSegmenter::traverse_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to, uint32_t mark) {
   walk_voxels(*grid_, from, to, [&](size_t u) {
-    if (free_mark_[u] != mark) {
-      free_mark_[u] = mark;
+    if (marks_[u].free != mark) {
+      marks_[u].free = mark;
       touch(u, mark);
     }
   });
@@ -70,10 +70,10 @@ void MotionSegmenter::mark_occupied(const MosResult& out, uint32_t mark) {
   const Eigen::Vector3i dims = g.dims();
   for (size_t i = 0; i < n; ++i) {
     if (!out.used[i]) continue;
-    const Eigen::Vector3i c = g.cell(out.world[i]);
+    const Eigen::Vector3i& c = cell_[i];
     const size_t ci = g.flat(c);
-    if (occ_mark_[ci] == mark) continue;  // neighbours already blocked by an earlier point
-    occ_mark_[ci] = mark;
+    if (marks_[ci].occ == mark) continue;  // neighbours already blocked by an earlier point
+    marks_[ci].occ = mark;
     touch(ci, mark);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -81,7 +81,7 @@ void MotionSegmenter::mark_occupied(const MosResult& out, uint32_t mark) {
           const Eigen::Vector3i q = c + Eigen::Vector3i(dx, dy, dz);
           if ((q.array() < 0).any() || (q.array() >= dims.array()).any()) continue;
           const size_t qi = g.flat(q);
-          block_mark_[qi] = mark;
+          marks_[qi].block = mark;
           touch(qi, mark);
         }
   }
@@ -99,9 +99,9 @@ void MotionSegmenter::cast_free(const Frame& frame, const MosResult& out, uint32
   const double sin_edge_hi = sine_deg(config_.fov_max_deg - config_.edge_guard_deg);
   for (size_t i = 0; i < n; ++i) {
     if (!out.used[i]) continue;
-    const size_t end = g.flat(g.cell(out.world[i]));
-    if (ray_mark_[end] == mark) continue;
-    ray_mark_[end] = mark;
+    const size_t end = g.flat(cell_[i]);
+    if (marks_[end].ray == mark) continue;
+    marks_[end].ray = mark;
     const Eigen::Vector3d d = out.world[i] - origin[i];
     const double len = d.norm();
     double margin = config_.free_margin;
@@ -120,14 +120,15 @@ void MotionSegmenter::cast_free(const Frame& frame, const MosResult& out, uint32
 void MotionSegmenter::update_voxels(float now, uint32_t mark) {
   OccupancyGrid& g = *grid_;
   for (const size_t idx : touched_)
-    if (occ_mark_[idx] == mark || free_mark_[idx] == mark) observed_[idx] = 1;
+    if (marks_[idx].occ == mark || marks_[idx].free == mark) observed_[idx] = 1;
   // Whether every neighbour of voxel idx has been observed (voxels outside the grid count as observed).
   const auto neighbours_observed = [&](size_t idx) {
     return each_neighbour(g, idx, [&](size_t q) { return observed_[q] != 0; });
   };
   for (const size_t idx : touched_) {
     Voxel& v = g.at(idx);
-    if (occ_mark_[idx] == mark) {
+    const Marks& m = marks_[idx];
+    if (m.occ == mark) {
       if (!v.occupied || v.occupied_since < 0) v.occupied_since = now;
       v.occupied = 1;
       v.free_since = -1.f;
@@ -135,12 +136,12 @@ void MotionSegmenter::update_voxels(float now, uint32_t mark) {
         v.free = 0;
         if (config_.static_spreads) unfree_.push_back(idx);
       }
-    } else if (block_mark_[idx] == mark) {
+    } else if (m.block == mark) {
       // A neighbour is occupied: not free space (yet). Nor is it seen empty, so an occupied
       // streak goes on (a surface that returns a point in every other scan stays occupied).
       v.free_since = -1.f;
       if (!config_.blocked_keeps_occupied) v.occupied = 0;
-    } else if (free_mark_[idx] == mark) {
+    } else if (m.free == mark) {
       if (v.occupied || v.free_since < 0) v.free_since = now;
       v.occupied = 0;
       v.occupied_since = -1.f;
@@ -189,11 +190,7 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
     epoch_ = 1024.0 * std::floor(frame.stamp / 1024.0);
     grid_.emplace(config_.grid, frame.T_world_sensor.translation());
     const size_t cells = static_cast<size_t>(grid_->dims().prod());
-    free_mark_.assign(cells, 0);
-    occ_mark_.assign(cells, 0);
-    block_mark_.assign(cells, 0);
-    touch_mark_.assign(cells, 0);
-    ray_mark_.assign(cells, 0);
+    marks_.assign(cells, Marks{});
     observed_.assign(cells, 0);
   }
   OccupancyGrid& g = *grid_;
@@ -201,6 +198,7 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
   touched_.clear();
   std::vector<Eigen::Vector3d>& origin = origin_;
   origin.resize(n);
+  cell_.resize(n);
   deskew(frame, out.world, &origin);
   for (size_t i = 0; i < n; ++i) {
     const FramePoint& p = frame.points[i];
@@ -210,11 +208,12 @@ const MosResult& MotionSegmenter::process(const Frame& frame) {
       continue;
     }
     if (r < config_.min_range || r > config_.max_range) continue;
-    const auto idx = g.index(out.world[i]);
-    if (!idx) continue;
+    const Eigen::Vector3i c = g.cell(out.world[i]);
+    if (!g.inside(c)) continue;
     out.used[i] = 1;
+    cell_[i] = c;
     // Dynamic: occupied now, in a voxel that was free space until this scan.
-    out.dynamic[i] = g.at(*idx).free;
+    out.dynamic[i] = g.at(g.flat(c)).free;
   }
   mark_occupied(out, mark);
   cast_free(frame, out, mark);
@@ -272,7 +271,7 @@ void MotionSegmenter::reanchor(const Pose& by, const Eigen::Vector3d& centre) {
         observed_[i] = seen[*from];
       }
   // This scan's marks start clean (the scan counter goes on, so no stale mark matches).
-  for (auto* m : {&free_mark_, &occ_mark_, &block_mark_, &touch_mark_, &ray_mark_}) m->assign(cells, 0);
+  marks_.assign(cells, Marks{});
 }
 
 void split_points(const MosResult& r, const OccupancyGrid& g, bool grow,

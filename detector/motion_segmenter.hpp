@@ -91,9 +91,14 @@ class MotionSegmenter {
   MosConfig config_;
   std::optional<OccupancyGrid> grid_;
   uint32_t scan_ = 0;
-  // What this scan saw of each voxel, as the scan number that last did (kept apart from the
-  // voxel states so that the ray walk touches 4 bytes a voxel).
-  std::vector<uint32_t> free_mark_, occ_mark_, block_mark_, touch_mark_, ray_mark_;
+  // What this scan saw of each voxel, as the scan number that last did: kept apart from the voxel
+  // states, and together in one 20-byte record a voxel, so that each step of the ray walk (free,
+  // touch) and each voxel's update (occ, block, free) reads one cache line, not one per mark.
+  struct Marks {
+    uint32_t free = 0, occ = 0, block = 0, touch = 0, ray = 0;
+  };
+  std::vector<Marks> marks_;
+  std::vector<Eigen::Vector3i> cell_;  // per frame point: its voxel (used points only)
   std::vector<uint8_t> observed_;  // per voxel: a ray crossed it or a point fell in it, ever
   std::vector<size_t> touched_;  // voxels this scan observed, each once
   MosResult result_;
@@ -115,8 +120,8 @@ class MotionSegmenter {
   double epoch_ = 0;  // s: voxel times are float seconds since it (set at the first frame)
   std::vector<Eigen::Vector3d> origin_;  // per point: the sensor's position at its firing time
   void touch(size_t i, uint32_t mark) {
-    if (touch_mark_[i] != mark) {
-      touch_mark_[i] = mark;
+    if (marks_[i].touch != mark) {
+      marks_[i].touch = mark;
       touched_.push_back(i);
     }
   }
