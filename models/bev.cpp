@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <type_traits>
 
 namespace storm::models {
 
@@ -146,37 +147,32 @@ FreeSpaceCounts free_space_counts(const BevConfig& c, const ScanInput& scan, con
     // coin toss to the branch predictor, and the ray walk was a tenth of GridNet's time.
     const bool inside = std::min(cu, eu) >= 0 && std::min(cv, ev) >= 0 && std::max(cu, eu) < f.cols &&
                         std::max(cv, ev) < f.rows;
-    double t0 = 0;
-    if (inside) {
+    // One walk, with or without the bounds: the compiler drops the checks from the second.
+    const auto walk = [&](auto checked) {
       float* n = f.n.data();
       int64_t at = cv * f.cols + cu;
       const int64_t step_u = su, step_v = sv * static_cast<int64_t>(f.cols);
+      double t0 = 0;
       for (int64_t s = 0; s < steps; ++s) {
         const double t1 = std::min(tu, tv);
         const double z = z_sensor + 0.5 * (t0 + t1) * dz;
-        n[at] += (z >= kFreeZLow && z <= kFreeZHigh) ? 1.f : 0.f;
+        const bool in_band = z >= kFreeZLow && z <= kFreeZHigh;
         const bool along_u = tu < tv;
+        if constexpr (decltype(checked)::value) {
+          if (in_band && cu >= 0 && cv >= 0 && cu < f.cols && cv < f.rows) n[at] += 1.f;
+          cu += along_u ? su : 0;
+          cv += along_u ? 0 : sv;
+        } else {
+          n[at] += in_band ? 1.f : 0.f;
+        }
         at += along_u ? step_u : step_v;
         tu = along_u ? tu + tdu : tu;
         tv = along_u ? tv : tv + tdv;
         t0 = t1;
       }
-      continue;
-    }
-    for (int64_t s = 0; s < steps; ++s) {
-      const double t1 = std::min(tu, tv);
-      const double z = z_sensor + 0.5 * (t0 + t1) * dz;
-      if (z >= kFreeZLow && z <= kFreeZHigh && cu >= 0 && cv >= 0 && cu < f.cols && cv < f.rows)
-        f.n[static_cast<size_t>(cv) * static_cast<size_t>(f.cols) + static_cast<size_t>(cu)] += 1.f;
-      if (tu < tv) {
-        cu += su;
-        tu += tdu;
-      } else {
-        cv += sv;
-        tv += tdv;
-      }
-      t0 = t1;
-    }
+    };
+    if (inside) walk(std::false_type{});
+    else walk(std::true_type{});
   }
   return f;
 }
