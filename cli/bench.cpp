@@ -183,7 +183,9 @@ static VerbOptions bench_mos_verb_options() {
       "occupancy grid, 0.2 m voxels, 11 m radius; clustering; tracking) on simulated scans, one\n"
       "thread (scans simulated first).\n\n"
       "example:\n  storm bench detector --scenario scenarios/paper/humans_16.yaml --scans 200\n"
-      "  storm bench detector --detector dynablox --cpu 1\n");
+      "  storm bench detector --detector dynablox --cpu 1\n"
+      "  storm bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 \\\n"
+      "    --cpu 0 --gridnet-cpu 1\n");
   auto add = opts.add();
   add("detector", "a built-in detector (storm-ng, dynablox, lvdot-nc, lvdot, storm)",
       cxxopts::value<std::string>()->default_value("storm-ng"));
@@ -193,10 +195,33 @@ static VerbOptions bench_mos_verb_options() {
   add("cpu", "pin to this core (-1: leave it to the scheduler)", cxxopts::value<int>()->default_value("-1"));
   add("detector-config", "YAML overrides of the detector's configuration (detector/README.md)",
       cxxopts::value<std::string>());
+  add("gridnet-cpu", "storm: pin GridNet's thread to this core (gridnet.cpu; -1: the configuration's)",
+      cxxopts::value<int>()->default_value("-1"));
   add("rate", "feed the scans at this rate, Hz, as a sensor does (0: back to back); storm does GridNet's "
       "work for the next scan in the time between",
       cxxopts::value<double>()->default_value("0"));
   return opts;
+}
+
+// The detector to time: its defaults or --detector-config, GridNet's thread pinned by --gridnet-cpu.
+std::unique_ptr<detector::Detector> bench_detector(const cxxopts::ParseResult& r, const std::string& name) {
+  std::unique_ptr<detector::Detector> det;
+  const int gridnet_cpu = r["gridnet-cpu"].as<int>();
+  if (const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      gridnet_cpu < -1 || gridnet_cpu >= cores)
+    throw UsageError(fmt::format("--gridnet-cpu {}: allowed -1 (the configuration's) or a core 0 .. {}", gridnet_cpu,
+                                 cores - 1));
+  if (gridnet_cpu != -1 && name != "storm")
+    throw UsageError(fmt::format("--gridnet-cpu {}: only storm has a GridNet thread (--detector {})", gridnet_cpu, name));
+  try {
+    auto cfg = r.count("detector-config") ? load_detector_config(r["detector-config"].as<std::string>(), name)
+                                          : detector::default_config(name);
+    if (gridnet_cpu != -1) cfg.gridnet.cpu = gridnet_cpu;
+    det = detector::make_detector(name, cfg);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--detector {}", e.what()));
+  }
+  return det;
 }
 
 int bench_mos(int argc, char** argv) {
@@ -216,6 +241,7 @@ int bench_mos(int argc, char** argv) {
   std::vector<detector::Frame> frames;
   if (detector::uses_truth(name))
     throw UsageError(fmt::format("--detector {}: a diagnostic fed with ground truth; bench times the detectors", name));
+  const auto det = bench_detector(r, name);  // on the scans below: Table III's rows per scan
   if (detector::uses_camera(name)) {  // frames with the camera's, as a job makes them
     if (!scenario) throw UsageError(fmt::format("--detector {} uses the camera: name a --scenario", name));
     SourceInfo info;
@@ -226,15 +252,6 @@ int bench_mos(int argc, char** argv) {
     sim::Simulator simulator(bw.world(), bw.rig(), bw.cfg);
     for (int k = 0; k < scans + kWarmup; ++k)
       frames.push_back(frame_from_scan(simulator.scan(static_cast<uint64_t>(k))));
-  }
-  // The detector on the scans; Table III's rows per scan.
-  std::unique_ptr<detector::Detector> det;
-  try {
-    det = r.count("detector-config")
-              ? detector::make_detector(name, load_detector_config(r["detector-config"].as<std::string>(), name))
-              : detector::make_detector(name);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--detector {}", e.what()));
   }
   detector::Detector& detector = *det;
   const double rate = r["rate"].as<double>();

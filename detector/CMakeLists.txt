@@ -21,7 +21,8 @@ add_library(storm_detector STATIC
   motion_segmenter.cpp
   occupancy_grid.cpp
   storm_ng.cpp
-  tracker.cpp)
+  tracker.cpp
+  worker.cpp)
 add_library(storm::detector ALIAS storm_detector)
 storm_install_library(storm_detector detector detector)
 # LV-DOT's stages use what the original uses: PCL's VoxelGrid (lvdot/preprocess.cpp, the one file

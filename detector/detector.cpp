@@ -5,6 +5,8 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <memory>
+#include <thread>
 #include <limits>
 #include <stdexcept>
 #include <unordered_set>
@@ -16,6 +18,7 @@
 #include "detector/clustering.hpp"
 #include "detector/dynablox/dynablox.hpp"
 #include "detector/motion_segmenter.hpp"
+#include "detector/worker.hpp"
 #include "models/bev.hpp"
 #include "models/gridnet.hpp"
 
@@ -90,7 +93,8 @@ std::string resolve_model(const std::string& path) {
 // (connected components) that recover tracks the 3D detections missed (eq. 8).
 class StormDetector final : public Detector {
  public:
-  explicit StormDetector(const DetectorConfig& c) : cfg_(c.gridnet), impl_(c), net_(load(c.gridnet)) {
+  explicit StormDetector(const DetectorConfig& c)
+      : cfg_(c.gridnet), impl_(c), net_(load(c.gridnet)), worker_(worker_on(c.gridnet.cpu)) {
     net_.set_floor(cfg_.floor);
     try {
       net_.set_z_min(cfg_.z_min);
@@ -104,7 +108,7 @@ class StormDetector final : public Detector {
   std::vector<Track> process(const Frame& f) override {
     if (!frame_problem(f, last_stamp_).empty()) return impl_.process(f);  // rejected and counted there
     last_stamp_ = f.stamp;
-    if (between_.valid()) between_.get();  // the last scan's work between scans (GridNet::prepare)
+    worker_.wait();  // the last scan's work between scans (GridNet::prepare)
     const models::ScanInput in = gridnet_input(f);
     double grid_ms = 0;
     std::promise<std::vector<Eigen::Vector2d>> answer;
@@ -112,7 +116,9 @@ class StormDetector final : public Detector {
     // GridNet's thread answers this scan, then, while the fusion and the next scan's wait go on,
     // re-encodes the history for the grid the next scan will most likely use. `in` and `grid_ms`
     // are used only before the answer, which this call waits for.
-    between_ = std::async(std::launch::async, [this, &in, &grid_ms, answer = std::move(answer)]() mutable {
+    // (std::function needs a copyable task: the promise goes in by shared pointer.)
+    auto reply = std::make_shared<std::promise<std::vector<Eigen::Vector2d>>>(std::move(answer));
+    worker_.post([this, &in, &grid_ms, reply] {
       try {
         const auto t0 = Clock::now();
         Eigen::Vector2d center;
@@ -123,9 +129,9 @@ class StormDetector final : public Detector {
         for (size_t k = 0; k < prob.size(); ++k)
           if (prob[k] >= static_cast<float>(cfg_.threshold))
             cells_.push_back(models::cell_center(net_.config().bev, center, static_cast<int64_t>(k)));
-        answer.set_value(std::move(dets));
+        reply->set_value(std::move(dets));
       } catch (...) {
-        answer.set_exception(std::current_exception());
+        reply->set_exception(std::current_exception());
         return;
       }
       net_.prepare();
@@ -135,9 +141,6 @@ class StormDetector final : public Detector {
     times_ = impl_.last_times();
     times_.gridnet = grid_ms;
     return tracks;
-  }
-  ~StormDetector() override {
-    if (between_.valid()) between_.wait();
   }
   StormDetector(const StormDetector&) = delete;
   StormDetector& operator=(const StormDetector&) = delete;
@@ -158,6 +161,12 @@ class StormDetector final : public Detector {
     if (cfg_.peak_radius > 0) xy = models::split_at_peaks(bev, center, prob, cfg_.peak_radius, component);
     return xy;
   }
+  static int worker_on(int cpu) {
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (cpu < -1 || cpu >= cores)
+      throw std::invalid_argument(fmt::format("gridnet.cpu = {}: allowed -1 (any core) or 0 .. {}", cpu, cores - 1));
+    return cpu;
+  }
   static models::GridNet load(const GridNetUse& g) {
     try {
       return models::GridNet::load(resolve_model(g.model));
@@ -171,7 +180,7 @@ class StormDetector final : public Detector {
   StageTimes times_;
   std::vector<Eigen::Vector2d> cells_;
   double last_stamp_ = -std::numeric_limits<double>::infinity();
-  std::future<void> between_;  // GridNet's thread: this scan's answer, then its work between scans
+  Worker worker_;  // GridNet's thread: this scan's answer, then its work between scans (last: ends first)
 };
 
 // STORM with a perfect GridNet: STORM NG whose Algorithm 1 second loop gets the ground-truth xy

@@ -48,6 +48,8 @@ struct GridNetUse {
   int min_cells = 2;                        // cells of a component to make a 2D detection
   double peak_radius = 0;                   // m: split components at peaks this far apart (0: never; storm: 0.5)
   int threads = 1;                          // LibTorch threads of the GridNet thread
+  int cpu = -1;                             // the core GridNet's thread runs on (-1: any; pinned, the OGM
+                                            // pipeline's thread keeps the other cores to itself)
   double floor = 0;                         // m: the world z of the floor (the recording's; models/bev.hpp)
   double z_min = 0.1;                       // m above the floor: the lowest point GridNet takes, whatever the
                                             // model's band (0.1: the floor's returns left out; models/README.md)

@@ -181,7 +181,7 @@ void parse_dynablox(const Reader& r, const YAML::Node& sec, const std::string& w
 void parse_gridnet(const Reader& r, const YAML::Node& m, const std::string& w, const std::string& file,
                    detector::DetectorConfig& c) {
   const std::string p = w + ".gridnet";
-  r.only_keys(m, {"model", "threshold", "min_cells", "threads", "peak_radius", "floor", "z_min"}, p);
+  r.only_keys(m, {"model", "threshold", "min_cells", "threads", "cpu", "peak_radius", "floor", "z_min"}, p);
   auto& o = c.gridnet;
   if (const auto n = Reader::get(m, "model")) {
     o.model = r.string(n, p + ".model");
@@ -199,6 +199,8 @@ void parse_gridnet(const Reader& r, const YAML::Node& m, const std::string& w, c
   o.z_min = r.number(m, "z_min", p + ".z_min", o.z_min, -5.0, 2.0, "m");
   if (const auto n = Reader::get(m, "threads"))
     o.threads = static_cast<int>(r.integer(n, p + ".threads", 1, 64));
+  if (const auto n = Reader::get(m, "cpu"))  // a core this machine has: checked when the detector is made
+    o.cpu = static_cast<int>(r.integer(n, p + ".cpu", -1, 4095));
 }
 
 void parse_mos(const Reader& r, const YAML::Node& m, const std::string& w, detector::DetectorConfig& c) {

@@ -31,6 +31,9 @@ $STORM bench gridnet --model models/gridnet.pt --scenario scenarios/platform/fas
   --scans 100 --steps 0 | tee "$WORK/bench_gridnet_fast.txt"
 $STORM bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 \
   | tee "$WORK/bench_storm_fast.txt"
+# The same with its two threads on their own cores (the OGM pipeline on 0, GridNet on 1: gridnet.cpu).
+$STORM bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 \
+  --cpu 0 --gridnet-cpu 1 | tee "$WORK/bench_storm_fast_pinned.txt"
 
 for suite in paper ci; do
   cat > "$WORK/preamble-$suite.md" <<MD
@@ -76,6 +79,9 @@ mv "$WORK/report-ci" "$stage/ci"
   echo
   echo "\$ storm bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10"
   cat "$WORK/bench_storm_fast.txt"
+  echo
+  echo "\$ storm bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 --cpu 0 --gridnet-cpu 1"
+  cat "$WORK/bench_storm_fast_pinned.txt"
   echo '```'
   echo
   echo "## storm sweep output (the paper suite)"

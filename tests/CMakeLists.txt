@@ -36,6 +36,7 @@ add_executable(storm_tests
   test_motion_segmenter.cpp
   test_scenarios.cpp
   test_walkers.cpp
+  test_worker.cpp
   test_storm_ng.cpp
   test_simulator.cpp
   test_slurm.cpp

@@ -85,6 +85,8 @@ TEST_CASE("bad input rows: CLI flags", "[bad-input]") {
   expect("train " + out.string() + " --out " + m + " --shift-grid 6", 2, "--shift-grid 6: allowed 0 (off) .. 5 m");
   expect("train " + out.string() + " --out " + m + " --z-min 3", 2, "--z-min 3: allowed -5 .. 2 m (above the floor)");
   expect("bench gridnet --z-min -6", 2, "--z-min -6: allowed -5 .. 2 m (above the floor)");
+  expect("bench detector --detector storm --gridnet-cpu 4096", 2, "--gridnet-cpu 4096: allowed -1 (the configuration's)");
+  expect("bench detector --gridnet-cpu 0", 2, "--gridnet-cpu 0: only storm has a GridNet thread (--detector storm-ng)");
   CHECK_FALSE(fs::exists(m));
 }
 

@@ -119,6 +119,7 @@ storm:                 # STORM NG's sections (mos, cluster, tracker, grow) plus 
     min_cells: 2               # cells of a component to make a 2D detection
     peak_radius: 0.5           # m: components split at probability peaks this far apart (0: never)
     threads: 1                 # LibTorch threads of the GridNet thread
+    cpu: -1                    # the core of the GridNet thread (-1: any; pinned, it stops sharing a core with the OGM pipeline)
     floor: 0.0                 # m: the world z of the floor (a sensor 0.5 m up at the world origin: -0.5)
     z_min: 0.1                 # m above the floor: the lowest point GridNet takes (-0.5: the floor's too)
   tracker:
