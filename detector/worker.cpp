@@ -8,8 +8,9 @@
 
 namespace storm::detector {
 
-Worker::Worker(int cpu) : thread_([this] { loop(); }) {
-  if (cpu < 0) return;
+Worker::Worker(int cpu) : pinned_(cpu >= 0) {
+  if (!pinned_) return;
+  thread_ = std::thread([this] { loop(); });
   cpu_set_t set;
   CPU_ZERO(&set);
   if (cpu < CPU_SETSIZE) CPU_SET(cpu, &set);
@@ -26,6 +27,10 @@ Worker::Worker(int cpu) : thread_([this] { loop(); }) {
 }
 
 Worker::~Worker() {
+  if (!pinned_) {
+    if (thread_.joinable()) thread_.join();
+    return;
+  }
   {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait(lock, [this] { return !busy_; });
@@ -37,6 +42,16 @@ Worker::~Worker() {
 
 void Worker::post(std::function<void()> task) {
   wait();
+  if (!pinned_) {
+    thread_ = std::thread([this, task = std::move(task)] {
+      try {
+        task();
+      } catch (...) {
+        error_ = std::current_exception();  // read after the join in wait()
+      }
+    });
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = std::move(task);
@@ -47,7 +62,10 @@ void Worker::post(std::function<void()> task) {
 
 void Worker::wait() {
   std::exception_ptr error;
-  {
+  if (!pinned_) {
+    if (thread_.joinable()) thread_.join();
+    std::swap(error, error_);
+  } else {
     std::unique_lock<std::mutex> lock(mutex_);
     cv_.wait(lock, [this] { return !busy_; });
     std::swap(error, error_);

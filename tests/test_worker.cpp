@@ -1,10 +1,13 @@
-// storm's GridNet thread (detector/worker.hpp): one kept thread, tasks in order, errors passed on,
-// optionally pinned to a core; and the full storm pinned gives the tracks it gives unpinned.
+// storm's GridNet thread (detector/worker.hpp): tasks in order beside the caller, errors passed on,
+// one kept thread when pinned to a core; and the full storm pinned gives the tracks it gives unpinned.
 #include <catch2/catch.hpp>
 
 #include <sched.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -19,23 +22,24 @@
 
 using namespace storm;
 
-TEST_CASE("worker: one kept thread runs the tasks in order and passes their errors on once", "[worker]") {
-  detector::Worker w;
+namespace {
+
+// Unpinned (a thread per task) and pinned (one kept thread): the same contract.
+void tasks_in_order(detector::Worker& w, bool kept) {
   std::vector<int> order;
-  std::thread::id first;
-  bool same_thread = true;
+  std::vector<long> tids;  // kernel thread ids (a joined std::thread's id may be reused)
   for (int k = 0; k < 50; ++k) {
     w.post([&, k] {
-      if (k == 0) first = std::this_thread::get_id();
-      same_thread = same_thread && std::this_thread::get_id() == first;
+      tids.push_back(syscall(SYS_gettid));
       order.push_back(k);
     });
   }
   w.wait();
   REQUIRE(order.size() == 50);
   for (int k = 0; k < 50; ++k) CHECK(order[static_cast<size_t>(k)] == k);
-  CHECK(same_thread);
-  CHECK(first != std::this_thread::get_id());
+  const std::set<long> distinct(tids.begin(), tids.end());
+  CHECK(distinct.size() == (kept ? 1u : 50u));
+  CHECK(distinct.count(syscall(SYS_gettid)) == 0);  // never the caller's
 
   w.post([] { throw std::runtime_error("between scans"); });
   CHECK_THROWS_WITH(w.wait(), "between scans");
@@ -48,16 +52,27 @@ TEST_CASE("worker: one kept thread runs the tasks in order and passes their erro
   CHECK(ran);
 }
 
+}  // namespace
+
+TEST_CASE("worker: the tasks run beside the caller, in order, and pass their errors on once", "[worker]") {
+  detector::Worker unpinned;
+  tasks_in_order(unpinned, false);
+  detector::Worker pinned(0);
+  tasks_in_order(pinned, true);
+}
+
 TEST_CASE("worker: a task in hand is finished before the worker ends", "[worker]") {
-  std::atomic<int> done{0};
-  {
-    detector::Worker w;
-    w.post([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      done = 1;
-    });
+  for (const int cpu : {-1, 0}) {
+    std::atomic<int> done{0};
+    {
+      detector::Worker w(cpu);
+      w.post([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        done = 1;
+      });
+    }
+    CHECK(done == 1);
   }
-  CHECK(done == 1);
 }
 
 TEST_CASE("worker: pinned to a core, its tasks run there; a core the machine lacks is an error", "[worker]") {
