@@ -161,6 +161,17 @@ def function_violations(rel, text, lines):
     return out
 
 
+def test_name_violations(rel, text):
+    """A Catch2 test name with ';' reaches CTest as two names (CMake's list separator), and each
+    then matches no test case: both fail without running anything."""
+    out = []
+    for m in re.finditer(r'TEST_CASE\(\s*"((?:[^"\\]|\\.)*)"', text):
+        if ";" in m.group(1):
+            line = text.count("\n", 0, m.start()) + 1
+            out.append(f"{rel}:{line}: a test name with ';' (CTest splits it in two): use ',' instead")
+    return out
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
     problems = []
@@ -174,6 +185,12 @@ def main():
         if len(lines) - 1 > MAX_FILE_LINES:
             problems.append(f"{rel}: {len(lines) - 1} lines (over {MAX_FILE_LINES}): split it by concept")
         problems += function_violations(rel, text, lines)
+    for dirpath, _, names in os.walk(os.path.join(root, "tests")):  # the tests: their names only
+        for f in sorted(names):
+            if f.endswith(".cpp"):
+                path = os.path.join(dirpath, f)
+                with open(path, encoding="utf-8") as fh:
+                    problems += test_name_violations(os.path.relpath(path, root), fh.read())
     for p in problems:
         print(p)
     print(f"check_layout: {files} files, {len(problems)} violations")

@@ -75,7 +75,7 @@ TEST_CASE("worker: a task in hand is finished before the worker ends", "[worker]
   }
 }
 
-TEST_CASE("worker: pinned to a core, its tasks run there; a core the machine lacks is an error", "[worker]") {
+TEST_CASE("worker: pinned to a core, its tasks run there, and a core the machine lacks is an error", "[worker]") {
   const int last = static_cast<int>(std::thread::hardware_concurrency()) - 1;
   REQUIRE(last >= 0);
   for (const int cpu : {0, last}) {
@@ -88,7 +88,7 @@ TEST_CASE("worker: pinned to a core, its tasks run there; a core the machine lac
   CHECK_THROWS_AS(detector::Worker(100000), std::invalid_argument);
 }
 
-TEST_CASE("storm with gridnet.cpu: the same tracks as unpinned; a core out of range names the key", "[worker][storm][gridnet]") {
+TEST_CASE("storm with gridnet.cpu: the same tracks as unpinned, and a core out of range names the key", "[worker][storm][gridnet]") {
   auto built = scenarios::build_scenario(
       scenarios::load_scenario(std::string(STORM_SOURCE_DIR) + "/scenarios/ci/human_04_short.yaml"));
   sim::Simulator simulator(built.world, built.rig, built.sim_config);
