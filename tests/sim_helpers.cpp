@@ -4,11 +4,14 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -67,12 +70,40 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
+namespace {
+struct TempDirs {
+  std::mutex mutex;
+  std::vector<std::filesystem::path> made;
+};
+TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+}  // namespace
+
 std::filesystem::path temp_dir(const std::string& name) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("storm-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  auto& dirs = temp_dirs();
+  const std::lock_guard<std::mutex> lock(dirs.mutex);
+  if (std::find(dirs.made.begin(), dirs.made.end(), dir) == dirs.made.end()) dirs.made.push_back(dir);
   return dir;
+}
+
+std::vector<std::filesystem::path> finish_temp_dirs(bool keep) {
+  auto& dirs = temp_dirs();
+  const std::lock_guard<std::mutex> lock(dirs.mutex);
+  std::vector<std::filesystem::path> left;
+  for (const auto& d : dirs.made) {
+    std::error_code ec;
+    if (!std::filesystem::exists(d, ec)) continue;
+    if (!keep) std::filesystem::remove_all(d, ec);
+    if (keep || ec) left.push_back(d);
+  }
+  dirs.made.clear();
+  return left;
 }
 
 std::string read_file(const std::filesystem::path& path) {

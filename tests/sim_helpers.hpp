@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "sim/simulator.hpp"
 
@@ -14,8 +15,11 @@ double ray_to_room(const sim::Vec3& o, const sim::Vec3& d, const sim::Vec3& room
 double box_signed_distance(const sim::Vec3& p, const sim::Vec3& center, const sim::Vec3& size);
 /// Point of a scan in the world frame, using the scan's per-point sensor pose.
 sim::Vec3 world_point(const sim::Scan& scan, const sim::Point& p);
-/// A fresh empty folder under the system temp folder.
+/// A fresh empty folder under the system temp folder (storm-test-NAME-PID), removed when the
+/// test run ends (tests/main.cpp).
 std::filesystem::path temp_dir(const std::string& name);
+/// Removes every folder temp_dir made that still exists, unless `keep`; returns those left.
+std::vector<std::filesystem::path> finish_temp_dirs(bool keep);
 /// Runs the storm binary with `args` through the shell: exit code and stdout + stderr.
 std::pair<int, std::string> shell(const std::string& args);
 /// Starts the storm binary with `args`, SIGKILLs it after `seconds`; true when it was still running.
