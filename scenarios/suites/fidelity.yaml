@@ -1,5 +1,5 @@
 # Fidelity against the paper's lab, on the paper's rows at seed 1 (scripts/test.sh): the three
-# fitted methods, each in bands 0.05 around what it measured here (2026-12-23; the same seed gives
+# fitted methods, each in bands 0.05 around what it measured here (2026-12-23, quad_11 2026-12-25; the same seed gives
 # the same bytes), so that a change of the worlds or of a detector that moves a row fails. Fitted
 # (scenarios/README.md, "Calibration against the lab"; detector/README.md, "STORM NG's open
 # parameters"): the worlds to dynablox (which gives the original Dynablox's detections) and to
@@ -42,11 +42,11 @@ jobs:
       - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.41, max: 0.51}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.98}
       - {detector: lvdot-nc, metric: recall, dist: 0.5, max: 0.0}
-  - scenario: ../paper/quad_11.yaml            # dynablox 0.565 / 0.50, storm-ng 0.567 / 0.40
+  - scenario: ../paper/quad_11.yaml            # dynablox 0.493 / 0.50, storm-ng 0.481 / 0.40
     criteria:
-      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.51, max: 0.61}
+      - {detector: dynablox, metric: recall, dist: 0.5, min: 0.44, max: 0.54}
       - {detector: dynablox, metric: precision, dist: 0.5, min: 0.95}
-      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.52, max: 0.62}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.43, max: 0.53}
       - {detector: storm-ng, metric: precision, dist: 0.5, min: 0.98}
   - scenario: ../paper/quad_26.yaml            # dynablox 0.401 / 0.41, storm-ng 0.419 / 0.40
     criteria:

@@ -11,7 +11,8 @@
 #   people, 31 obstacles: +0.142 / +0.067 / +0.083 at 0.25 m, +0.141 / +0.072 / +0.087 at 0.5 m,
 #     strict P@0.5 -0.030 / -0.016 / -0.019
 #   quadcopter, 0:  +0.390 / +0.385 / +0.311 at 0.5 m, +0.282 / +0.265 / +0.209 at 0.25 m
-#   quadcopter, 11: +0.221 / +0.252 / +0.190 at 0.5 m, +0.167 / +0.191 / +0.123 at 0.25 m, P@0.5 0 / 0 / 0
+#   quadcopter, 11: +0.232 / +0.234 / +0.197 at 0.5 m, +0.180 / +0.173 / +0.149 at 0.25 m, P@0.5 0 / 0 / 0
+#     (its pilot at 3.5 m/s since 2026-12-25, issue 34)
 #   quadcopter, 26: +0.177 / +0.042 / +0.108 at 0.5 m, P@0.5 -0.012 / -0.009 / -0.003 (storm's 0.988 / 0.991 / 0.997)
 # Every bound holds at every seed, about 0.01 below the lowest seed measured (one seed is one room),
 # and storm's precision stays >= 0.97 (the lab's lowest STORM row). The same seed gives the same
@@ -44,7 +45,7 @@ jobs:
   - scenario: ../paper/quad_11.yaml
     criteria:
       - {detector: storm, metric: recall, dist: 0.5, versus: storm-ng, min: 0.18}
-      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.11}
+      - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.13}
       - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
       - {detector: storm, metric: precision, dist: 0.5, min: 0.97}
   - scenario: ../paper/quad_26.yaml

@@ -46,7 +46,7 @@ jobs:
       - {detector: lvdot, metric: recall, dist: 0.5, max: 0.0}
       - {detector: storm, metric: recall, dist: 0.25, versus: storm-ng, min: 0.0}
       - {detector: storm, metric: precision, dist: 0.5, versus: storm-ng, min: -0.01}
-      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.38}
+      - {detector: storm-ng, metric: recall, dist: 0.5, min: 0.33}
   - scenario: ../paper/quad_26.yaml
     criteria:
       - {detector: lvdot, metric: recall, dist: 0.5, max: 0.0}
