@@ -258,10 +258,21 @@ int cmd_fidelity(int argc, char** argv) {
     b = {FidelityBounds{}};
     b[0].method = orig.label;
   }
-  fmt::print("\n");
+  // Under --detector-config the fitted methods' rows measure those settings, not the calibration
+  // (detector/configs/storm-ng-sensitive.yaml beside the lab's rows): say so above the table.
+  const std::string settings =
+      o.detector_config.empty() || reference
+          ? std::string()
+          : fmt::format("Detector settings from {} (--detector-config), not the shipped defaults: the rows of a "
+                        "method it configures, fitted or predicted, measure those settings against the lab, and "
+                        "their bounds are not the calibration's.\n\n",
+                        o.detector_config);
+  fmt::print("\n{}", settings);
   print_fidelity(stdout, f, b);
-  common::write_file_atomic(o.out / "fidelity.md", "# Fidelity\n\n" + fidelity_markdown(f, b));
-  common::write_file_atomic(o.out / "fidelity.json", fidelity_json(f, b).dump(2) + "\n");
+  common::write_file_atomic(o.out / "fidelity.md", "# Fidelity\n\n" + settings + fidelity_markdown(f, b));
+  auto json = fidelity_json(f, b);
+  if (!settings.empty()) json["detector_config"] = o.detector_config;
+  common::write_file_atomic(o.out / "fidelity.json", json.dump(2) + "\n");
   fmt::print("written: {}, {}\n", (o.out / "fidelity.md").string(), (o.out / "fidelity.json").string());
   if (reference) return reference_report(s, o.out, orig);
   return bounds_pass(f, b) ? 0 : 1;

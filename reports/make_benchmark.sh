@@ -4,7 +4,7 @@
 # storm report (tables, figures, runtime table), plus single-thread per-scan benchmarks, with the
 # date, revision and machine they came from.
 #
-#   bash reports/make_benchmark.sh        # about 10 minutes on 2 cores, after scripts/demo.sh built it
+#   bash reports/make_benchmark.sh        # about 15 minutes on 2 cores, after scripts/demo.sh built it
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STORM=${STORM:-build/cli/storm}
@@ -20,6 +20,12 @@ machine="$(nproc) cores ($cpu), $(($(grep MemTotal /proc/meminfo | awk '{print $
 
 echo "== paper suite (storm sweep, 3 seeds, --jobs 2)"
 $STORM sweep scenarios/suites/paper.yaml --jobs 2 --quiet --views 3 --out "$WORK/paper" | tee "$WORK/sweep.txt"
+echo "== the sensitive STORM NG beside the lab's (storm fidelity, detector/configs/storm-ng-sensitive.yaml)"
+# Its bounds fail by design (exit 1: it is not the paper's STORM NG); anything else is an error.
+rc=0
+$STORM fidelity --jobs 2 --quiet --detector storm-ng,storm --detector-config detector/configs/storm-ng-sensitive.yaml \
+  --out "$WORK/fidelity-sensitive" > "$WORK/fidelity_sensitive.txt" || rc=$?
+((rc <= 1)) || { cat "$WORK/fidelity_sensitive.txt" >&2; exit "$rc"; }
 echo "== CI suite"
 $STORM suite scenarios/suites/ci.yaml --jobs 2 --quiet --out "$WORK/ci" | tee "$WORK/ci.txt" || true
 echo "== single-thread benchmarks"
@@ -82,6 +88,18 @@ mv "$WORK/report-ci" "$stage/ci"
   echo
   echo "\$ storm bench detector --detector storm --scenario scenarios/platform/fast.yaml --scans 200 --rate 10 --cpu 0 --gridnet-cpu 1"
   cat "$WORK/bench_storm_fast_pinned.txt"
+  echo '```'
+  echo
+  echo "## The sensitive STORM NG beside the lab's"
+  echo
+  echo "What this project recommends for a robot that must see small fast drones"
+  echo "(\`detector/configs/storm-ng-sensitive.yaml\`: clusters of 3 points, in storm-ng and in storm) on"
+  echo "the paper suite, seeds 1-3, beside the paper's STORM NG and STORM rows. It is not the paper's"
+  echo "STORM NG, so the bounds fail by design; the fitted rows are in the sweep below."
+  echo
+  echo "\$ storm fidelity --jobs 2 --detector storm-ng,storm --detector-config detector/configs/storm-ng-sensitive.yaml"
+  echo '```'
+  sed -n '/^Detector settings from/,/^written:/p' "$WORK/fidelity_sensitive.txt" | grep -v '^written:'
   echo '```'
   echo
   echo "## storm sweep output (the paper suite)"

@@ -39,6 +39,7 @@ slow+="|faults on a moving platform|a person walking below a sensor mounted|stor
 slow+="|MOS: a static room with a pillar seen from a flying|storm-oracle: storm-ng with every|docs.static"
 slow+="|lvdot without a camera frame|criteria against another job|criteria versus another detector"
 slow+="|storm evaluate --peaks|storm slurm sweep: the array script|storm merge checks criteria"
+slow+="|storm fidelity --detector-config"
 (cd "$BUILD" && ctest --output-on-failure -j2 ${SANITIZE_TESTS:+-R "$SANITIZE_TESTS"} -E "$slow")
 # Fuzzing: each target on a scratch copy of its corpus (new inputs stay out of the tree), then its
 # saved crash inputs (tests/fuzz/regressions/<target>/) as regression tests.

@@ -238,6 +238,28 @@ TEST_CASE("bad input: the scoring flag and key, a seed the original was not run 
   CHECK(out.find("--detector detector 'yolo': allowed storm, storm-ng, dynablox, lvdot-nc") != std::string::npos);
 }
 
+TEST_CASE("storm fidelity --detector-config: the table says whose settings its rows measure", "[fidelity]") {
+  const auto dir = test::temp_dir("fidelity-config");
+  const auto config = dir / "sensitive.yaml";
+  test::write_text(config, "storm-ng:\n  cluster:\n    min_points: 3\n");
+  const auto [rc, out] = test::shell(fmt::format(
+      "fidelity --detector storm-ng --detector-config {} --seeds 1 --seconds 3 --jobs 2 --quiet --out {}",
+      config.string(), (dir / "with").string()));
+  INFO(out);
+  CHECK((rc == 0 || rc == 1));  // 1 s scored per job: the bounds may fail, nothing else may
+  const std::string note = "Detector settings from " + config.string() + " (--detector-config), not the shipped defaults";
+  CHECK(out.find(note) < out.find("row "));  // above the table
+  CHECK(test::read_file(dir / "with" / "fidelity.md").find(note) != std::string::npos);
+  CHECK(test::read_file(dir / "with" / "fidelity.json").find("\"detector_config\": \"" + config.string() + "\"") !=
+        std::string::npos);
+  const auto [rc2, out2] = test::shell(fmt::format("fidelity --detector storm-ng --seeds 1 --seconds 3 --jobs 2 --quiet --out {}",
+                                                   (dir / "without").string()));
+  INFO(out2);
+  CHECK((rc2 == 0 || rc2 == 1));
+  CHECK(out2.find("Detector settings from") == std::string::npos);
+  CHECK(test::read_file(dir / "without" / "fidelity.json").find("detector_config") == std::string::npos);
+}
+
 TEST_CASE("storm fidelity --reference: our dynablox gives the original's detections on its worlds",
           "[fidelity][dynablox]") {
   const auto dir = test::temp_dir("fidelity-reference");
