@@ -97,8 +97,8 @@ mv "$WORK/report-ci" "$stage/ci"
   echo "the paper suite, seeds 1-3, beside the paper's STORM NG and STORM rows. It is not the paper's"
   echo "STORM NG, so the bounds fail by design; the fitted rows are in the sweep below."
   echo
-  echo "\$ storm fidelity --jobs 2 --detector storm-ng,storm --detector-config detector/configs/storm-ng-sensitive.yaml"
   echo '```'
+  echo "\$ storm fidelity --jobs 2 --detector storm-ng,storm --detector-config detector/configs/storm-ng-sensitive.yaml"
   sed -n '/^Detector settings from/,/^written:/p' "$WORK/fidelity_sensitive.txt" | grep -v '^written:'
   echo '```'
   echo
