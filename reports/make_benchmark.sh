@@ -99,7 +99,7 @@ mv "$WORK/report-ci" "$stage/ci"
   echo
   echo '```'
   echo "\$ storm fidelity --jobs 2 --detector storm-ng,storm --detector-config detector/configs/storm-ng-sensitive.yaml"
-  sed -n '/^Detector settings from/,/^written:/p' "$WORK/fidelity_sensitive.txt" | grep -v '^written:'
+  sed '1{/^$/d}; /^written:/d' "$WORK/fidelity_sensitive.txt"  # its output less the leading blank and the file names
   echo '```'
   echo
   echo "## storm sweep output (the paper suite)"
